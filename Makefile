@@ -1,0 +1,37 @@
+# warmup_project: `make demo` runs the main demo in the simulator, `make test` runs every test.
+# Both install what is missing (Debian's ROS 1 packages, standalone-smach) and build a catkin
+# workspace in ws/ (ignored by git) around this checkout. ROS runs on /usr/bin/python3.
+SHELL := /bin/bash
+PY := /usr/bin/python3
+WS := $(CURDIR)/ws
+SOURCE := source $(WS)/devel/setup.bash
+# rviz when there is a display, headless when there is none; override with `make demo RVIZ=false`
+RVIZ ?= $(if $(DISPLAY),true,false)
+SPEED ?= 1
+
+.PHONY: demo test unit deps build bench clean
+
+deps:
+	@bash tools/install_deps.sh
+
+build: deps
+	@mkdir -p $(WS)/src
+	@ln -sfn $(CURDIR) $(WS)/src/warmup_project
+	@cd $(WS) && catkin_make -DPYTHON_EXECUTABLE=$(PY) > $(WS)/build.log 2>&1 \
+	  || { tail -n 40 $(WS)/build.log; echo "catkin_make failed, see $(WS)/build.log"; exit 1; }
+	@echo "built $(WS) (log: $(WS)/build.log)"
+
+demo: build
+	@$(SOURCE) && roslaunch warmup_project fsm.launch rviz:=$(RVIZ) speed:=$(SPEED)
+
+test: build
+	@$(SOURCE) && $(PY) tools/run_tests.py $(TEST_ARGS)
+
+unit:
+	@$(PY) tools/run_tests.py --unit-only
+
+bench: build
+	@$(SOURCE) && $(PY) tools/bench.py
+
+clean:
+	rm -rf $(WS) artifacts

@@ -1,0 +1,261 @@
+"""What every behaviour shares: params read once, sensor callbacks, stale-data stop, publishing.
+
+A behaviour subclasses Controller and writes:
+  NAME      its name, for logs
+  PARAMS    its own Param table (added to COMMON_PARAMS)
+  NEEDS     which inputs must be fresh before it may move: any of 'odom', 'scan'
+  step(now_s) -> (linear_mps, angular_radps), or a string outcome to end run()
+  draw()    -> a list of Markers (optional)
+  reset()   forget the behaviour's progress (call super().reset())
+
+The base turns messages into plain data: `self.pose` (x, y, yaw in odom), `self.scan`
+(neato.Scan, points in base_link), `self.bump` (neato.Bump). run() loops at ~rate_hz,
+stops the robot (zero Twist) whenever a needed input is stale or unusable, and
+always sends a zero Twist when it ends, however it ends. No rospy.init_node here:
+the state machine builds several controllers inside one node.
+
+Common params (each read once at construction, under `param_ns`, default '~'):
+  rate_hz (default 10)        control loop rate
+  stale_s (default 1.0)       an input older than this stops the robot
+  max_linear_mps (0.3)        speed limit forward/back
+  max_angular_radps (2.0)     turn rate limit
+"""
+import math
+
+import rospy
+import tf2_ros
+from geometry_msgs.msg import Twist
+from nav_msgs.msg import Odometry
+from sensor_msgs.msg import LaserScan
+from visualization_msgs.msg import MarkerArray
+
+from warmup_project import neato
+from warmup_project.geometry import Pose2D, yaw_from_quaternion, all_finite
+from warmup_project.params import Param, read_params
+
+COMMON_PARAMS = (
+    Param('rate_hz', 10.0, 'control loop rate, Hz', low=1.0, high=100.0),
+    Param('stale_s', 1.0, 'an input older than this stops the robot, s', low=0.05, high=30.0),
+    Param('max_linear_mps', neato.MAX_LINEAR_MPS, 'forward/back speed limit, m/s',
+          low=0.0, high=neato.MAX_LINEAR_MPS, low_open=True),
+    Param('max_angular_radps', 2.0, 'turn rate limit, rad/s',
+          low=0.0, high=neato.MAX_ANGULAR_RADPS, low_open=True),
+)
+
+WARN_PERIOD_S = 2.0       # throttle for repeated warnings
+TF_TIMEOUT_S = 0.05       # how long one laser TF look-up may wait
+DONE = 'done'
+PREEMPTED = 'preempted'
+BUMPED = 'bumped'
+
+
+class Controller(object):
+    NAME = 'controller'
+    PARAMS = ()
+    NEEDS = ('odom', 'scan')
+
+    def __init__(self, param_ns='~', overrides=None, subscribe=True, cmd_topic='cmd_vel',
+                 marker_topic=None):
+        self.params = read_params(COMMON_PARAMS + tuple(self.PARAMS), rospy.get_param,
+                                  prefix=param_ns, overrides=overrides)
+        self.pose = None            # Pose2D in odom, from the latest usable odometry
+        self.odom_time_s = None     # ROS time it arrived
+        self.scan = None            # neato.Scan, points in base_link
+        self.scan_time_s = None
+        self.bump = neato.NO_BUMP
+        self.bump_time_s = None
+        self._fault = {}            # input -> why it is unusable now
+        self._laser_poses = {}      # frame_id -> (x, y, yaw) in base_link
+        self._tf_buffer = None
+        self.cmd_pub = rospy.Publisher(cmd_topic, Twist, queue_size=1)
+        self.marker_pub = rospy.Publisher(marker_topic or (self.NAME + '/markers'),
+                                          MarkerArray, queue_size=1)
+        self._subs = []
+        if subscribe:
+            self._tf_buffer = tf2_ros.Buffer()
+            self._tf_listener = tf2_ros.TransformListener(self._tf_buffer)
+            self._subs = [rospy.Subscriber('odom', Odometry, self.on_odom, queue_size=1),
+                          rospy.Subscriber('scan', LaserScan, self.on_scan, queue_size=1),
+                          rospy.Subscriber('bump', rospy.AnyMsg, self.on_bump, queue_size=5)]
+        rospy.on_shutdown(self.stop)
+
+    # --- callbacks: store the latest data as plain numbers ---------------------------
+
+    def on_odom(self, msg):
+        p, q = msg.pose.pose.position, msg.pose.pose.orientation
+        yaw = yaw_from_quaternion(q.x, q.y, q.z, q.w)
+        if not all_finite(p.x, p.y, yaw):
+            self._fault['odom'] = 'odometry pose is not finite (x=%r, y=%r, yaw=%r)' % (
+                p.x, p.y, yaw)
+            return
+        self._fault.pop('odom', None)
+        self.pose = Pose2D(p.x, p.y, yaw)
+        self.odom_time_s = rospy.get_time()
+
+    def on_scan(self, msg):
+        laser_pose = self._laser_pose(msg.header.frame_id)
+        if laser_pose is None:
+            self._fault['scan'] = ('no transform from base_link to the scan frame %r'
+                                   % msg.header.frame_id)
+            return
+        try:
+            scan = neato.scan_from_msg(msg, laser_pose)
+        except (neato.ScanError, ValueError, TypeError) as err:
+            self._fault['scan'] = 'scan refused: %s' % err
+            return
+        self._fault.pop('scan', None)
+        self.scan = scan
+        self.scan_time_s = rospy.get_time()
+
+    def on_bump(self, msg):
+        type_name = msg._connection_header.get('type', '') if msg._connection_header else ''
+        try:
+            self.bump = neato.bump_from_bytes(type_name, msg._buff)
+        except Exception as err:   # a malformed message must never kill the node
+            rospy.logwarn_throttle(WARN_PERIOD_S, '%s: bump message refused: %s'
+                                   % (self.NAME, err))
+            return
+        self.bump_time_s = rospy.get_time()
+        if neato.any_pressed(self.bump):
+            self.on_bump_pressed()
+
+    def on_bump_pressed(self):
+        """Called from the bump callback while any switch is pressed; override to react."""
+
+    def _laser_pose(self, frame_id):
+        if frame_id in self._laser_poses:
+            return self._laser_poses[frame_id]
+        pose = None
+        if self._tf_buffer is not None:
+            try:
+                t = self._tf_buffer.lookup_transform(neato.BASE_FRAME, frame_id, rospy.Time(0),
+                                                     rospy.Duration(TF_TIMEOUT_S))
+                tr, q = t.transform.translation, t.transform.rotation
+                pose = (tr.x, tr.y, yaw_from_quaternion(q.x, q.y, q.z, q.w))
+            except (tf2_ros.LookupException, tf2_ros.ConnectivityException,
+                    tf2_ros.ExtrapolationException, tf2_ros.InvalidArgumentException):
+                pose = None
+        if pose is None and frame_id == neato.LASER_FRAME:
+            pose = neato.LASER_POSE     # the Neato's fixed mount, until TF arrives
+            rospy.logwarn_throttle(WARN_PERIOD_S * 5, '%s: no TF for %s yet; using the '
+                                   'Neato mount %r' % (self.NAME, frame_id, pose))
+            return pose                 # not cached: prefer TF once it is there
+        if pose is not None:
+            self._laser_poses[frame_id] = pose
+        return pose
+
+    # --- what a behaviour writes ---------------------------------------------------------
+
+    def step(self, now_s):
+        raise NotImplementedError
+
+    def draw(self):
+        return []
+
+    def reset(self):
+        """Forget progress; keep the latest sensor data."""
+
+    # --- the loop ----------------------------------------------------------------------
+
+    def unusable(self, now_s):
+        """Why the robot may not move now (a string), or None when every needed input is fresh."""
+        for need in self.NEEDS:
+            if need in self._fault:
+                return self._fault[need]
+            stamp = self.odom_time_s if need == 'odom' else self.scan_time_s
+            if stamp is None:
+                return 'no %s received yet' % need
+            if stamp > now_s:          # time moved backwards (a sim reset): restart the clock
+                stamp = now_s
+                if need == 'odom':
+                    self.odom_time_s = now_s
+                else:
+                    self.scan_time_s = now_s
+            if now_s - stamp > self.params.stale_s:
+                return '%s is stale (%.1f s old, limit %.1f s)' % (need, now_s - stamp,
+                                                                    self.params.stale_s)
+        return None
+
+    def run(self, preempt=None):
+        """Control until step() returns an outcome, preempt() is true, or ROS shuts down.
+
+        Returns the outcome string (DONE, BUMPED, ...), or PREEMPTED.
+        """
+        rate = rospy.Rate(self.params.rate_hz)
+        outcome = PREEMPTED
+        waiting_since = None
+        try:
+            while not rospy.is_shutdown():
+                if preempt is not None and preempt():
+                    break
+                now_s = rospy.get_time()
+                why = self.unusable(now_s)
+                if why is not None:
+                    self.stop()
+                    if waiting_since is None:
+                        waiting_since = now_s
+                    # a short start-up wait is normal; say it only once it lasts
+                    if now_s - waiting_since > self.params.stale_s:
+                        rospy.logwarn_throttle(WARN_PERIOD_S, '%s: stopped: %s' % (self.NAME, why))
+                else:
+                    waiting_since = None
+                    result = self.step(now_s)
+                    if isinstance(result, str):
+                        outcome = result
+                        break
+                    self.publish(*result)
+                markers = self.draw()
+                if markers:
+                    self.marker_pub.publish(MarkerArray(markers=markers))
+                try:
+                    rate.sleep()
+                except rospy.ROSTimeMovedBackwardsException:
+                    rospy.logwarn('%s: time moved backwards; carrying on' % self.NAME)
+                    rate = rospy.Rate(self.params.rate_hz)
+        except rospy.ROSInterruptException:
+            pass
+        finally:
+            self.stop()
+        return outcome
+
+    def publish(self, linear_mps, angular_radps):
+        """Send a command, clamped to the params' limits and the driver's wheel limit."""
+        v, w = neato.clamp_twist(linear_mps, angular_radps, self.params.max_linear_mps,
+                                 self.params.max_angular_radps)
+        if not (math.isfinite(linear_mps) and math.isfinite(angular_radps)):
+            rospy.logwarn_throttle(WARN_PERIOD_S, '%s: non-finite command (%r, %r) replaced '
+                                   'by a stop' % (self.NAME, linear_mps, angular_radps))
+        cmd = Twist()
+        cmd.linear.x, cmd.angular.z = v, w
+        self.cmd_pub.publish(cmd)
+
+    def stop(self):
+        """A zero Twist; safe to call during shutdown."""
+        try:
+            self.cmd_pub.publish(Twist())
+        except Exception:   # publishing after the node has shut down: nothing left to stop
+            pass
+
+    def close(self):
+        """Unsubscribe (the state machine keeps controllers alive; tests build many)."""
+        for s in self._subs:
+            s.unregister()
+        self._subs = []
+
+
+def run_node(controller_class, node_name):
+    """The whole of a behaviour's script: init the node, build the controller, run it.
+
+    A bad parameter ends the node with a message naming it and exit status 2.
+    """
+    import sys
+    from warmup_project.params import ParamError
+    rospy.init_node(node_name)
+    try:
+        controller = controller_class()
+    except ParamError as err:
+        rospy.logfatal('%s: %s' % (node_name, err))
+        sys.exit(2)
+    outcome = controller.run()
+    rospy.loginfo('%s: finished (%s)' % (node_name, outcome))
+    return outcome
