@@ -1,0 +1,90 @@
+"""cmd_guard: the command watchdog between the controllers and the robot (logic in guard.py).
+
+Subscribes cmd_vel_in (Twist, the controllers' commands) and bump (any bump type);
+publishes cmd_vel (to the robot). Params (read once):
+  ~timeout_s (default 0.5)          stop the robot when no command came for this long
+  ~max_linear_mps (default 0.3)     clamp
+  ~max_angular_radps (default 2.42) clamp
+  ~rate_hz (default 20)             how often the timeout is checked
+"""
+import sys
+
+import rospy
+from geometry_msgs.msg import Twist
+
+from warmup_project import neato
+from warmup_project.guard import CommandGuard, STOP
+from warmup_project.params import Param, ParamError, read_params
+
+PARAMS = (
+    Param('timeout_s', 0.5, 'stop when no command came for this long, s', low=0.05, high=10.0),
+    Param('max_linear_mps', neato.MAX_LINEAR_MPS, 'clamp, m/s', low=0.0,
+          high=neato.MAX_LINEAR_MPS, low_open=True),
+    Param('max_angular_radps', neato.MAX_ANGULAR_RADPS, 'clamp, rad/s', low=0.0,
+          high=neato.MAX_ANGULAR_RADPS, low_open=True),
+    Param('rate_hz', 20.0, 'timeout check rate, Hz', low=1.0, high=200.0),
+)
+WARN_PERIOD_S = 2.0
+
+
+class GuardNode(object):
+    def __init__(self, params):
+        self.params = params
+        self.guard = CommandGuard(params.timeout_s, params.max_linear_mps,
+                                  params.max_angular_radps)
+        self.pub = rospy.Publisher('cmd_vel', Twist, queue_size=1)
+        rospy.Subscriber('cmd_vel_in', Twist, self.on_command, queue_size=1)
+        rospy.Subscriber('bump', rospy.AnyMsg, self.on_bump, queue_size=5)
+        rospy.on_shutdown(lambda: self.send(STOP))
+
+    def send(self, command):
+        msg = Twist()
+        msg.linear.x, msg.angular.z = command
+        try:
+            self.pub.publish(msg)
+        except rospy.ROSException:
+            pass
+
+    def on_command(self, msg):
+        command, why = self.guard.on_command(rospy.get_time(), msg.linear.x, msg.angular.z)
+        if why:
+            rospy.logwarn_throttle(WARN_PERIOD_S, 'cmd_guard: ' + why)
+        self.send(command)
+
+    def on_bump(self, msg):
+        header = msg._connection_header or {}
+        try:
+            bump = neato.bump_from_bytes(header.get('type', ''), msg._buff)
+        except Exception as err:   # a malformed message must never kill the watchdog
+            rospy.logwarn_throttle(WARN_PERIOD_S, 'cmd_guard: bump refused: %s' % err)
+            return
+        command = self.guard.on_bump(bump)
+        if command is not None:
+            rospy.logwarn_throttle(WARN_PERIOD_S, 'cmd_guard: front bumper pressed: '
+                                   'forward motion stopped')
+            self.send(command)
+
+    def spin(self):
+        rate = rospy.Rate(self.params.rate_hz)
+        while not rospy.is_shutdown():
+            if self.guard.on_tick(rospy.get_time()) is not None:
+                rospy.logwarn('cmd_guard: no command for %.2f s: robot stopped'
+                              % self.params.timeout_s)
+                self.send(STOP)
+            try:
+                rate.sleep()
+            except rospy.ROSTimeMovedBackwardsException:
+                rate = rospy.Rate(self.params.rate_hz)
+            except rospy.ROSInterruptException:
+                break
+        self.send(STOP)
+
+
+def main():
+    rospy.init_node('cmd_guard')
+    try:
+        params = read_params(PARAMS, rospy.get_param)
+    except ParamError as err:
+        rospy.logfatal('cmd_guard: %s' % err)
+        sys.exit(2)
+    GuardNode(params).spin()
