@@ -1,7 +1,27 @@
-"""Lets the unit tests import warmup_project from src/ without a catkin build."""
+"""Shared by the unit tests: warmup_project importable from src/ without a catkin build,
+and the real recordings of ../shared/bags (override with WARMUP_BAGS)."""
 import os
 import sys
 
-SRC = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), 'src')
+import pytest
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+SRC = os.path.join(ROOT, 'src')
 if SRC not in sys.path:
     sys.path.insert(0, SRC)
+
+
+def bags_dir():
+    """Where the real Neato recordings are: $WARMUP_BAGS, else <repo>/../shared/bags."""
+    return os.environ.get('WARMUP_BAGS') or os.path.join(ROOT, '..', 'shared', 'bags')
+
+
+@pytest.fixture
+def bag_path():
+    """bag_path('wall_follow_right_2017') -> the recording's path, or the test is skipped."""
+    def find(name):
+        path = os.path.join(bags_dir(), name if name.endswith('.bag') else name + '.bag')
+        if not os.path.isfile(path):
+            pytest.skip('recording %s not found (set WARMUP_BAGS)' % path)
+        return path
+    return find

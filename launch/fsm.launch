@@ -1,0 +1,43 @@
+<!-- The main demo: follow the person; when the bumper is hit drive a square; follow again.
+     roslaunch warmup_project fsm.launch                 simulator + state machine + rviz
+     roslaunch warmup_project fsm.launch headless:=true  no rviz (a terminal with no display)
+     roslaunch warmup_project fsm.launch sim:=false      against a real Neato's driver -->
+<launch>
+  <arg name="sim" default="true" doc="start neato_sim; false: a real robot's driver is running"/>
+  <arg name="world" default="fsm" doc="world name in worlds/ or a YAML path"/>
+  <arg name="headless" default="false" doc="true: never start rviz"/>
+  <arg name="rviz" default="$(eval optenv('DISPLAY', '') != '' and not headless)"
+       doc="start rviz with rviz/warmup.rviz (default: when there is a display)"/>
+  <arg name="speed" default="1" doc="simulator real-time factor"/>
+  <arg name="seed" default="1" doc="simulator noise seed"/>
+  <arg name="noise" default="true" doc="simulator sensor noise"/>
+  <arg name="guard" default="true" doc="put cmd_guard between the state machine and the robot"/>
+  <arg name="record" default="" doc="a bag path: record the run for plot_run"/>
+  <arg name="initial_state" default="PERSON_FOLLOW" doc="PERSON_FOLLOW or DRIVE_SQUARE"/>
+  <arg name="follow_m" default="0.8" doc="distance kept to the person"/>
+  <arg name="side_m" default="1.0" doc="side of the square"/>
+  <arg name="status_period_s" default="1.0" doc="live status line period; 0 = off"/>
+
+  <include if="$(arg sim)" file="$(find warmup_project)/launch/sim.launch">
+    <arg name="world" value="$(arg world)"/>
+    <arg name="speed" value="$(arg speed)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="noise" value="$(arg noise)"/>
+    <arg name="rviz" value="$(arg rviz)"/>
+  </include>
+  <node if="$(eval not sim and rviz)" pkg="rviz" type="rviz" name="rviz"
+        args="-d $(find warmup_project)/rviz/warmup.rviz"/>
+
+  <include if="$(arg guard)" file="$(find warmup_project)/launch/guard.launch"/>
+
+  <node pkg="warmup_project" type="fsm" name="fsm" output="screen" required="true">
+    <remap from="cmd_vel" to="$(eval 'cmd_vel_in' if guard else 'cmd_vel')"/>
+    <param name="initial_state" value="$(arg initial_state)"/>
+    <param name="status_period_s" value="$(arg status_period_s)"/>
+    <param name="follow/follow_m" value="$(arg follow_m)"/>
+    <param name="square/side_m" value="$(arg side_m)"/>
+  </node>
+
+  <node if="$(eval record != '')" pkg="rosbag" type="record" name="record_run"
+        args="-O $(arg record) /sim/ground_truth /odom /sim/person /fsm/state /bump"/>
+</launch>
