@@ -8,6 +8,7 @@ SOURCE := source $(WS)/devel/setup.bash
 # rviz when there is a display, headless when there is none; override with `make demo RVIZ=false`
 RVIZ ?= $(if $(DISPLAY),true,false)
 SPEED ?= 1
+PACKAGE_PARTS := package.xml CMakeLists.txt setup.py src scripts launch rviz worlds test tools
 
 .PHONY: demo test unit deps build bench clean
 
@@ -15,8 +16,10 @@ deps:
 	@bash tools/install_deps.sh
 
 build: deps
-	@mkdir -p $(WS)/src
-	@ln -sfn $(CURDIR) $(WS)/src/warmup_project
+	@# the package in the workspace is a folder of links to this checkout's parts: a link to
+	@# the whole checkout would contain ws/ itself, and ROS's file search would loop through it
+	@mkdir -p $(WS)/src/warmup_project
+	@for part in $(PACKAGE_PARTS); do ln -sfn $(CURDIR)/$$part $(WS)/src/warmup_project/$$part; done
 	@cd $(WS) && catkin_make -DPYTHON_EXECUTABLE=$(PY) > $(WS)/build.log 2>&1 \
 	  || { tail -n 40 $(WS)/build.log; echo "catkin_make failed, see $(WS)/build.log"; exit 1; }
 	@echo "built $(WS) (log: $(WS)/build.log)"

@@ -86,7 +86,7 @@ def run_one(name, seed, label, env, results_dir):
     results_dir = tempfile.mkdtemp(prefix='rostest-', dir=results_dir)
     env = dict(env, ROS_TEST_RESULTS_DIR=results_dir)
     out_dir = os.path.join(results_dir, 'warmup_project')
-    cmd = ['rostest', '--text', 'warmup_project', name]
+    cmd = ['rostest', 'warmup_project', name]
     if seed is not None:
         cmd.append('seed:=%d' % seed)
     with open(LOCK_PATH, 'w') as lock:

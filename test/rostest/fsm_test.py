@@ -1,0 +1,131 @@
+#!/usr/bin/python3
+"""The state machine against the simulator, judged by ground truth.
+
+fsm.test: the person walks, the robot follows; a tap on the bumper (sim/press_bump)
+starts DRIVE_SQUARE; a second tap during the square changes nothing; the square closes
+within 5 cm with 90 +- 3 degree corners; then PERSON_FOLLOW again, and the robot follows.
+"""
+import math
+import os
+import sys
+import unittest
+
+import rospy
+import rostest
+from geometry_msgs.msg import PoseStamped
+from std_msgs.msg import String
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import simtest  # noqa: E402
+
+from warmup_project.score import ScoreConfig, Scorer  # noqa: E402
+
+FOLLOW_M = 0.8
+BAND_M = 0.2
+SIDE_M = 1.0
+SETTLE_SIM_S = 25.0         # sim time for the follower to lock on and close in
+FOLLOW_CHECK_SIM_S = 20.0   # sim time over which following is judged
+MIN_IN_BAND = 0.8           # share of samples within the band while following
+SQUARE_WALL_S = 120.0       # wall time allowed for one square at the test's speed factor
+CLOSURE_M = 0.05
+CORNER_TOL_DEG = 3.0
+
+
+class StateWatcher(simtest.Recorder):
+    def __init__(self):
+        super(StateWatcher, self).__init__('fsm/state', String)
+
+    def state(self):
+        msg = self.latest()
+        return msg.data if msg else None
+
+    def wait_state(self, name, timeout_wall_s):
+        simtest.wait_until(lambda: self.state() == name, timeout_wall_s, 'fsm state ' + name)
+
+    def states_since(self, t_s):
+        return [m.data for t, m in self.snapshot() if t >= t_s]
+
+
+def person_distances(truth, person, since_s):
+    """Distances robot-person (ground truth) at the person's samples after since_s."""
+    poses = [(t, x, y) for t, x, y, _ in truth.path() if t >= since_s]
+    out = []
+    j = 0
+    for t, msg in person.snapshot():
+        if t < since_s or not poses:
+            continue
+        while j + 1 < len(poses) and poses[j + 1][0] <= t:
+            j += 1
+        out.append(math.hypot(msg.pose.position.x - poses[j][1],
+                              msg.pose.position.y - poses[j][2]))
+    return out
+
+
+def in_band_share(distances):
+    inside = sum(1 for d in distances if abs(d - FOLLOW_M) <= BAND_M)
+    return inside / float(len(distances)) if distances else 0.0
+
+
+def square_figures(truth, t0, t1):
+    s = Scorer(ScoreConfig(task='square', side_m=SIDE_M))
+    for _, m in truth.snapshot():
+        t = m.header.stamp.to_sec()
+        if t0 <= t <= t1:
+            x, y, yaw = simtest.pose_of(m)
+            s.add_pose(t, x, y, yaw, m.twist.twist.linear.x, m.twist.twist.angular.z)
+    return s.figures()
+
+
+class FsmTest(unittest.TestCase):
+    def test_follow_bump_square_follow(self):
+        simtest.wait_for_sim()
+        states = StateWatcher()
+        truth = simtest.GroundTruth()
+        person = simtest.Recorder('sim/person', PoseStamped, queue_size=1000)
+        states.wait_state('PERSON_FOLLOW', 60)
+
+        # 1. it follows the person
+        simtest.sleep_sim(SETTLE_SIM_S)
+        t_follow = rospy.get_time()
+        simtest.sleep_sim(FOLLOW_CHECK_SIM_S)
+        share = in_band_share(person_distances(truth, person, t_follow))
+        rospy.loginfo('fsm_test: before the bump %.0f %% of the time within %.1f +- %.1f m'
+                      % (100 * share, FOLLOW_M, BAND_M))
+        self.assertGreaterEqual(share, MIN_IN_BAND)
+
+        # 2. a tap on the bumper: a square from where it is
+        t_bump = rospy.get_time()
+        self.assertTrue(simtest.press_bump().success)
+        states.wait_state('DRIVE_SQUARE', 30)
+        t_square = rospy.get_time()
+
+        # 3. a second tap halfway changes nothing
+        simtest.sleep_sim(4.0)
+        self.assertEqual(states.state(), 'DRIVE_SQUARE')
+        simtest.press_bump()
+        states.wait_state('PERSON_FOLLOW', SQUARE_WALL_S)
+        t_done = rospy.get_time()
+        self.assertEqual(states.states_since(t_bump), ['DRIVE_SQUARE', 'PERSON_FOLLOW'],
+                         'the second bump must not restart or end the square')
+
+        fig = square_figures(truth, t_square, t_done)
+        rospy.loginfo('fsm_test: square closure %.3f m, corners %s deg, sides %s m'
+                      % (fig['closure_error_m'], fig['corners_deg'], fig['sides_m']))
+        self.assertLessEqual(fig['closure_error_m'], CLOSURE_M)
+        self.assertEqual(len(fig['corners_deg']), 4, fig)
+        for corner in fig['corners_deg']:
+            self.assertAlmostEqual(corner, 90.0, delta=CORNER_TOL_DEG)
+
+        # 4. and follows again
+        simtest.sleep_sim(SETTLE_SIM_S)
+        t_again = rospy.get_time()
+        simtest.sleep_sim(FOLLOW_CHECK_SIM_S)
+        share = in_band_share(person_distances(truth, person, t_again))
+        rospy.loginfo('fsm_test: after the square %.0f %% of the time within the band'
+                      % (100 * share))
+        self.assertGreaterEqual(share, MIN_IN_BAND)
+
+
+if __name__ == '__main__':
+    rospy.init_node('fsm_test')
+    rostest.rosrun('warmup_project', 'fsm_test', FsmTest)
