@@ -1,0 +1,52 @@
+<!-- Drive a square on odometry (the five-state sequencer), then stop; the node ends when done.
+     roslaunch warmup_project drive_square.launch sim:=true               empty world, 1 m sides
+     roslaunch warmup_project drive_square.launch sim:=true world:=room turn:=right score:=true
+     roslaunch warmup_project drive_square.launch                         on a real Neato's driver -->
+<launch>
+  <arg name="sim" default="false" doc="start neato_sim; false: a real robot's driver is running"/>
+  <arg name="world" default="empty" doc="world name in worlds/ or a YAML path (empty or room fit)"/>
+  <arg name="rviz" default="false" doc="start rviz with rviz/warmup.rviz"/>
+  <arg name="speed" default="1" doc="simulator real-time factor"/>
+  <arg name="seed" default="1" doc="simulator noise seed"/>
+  <arg name="noise" default="true" doc="simulator sensor noise"/>
+  <arg name="score" default="false" doc="judge the run by ground truth (sim only): scorer node, figures on score/figures"/>
+  <arg name="result" default="" doc="with score: a JSON file for the figures at shutdown"/>
+
+  <arg name="side_m" default="1.0" doc="side length, m"/>
+  <arg name="sides" default="4" doc="number of sides"/>
+  <arg name="turn" default="left" doc="left or right"/>
+  <arg name="linear_mps" default="0.3" doc="top speed on a side, m/s"/>
+  <arg name="angular_radps" default="2.0" doc="top turn rate, rad/s"/>
+  <arg name="position_tolerance_m" default="0.005" doc="a side ends this close to its corner, m"/>
+  <arg name="angle_tolerance_rad" default="0.01" doc="a turn ends this close to its heading, rad"/>
+  <arg name="rate_hz" default="10.0" doc="control loop rate, Hz"/>
+
+  <include if="$(arg sim)" file="$(find warmup_project)/launch/sim.launch">
+    <arg name="world" value="$(arg world)"/>
+    <arg name="speed" value="$(arg speed)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="noise" value="$(arg noise)"/>
+    <arg name="rviz" value="$(arg rviz)"/>
+  </include>
+  <node if="$(eval not sim and rviz)" pkg="rviz" type="rviz" name="rviz"
+        args="-d $(find warmup_project)/rviz/warmup.rviz"/>
+
+  <!-- not required: when the square is done the node ends and the simulator stays up -->
+  <node pkg="warmup_project" type="drive_square" name="drive_square" output="screen">
+    <param name="side_m" value="$(arg side_m)"/>
+    <param name="sides" value="$(arg sides)"/>
+    <param name="turn" value="$(arg turn)"/>
+    <param name="linear_mps" value="$(arg linear_mps)"/>
+    <param name="angular_radps" value="$(arg angular_radps)"/>
+    <param name="position_tolerance_m" value="$(arg position_tolerance_m)"/>
+    <param name="angle_tolerance_rad" value="$(arg angle_tolerance_rad)"/>
+    <param name="rate_hz" value="$(arg rate_hz)"/>
+  </node>
+
+  <node if="$(arg score)" pkg="warmup_project" type="score" name="score" output="screen">
+    <param name="task" value="square"/>
+    <param name="world" value="$(arg world)"/>
+    <param name="side_m" value="$(arg side_m)"/>
+    <param name="result" value="$(arg result)"/>
+  </node>
+</launch>

@@ -1,0 +1,27 @@
+<!-- The Neato simulator (neato_sim) at the root namespace: /scan, /odom, /bump, /sim/ground_truth...
+     Every other launch file includes this one with sim:=true and passes these args on. -->
+<launch>
+  <arg name="world" default="room" doc="a name from worlds/ or a path to a YAML world"/>
+  <arg name="speed" default="1.0" doc="real-time factor; 0 or negative = as fast as possible"/>
+  <arg name="seed" default="0" doc="seed of every random draw"/>
+  <arg name="noise" default="true" doc="false: exact sensors"/>
+  <arg name="no_return" default="zero" doc="a missing beam reads 0.0 ('zero', the robot) or inf ('inf')"/>
+  <arg name="cmd_timeout_s" default="0.0" doc="stop after this long without a command; 0 = never, like the driver"/>
+  <arg name="tick_s" default="0.01" doc="simulation step, sim seconds"/>
+  <arg name="rviz" default="false" doc="start rviz with rviz/warmup.rviz"/>
+
+  <param name="/use_sim_time" value="true"/>
+
+  <node pkg="warmup_project" type="neato_sim" name="neato_sim" output="screen" required="true">
+    <param name="world" value="$(arg world)"/>
+    <param name="speed" value="$(arg speed)"/>
+    <param name="seed" value="$(arg seed)"/>
+    <param name="noise" value="$(arg noise)"/>
+    <param name="no_return" value="$(arg no_return)"/>
+    <param name="cmd_timeout_s" value="$(arg cmd_timeout_s)"/>
+    <param name="tick_s" value="$(arg tick_s)"/>
+  </node>
+
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"
+        args="-d $(find warmup_project)/rviz/warmup.rviz"/>
+</launch>

@@ -1,0 +1,102 @@
+"""DriveSquare: drive a square (any regular polygon with right-angle turns) on odometry.
+
+The sequencing and the control law are control/square.py's SquareSequencer; this class
+wires it to the robot. run() returns 'done' when the last turn is finished; reset()
+plans a fresh square from wherever the robot is at the next step, so the state machine
+can call reset() and run() again after every bump.
+
+Params (~ private, or under the namespace given to the constructor):
+  side_m (1.0)                 side length, m
+  sides (4)                    number of sides
+  turn ('left')                'left' or 'right'
+  linear_mps (0.3)             top speed on a side, m/s
+  angular_radps (2.0)          top turn rate, rad/s (the common max_angular_radps caps it too)
+  position_tolerance_m (0.005) a side ends this close to its corner (along the side)
+  angle_tolerance_rad (0.01)   a turn ends this close to its heading
+  min_linear_mps (0.03), linear_gain (3.0 1/s), linear_decel_mps2 (0.5)      approach
+  min_angular_radps (0.1), angular_gain (4.0 1/s), angular_decel_radps2 (6.0) turn approach
+  heading_gain (3.0 1/s), cross_track_gain (3.0 1/m), max_hold_radps (0.6)   heading hold
+Markers on drive_square/markers (odom): the current target (sphere), the planned square
+(line strip), the target heading during a turn (arrow).
+"""
+import math
+
+from warmup_project import markers, neato
+from warmup_project.control import square
+from warmup_project.controllers.base import Controller, DONE, run_node
+from warmup_project.params import Param
+
+_D = square.SquareConfig()
+ARROW_M = 0.3           # length of the target-heading arrow
+TARGET_DIAMETER_M = 0.12
+
+
+class DriveSquare(Controller):
+    NAME = 'drive_square'
+    NEEDS = ('odom',)
+    PARAMS = (
+        Param('side_m', _D.side_m, 'side length, m', low=0.05, high=20.0),
+        Param('sides', _D.sides, 'number of sides', low=1, high=100),
+        Param('turn', _D.turn, 'turn direction at each corner', choices=tuple(square.TURN_SIGN)),
+        Param('linear_mps', _D.linear_mps, 'top speed on a side, m/s',
+              low=0.0, high=neato.MAX_LINEAR_MPS, low_open=True),
+        Param('angular_radps', _D.angular_radps, 'top turn rate, rad/s',
+              low=0.0, high=neato.MAX_ANGULAR_RADPS, low_open=True),
+        Param('position_tolerance_m', _D.position_tolerance_m, 'side end tolerance, m',
+              low=0.001, high=0.5),
+        Param('angle_tolerance_rad', _D.angle_tolerance_rad, 'turn end tolerance, rad',
+              low=0.001, high=0.5),
+        Param('min_linear_mps', _D.min_linear_mps, 'speed floor on approach, m/s',
+              low=0.0, high=neato.MAX_LINEAR_MPS, low_open=True),
+        Param('linear_gain', _D.linear_gain, 'proportional approach gain, 1/s',
+              low=0.0, low_open=True),
+        Param('linear_decel_mps2', _D.linear_decel_mps2, 'approach deceleration, m/s^2',
+              low=0.0, low_open=True),
+        Param('min_angular_radps', _D.min_angular_radps, 'turn-rate floor on approach, rad/s',
+              low=0.0, high=neato.MAX_ANGULAR_RADPS, low_open=True),
+        Param('angular_gain', _D.angular_gain, 'proportional turn gain, 1/s',
+              low=0.0, low_open=True),
+        Param('angular_decel_radps2', _D.angular_decel_radps2, 'turn deceleration, rad/s^2',
+              low=0.0, low_open=True),
+        Param('heading_gain', _D.heading_gain, 'heading hold gain, 1/s', low=0.0),
+        Param('cross_track_gain', _D.cross_track_gain, 'steering toward the line, 1/m', low=0.0),
+        Param('max_hold_radps', _D.max_hold_radps, 'heading hold turn-rate cap, rad/s',
+              low=0.0, high=neato.MAX_ANGULAR_RADPS),
+    )
+
+    def __init__(self, param_ns='~', overrides=None, **kwargs):
+        super(DriveSquare, self).__init__(param_ns, overrides, **kwargs)
+        p = self.params
+        self.sequencer = square.SquareSequencer(square.SquareConfig(
+            **{name: getattr(p, name) for name in square.SquareConfig._fields}))
+        self.state = square.CALC_FORWARD
+
+    def reset(self):
+        super(DriveSquare, self).reset()
+        self.sequencer.reset()
+        self.state = self.sequencer.state
+
+    def step(self, now_s):
+        self.state, linear, angular = self.sequencer.step(self.pose)
+        if self.sequencer.done:
+            return DONE
+        return linear, angular
+
+    def draw(self):
+        seq = self.sequencer
+        if seq.corners is None:
+            return []
+        frame = neato.ODOM_FRAME
+        out = [markers.line_strip('plan', 0, frame, seq.corners, color='cyan')]
+        t = seq.target
+        if t is not None:
+            out.append(markers.sphere('target', 0, frame, (t.x, t.y), color='green',
+                                      diameter_m=TARGET_DIAMETER_M))
+            vector = (ARROW_M * math.cos(t.yaw), ARROW_M * math.sin(t.yaw))
+            out.append(markers.arrow('target_heading', 0, frame, (t.x, t.y), vector,
+                                     color='orange' if t.kind == 'heading' else 'green'))
+        return out
+
+
+def main():
+    run_node(DriveSquare, 'drive_square')

@@ -1,0 +1,519 @@
+"""Judging a run from ground truth: plain samples in, figures (a JSON-ready dict) out.
+
+Pure: no rospy. The node (score_node.py) feeds a Scorer with the simulator's
+ground-truth poses, the person's poses, the bump switches and the commands; any
+test or tool can feed it arrays instead.
+
+    s = Scorer(ScoreConfig(task='square', side_m=1.0))
+    s.add_pose(t_s, x_m, y_m, yaw_rad, linear_mps, angular_radps)   # world frame
+    s.add_bump(t_s, pressed)
+    s.add_person(t_s, x_m, y_m)
+    s.figures()      # {'duration_s': ..., 'closure_error_m': ..., ...}
+
+How a path is cut into sides and corners (`segment_path`): each pose sample is
+*turning* when |yaw rate| >= turn_rate_radps, *straight* when it is not turning
+and the speed is >= moving_mps, else *still*. A run of straight samples whose
+chord is at least min_side_m long is a candidate side, heading the way its chord
+points. Consecutive candidates whose headings differ by less than min_corner_deg
+are one side (a pause, a wobble of the heading hold, a stale-data stop do not
+make corners). Between two sides lies a corner: its angle is the difference of
+the sides' headings, taken with the number of whole turns that the yaw actually
+turned through (so a 270 degree turn the wrong way is not called 90). A corner
+point is where the two sides' lines cross (the mean position of the turn when
+the lines are near parallel). A turn after the last side (a square that ends
+facing its start heading) is a corner too, measured from the last side's
+heading to the final yaw.
+
+Figures (keys), every length in m, time in s, angle in degrees:
+  common  duration_s, path_length_m, bumps (rising edges of any switch), contact_s,
+          max_speed_at_bump_mps (the highest ground-truth speed in the bump_window_s
+          before each press; 0 without bumps), cmd_count
+  square  closure_error_m, closure_heading_deg, corners_deg (absolute turn angles),
+          corners_signed_deg (+ left), sides_m, square_time_s (first motion to stop)
+  wall    wall_distance_m (median), wall_distance_p05_m, wall_distance_p95_m,
+          wall_within_band_fraction, wall_heading_error_deg (median abs), corners,
+          wall_samples (how many samples were judged: on a straight at least settle_s
+          after it began, heading within ALONG_WALL_DEG of the nearest surface)
+  person  person_distance_m (median), person_within_band_fraction, person_losses,
+          min_person_distance_m, person_samples
+  goal    goal_reached, time_to_goal_s, final_goal_distance_m, min_goal_distance_m,
+          goal_x_m, goal_y_m (the goal in the world frame)
+A figure that cannot be computed (no samples, no world) is None (JSON null).
+"""
+import json
+import math
+from collections import namedtuple
+
+import numpy as np
+
+from warmup_project.geometry import to_parent
+
+TASKS = ('any', 'square', 'wall', 'person', 'goal')
+
+# --- segmentation thresholds (defaults of ScoreConfig) ---------------------------
+TURN_RATE_RADPS = 0.3      # |yaw rate| at or above this: the robot is turning
+MOVING_MPS = 0.02          # |speed| at or above this (and not turning): driving straight
+STILL_RATE_RADPS = 0.05    # below this yaw rate and below MOVING_MPS: standing still
+MIN_SIDE_M = 0.15          # a straight shorter than this is part of a corner
+MIN_CORNER_DEG = 30.0      # a heading change smaller than this joins two straights
+WALL_CORNER_MIN_DEG = 45.0 # a wall-follow corner turns at least this much
+PARALLEL_SIN = math.sin(math.radians(20.0))  # below: two side lines do not cross cleanly
+BUMP_WINDOW_S = 0.5        # the impact speed is the highest speed this long before a press
+SETTLE_S = 2.0             # wall: a straight is judged this long after it starts
+ALONG_WALL_DEG = 30.0      # wall: a straight more than this off the wall's direction is not along it
+LOSS_S = 2.0               # person: out of 2 x band for longer than this is a loss
+LOSS_BAND_FACTOR = 2.0
+MAX_SAMPLE_GAP_S = 1.0     # time-weighting: a gap longer than this counts as this
+NEAR_ZERO = 1e-9
+RATE_WINDOW_S = 0.4      # rates from poses alone: centred difference over this window
+
+ScoreConfig = namedtuple('ScoreConfig', (
+    'task side_m follow_m band_m distance_m wall_band_m goal_x goal_y goal_tolerance_m '
+    'segments obstacles turn_rate_radps moving_mps min_side_m min_corner_deg settle_s '
+    'bump_window_s'))
+ScoreConfig.__new__.__defaults__ = (
+    'any', 1.0, 0.8, 0.2, 0.5, 0.05, None, None, 0.2,
+    None, None, TURN_RATE_RADPS, MOVING_MPS, MIN_SIDE_M, MIN_CORNER_DEG, SETTLE_S,
+    BUMP_WINDOW_S)
+ScoreConfig.__doc__ = """What the scorer judges against.
+
+task: one of TASKS; side_m (square); follow_m, band_m (person); distance_m, wall_band_m
+(wall); goal_x, goal_y (the goal in the robot's start frame, None = no goal),
+goal_tolerance_m (goal); segments (M, 4) x1 y1 x2 y2 and obstacles (K, 3) x y r of the
+world, for the wall figures (None = no world); segmentation thresholds as above."""
+
+Side = namedtuple('Side', 'i0 i1 heading_rad start_xy end_xy')
+Side.__doc__ = """A straight side: sample indices [i0, i1], chord heading, chord end points."""
+
+
+# --- small numeric helpers ---------------------------------------------------------
+
+def _median(values):
+    return float(np.median(values)) if len(values) else None
+
+
+def _percentile(values, q):
+    return float(np.percentile(values, q)) if len(values) else None
+
+
+def _round(value, digits=4):
+    """Floats rounded for JSON; lists rounded element-wise; None and bools as they are."""
+    if value is None or isinstance(value, (bool, np.bool_)):
+        return None if value is None else bool(value)
+    if isinstance(value, (list, tuple)):
+        return [_round(v, digits) for v in value]
+    if isinstance(value, (int, np.integer)):
+        return int(value)
+    return round(float(value), digits)
+
+
+def sample_weights(t):
+    """Time weight of each sample: half the gaps to its neighbours, long gaps capped."""
+    t = np.asarray(t, dtype=float)
+    if len(t) < 2:
+        return np.ones(len(t))
+    gaps = np.minimum(np.diff(t), MAX_SAMPLE_GAP_S)
+    w = np.zeros(len(t))
+    w[:-1] += 0.5 * gaps
+    w[1:] += 0.5 * gaps
+    return w
+
+
+def rates_from_poses(t, x, y, yaw, window_s=RATE_WINDOW_S):
+    """(linear, angular) at each sample from the poses alone: forward speed (signed, m/s) and
+    yaw rate (rad/s), each a centred difference over window_s.
+
+    Robust to what real odometry does: a pose repeated over several messages (the Neato's
+    20 Hz odometry holds about 7 distinct poses a second) is kept once, at its first
+    stamp, and the window spans several of them, so rates neither spike nor drop to zero.
+    """
+    t, x, y = np.asarray(t, float), np.asarray(x, float), np.asarray(y, float)
+    yaw_u = np.unwrap(np.asarray(yaw, float))
+    n = len(t)
+    if n < 2 or t[-1] - t[0] <= NEAR_ZERO:
+        return np.zeros(n), np.zeros(n)
+    changed = np.ones(n, dtype=bool)
+    changed[1:] = (np.diff(x) != 0.0) | (np.diff(y) != 0.0) | (np.diff(yaw_u) != 0.0)
+    changed[-1] = True
+    # keep a sample where the pose changed, and the last of each repeated run (where it
+    # was last seen unchanged), so standing still stays still
+    keep = changed.copy()
+    keep[:-1] |= changed[1:]
+    _, first = np.unique(t[keep], return_index=True)
+    tk = t[keep][first]
+    xk, yk, ak = x[keep][first], y[keep][first], yaw_u[keep][first]
+    half = 0.5 * window_s
+    lo, hi = np.maximum(t - half, t[0]), np.minimum(t + half, t[-1])
+    span = np.maximum(hi - lo, NEAR_ZERO)
+    vx = (np.interp(hi, tk, xk) - np.interp(lo, tk, xk)) / span
+    vy = (np.interp(hi, tk, yk) - np.interp(lo, tk, yk)) / span
+    w = (np.interp(hi, tk, ak) - np.interp(lo, tk, ak)) / span
+    heading = np.interp(t, tk, ak)
+    v = vx * np.cos(heading) + vy * np.sin(heading)
+    return v, w
+
+
+# --- world geometry, as arrays ------------------------------------------------------
+
+def nearest_surface(x, y, segments=None, obstacles=None):
+    """For each point, the distance to the nearest wall segment or obstacle surface, and the
+    direction of that surface (rad, along the wall; tangent for an obstacle).
+
+    x, y: arrays (N,); segments (M, 4) x1 y1 x2 y2; obstacles (K, 3) x y r.
+    Returns (distance_m (N,), direction_rad (N,)); inf / NaN where there is nothing.
+    """
+    px = np.asarray(x, dtype=float).reshape(-1, 1)
+    py = np.asarray(y, dtype=float).reshape(-1, 1)
+    n = px.shape[0]
+    best = np.full(n, np.inf)
+    direction = np.full(n, np.nan)
+    seg = np.zeros((0, 4)) if segments is None else np.asarray(segments, float).reshape(-1, 4)
+    obs = np.zeros((0, 3)) if obstacles is None else np.asarray(obstacles, float).reshape(-1, 3)
+    if len(seg):
+        ax, ay = seg[:, 0][None, :], seg[:, 1][None, :]
+        ex, ey = (seg[:, 2] - seg[:, 0])[None, :], (seg[:, 3] - seg[:, 1])[None, :]
+        len2 = np.maximum(ex * ex + ey * ey, NEAR_ZERO)
+        u = np.clip(((px - ax) * ex + (py - ay) * ey) / len2, 0.0, 1.0)
+        d = np.hypot(ax + u * ex - px, ay + u * ey - py)               # (N, M)
+        j = np.argmin(d, axis=1)
+        rows = np.arange(n)
+        best = d[rows, j]
+        direction = np.arctan2(seg[j, 3] - seg[j, 1], seg[j, 2] - seg[j, 0])
+    if len(obs):
+        dc = np.hypot(px - obs[:, 0][None, :], py - obs[:, 1][None, :])
+        d = dc - obs[:, 2][None, :]
+        j = np.argmin(d, axis=1)
+        rows = np.arange(n)
+        closer = d[rows, j] < best
+        radial = np.arctan2(py[:, 0] - obs[j, 1], px[:, 0] - obs[j, 0])
+        best = np.where(closer, d[rows, j], best)
+        direction = np.where(closer, radial + 0.5 * math.pi, direction)
+    return best, direction
+
+
+def heading_error_to_line(yaw_rad, line_dir_rad):
+    """|angle| between a heading and an undirected line, in [0, pi/2]."""
+    e = np.abs((np.asarray(yaw_rad) - np.asarray(line_dir_rad)) % math.pi)
+    return np.minimum(e, math.pi - e)
+
+
+# --- segmentation -------------------------------------------------------------------
+
+def label_samples(v, w, turn_rate_radps=TURN_RATE_RADPS, moving_mps=MOVING_MPS):
+    """Per sample: 'turn', 'straight' or 'still' (see the module docstring)."""
+    v, w = np.abs(np.asarray(v, float)), np.abs(np.asarray(w, float))
+    labels = np.full(len(v), 'still', dtype=object)
+    labels[v >= moving_mps] = 'straight'
+    labels[w >= turn_rate_radps] = 'turn'
+    return labels
+
+
+def _runs(mask):
+    """[(i0, i1)] inclusive index ranges where mask is true."""
+    idx = np.flatnonzero(mask)
+    if not len(idx):
+        return []
+    breaks = np.flatnonzero(np.diff(idx) > 1)
+    starts = np.concatenate(([idx[0]], idx[breaks + 1]))
+    ends = np.concatenate((idx[breaks], [idx[-1]]))
+    return list(zip(starts.tolist(), ends.tolist()))
+
+
+def _turn_between(yaw_u, heading_a, i_a, heading_b, i_b):
+    """The signed turn from heading a (a side ending at i_a) to heading b (starting at i_b):
+    their wrapped difference plus the whole turns the unwrapped yaw went through."""
+    wrapped = (heading_b - heading_a + math.pi) % (2.0 * math.pi) - math.pi
+    turned = yaw_u[i_b] - yaw_u[i_a]
+    whole = round((turned - wrapped) / (2.0 * math.pi))
+    return wrapped + 2.0 * math.pi * whole
+
+
+def segment_path(t, x, y, yaw, v, w, turn_rate_radps=TURN_RATE_RADPS, moving_mps=MOVING_MPS,
+                 min_side_m=MIN_SIDE_M, min_corner_deg=MIN_CORNER_DEG):
+    """Cut a path into straight sides and the corners between them.
+
+    Returns (sides, corners_rad): sides a list of Side; corners_rad the signed turn between
+    consecutive sides (len(sides) - 1 values).
+    """
+    x, y = np.asarray(x, float), np.asarray(y, float)
+    yaw_u = np.unwrap(np.asarray(yaw, float))
+    labels = label_samples(v, w, turn_rate_radps, moving_mps)
+    candidates = []
+    for i0, i1 in _runs(labels == 'straight'):
+        # a twist sample says how the robot moves at that instant: the pose one sample
+        # before a run is where the motion began, the one after is where it ended
+        i0, i1 = max(i0 - 1, 0), min(i1 + 1, len(x) - 1)
+        dx, dy = x[i1] - x[i0], y[i1] - y[i0]
+        if math.hypot(dx, dy) >= min_side_m:
+            candidates.append(Side(i0, i1, math.atan2(dy, dx), (x[i0], y[i0]), (x[i1], y[i1])))
+    min_corner = math.radians(min_corner_deg)
+    sides = []
+    for c in candidates:
+        if sides:
+            prev = sides[-1]
+            if abs(_turn_between(yaw_u, prev.heading_rad, prev.i1, c.heading_rad, c.i0)) \
+                    < min_corner:
+                dx, dy = x[c.i1] - x[prev.i0], y[c.i1] - y[prev.i0]
+                sides[-1] = Side(prev.i0, c.i1, math.atan2(dy, dx), prev.start_xy,
+                                 (x[c.i1], y[c.i1]))
+                continue
+        sides.append(c)
+    corners = [_turn_between(yaw_u, a.heading_rad, a.i1, b.heading_rad, b.i0)
+               for a, b in zip(sides[:-1], sides[1:])]
+    return sides, corners
+
+
+def line_intersection(p, heading_p, q, heading_q):
+    """Where the line through p along heading_p crosses the line through q along heading_q,
+    or None when they are near parallel."""
+    dpx, dpy = math.cos(heading_p), math.sin(heading_p)
+    dqx, dqy = math.cos(heading_q), math.sin(heading_q)
+    denom = dpx * dqy - dpy * dqx
+    if abs(denom) < PARALLEL_SIN:
+        return None
+    s = ((q[0] - p[0]) * dqy - (q[1] - p[1]) * dqx) / denom
+    return (p[0] + s * dpx, p[1] + s * dpy)
+
+
+# --- the scorer ---------------------------------------------------------------------
+
+class Scorer(object):
+    """Collects samples of one run and computes its figures on demand."""
+
+    def __init__(self, config=None):
+        self.config = config or ScoreConfig()
+        if self.config.task not in TASKS:
+            raise ValueError('task %r: must be one of %s' % (self.config.task, ', '.join(TASKS)))
+        self.clear()
+
+    def clear(self):
+        """Forget every sample (a new run, or the simulator was reset)."""
+        self._pose = []         # (t, x, y, yaw, v or nan, w or nan)
+        self._bump = []         # (t, pressed)
+        self._person = []       # (t, x, y)
+        self._cmd = []          # (t, v, w)
+
+    # --- input ---
+
+    def add_pose(self, t_s, x_m, y_m, yaw_rad, linear_mps=None, angular_radps=None):
+        """A ground-truth pose (world frame) and, if known, the true twist in base_link.
+
+        Non-finite samples are ignored; returns whether the sample was kept.
+        """
+        v = float('nan') if linear_mps is None else float(linear_mps)
+        w = float('nan') if angular_radps is None else float(angular_radps)
+        values = (float(t_s), float(x_m), float(y_m), float(yaw_rad))
+        if not all(math.isfinite(a) for a in values):
+            return False
+        self._pose.append(values + (v, w))
+        return True
+
+    def add_bump(self, t_s, pressed):
+        self._bump.append((float(t_s), bool(pressed)))
+
+    def add_person(self, t_s, x_m, y_m):
+        if all(math.isfinite(a) for a in (t_s, x_m, y_m)):
+            self._person.append((float(t_s), float(x_m), float(y_m)))
+
+    def add_cmd(self, t_s, linear_mps, angular_radps):
+        self._cmd.append((float(t_s), float(linear_mps), float(angular_radps)))
+
+    @property
+    def pose_count(self):
+        return len(self._pose)
+
+    # --- output ---
+
+    def _poses(self):
+        """Arrays t, x, y, yaw, v, w of the pose samples, in time order, twist filled in."""
+        a = np.array(self._pose, dtype=float).reshape(-1, 6)
+        a = a[np.argsort(a[:, 0], kind='stable')]
+        t, x, y, yaw, v, w = a.T
+        if len(t) and (np.isnan(v).any() or np.isnan(w).any()):
+            dv, dw = rates_from_poses(t, x, y, yaw)
+            v = np.where(np.isnan(v), dv, v)
+            w = np.where(np.isnan(w), dw, w)
+        return t, x, y, yaw, v, w
+
+    def figures(self):
+        """The figures so far, as a dict ready for json.dumps."""
+        task = self.config.task
+        t, x, y, yaw, v, w = self._poses()
+        out = self._common(t, x, y, v)
+        if task in ('any', 'square'):
+            out.update(self._square(t, x, y, yaw, v, w))
+        if task in ('any', 'wall'):
+            out.update(self._wall(t, x, y, yaw, v, w))
+        if task in ('any', 'person'):
+            out.update(self._person_figures(t, x, y))
+        if task in ('any', 'goal'):
+            out.update(self._goal(t, x, y, yaw, v, w))
+        return {k: _round(val) for k, val in out.items()}
+
+    def to_json(self):
+        return json.dumps(self.figures(), sort_keys=True)
+
+    # --- the figures ---
+
+    def _common(self, t, x, y, v):
+        out = {'duration_s': float(t[-1] - t[0]) if len(t) else 0.0,
+               'path_length_m': float(np.sum(np.hypot(np.diff(x), np.diff(y)))) if len(t) else 0.0,
+               'cmd_count': len(self._cmd)}
+        bumps, contact_s, presses = 0, 0.0, []
+        b = sorted(self._bump)
+        was = False
+        for k, (tb, pressed) in enumerate(b):
+            if pressed and not was:
+                bumps += 1
+                presses.append(tb)
+            if pressed and k + 1 < len(b):
+                contact_s += min(b[k + 1][0] - tb, MAX_SAMPLE_GAP_S)
+            was = pressed
+        speed_at = 0.0
+        for tb in presses:
+            window = (t >= tb - self.config.bump_window_s) & (t <= tb)
+            if window.any():
+                speed_at = max(speed_at, float(np.max(np.abs(v[window]))))
+        out.update(bumps=bumps, contact_s=contact_s, max_speed_at_bump_mps=speed_at)
+        return out
+
+    def _moving(self, v, w):
+        return (np.abs(v) >= self.config.moving_mps) | (np.abs(w) >= STILL_RATE_RADPS)
+
+    def _segments(self, t, x, y, yaw, v, w):
+        c = self.config
+        return segment_path(t, x, y, yaw, v, w, c.turn_rate_radps, c.moving_mps, c.min_side_m,
+                            c.min_corner_deg)
+
+    def _square(self, t, x, y, yaw, v, w):
+        keys = ('closure_error_m', 'closure_heading_deg', 'corners_deg', 'corners_signed_deg',
+                'sides_m', 'square_time_s')
+        if len(t) < 2:
+            return dict.fromkeys(keys)
+        yaw_u = np.unwrap(yaw)
+        moving = np.flatnonzero(self._moving(v, w))
+        sides, corners = self._segments(t, x, y, yaw, v, w)
+        # a turn after the last side: from its heading to the final yaw
+        if sides and sides[-1].i1 < len(t) - 1:
+            last = sides[-1]
+            final_turn = _turn_between(yaw_u, last.heading_rad, last.i1, yaw[-1], len(t) - 1)
+            if abs(final_turn) >= math.radians(self.config.min_corner_deg):
+                corners = corners + [final_turn]
+        # corner points: where consecutive sides' lines cross
+        points = []
+        for a, b in zip(sides[:-1], sides[1:]):
+            p = line_intersection(a.end_xy, a.heading_rad, b.start_xy, b.heading_rad)
+            if p is None:
+                p = (0.5 * (a.end_xy[0] + b.start_xy[0]), 0.5 * (a.end_xy[1] + b.start_xy[1]))
+            points.append(p)
+        lengths = []
+        if sides:
+            ends = [sides[0].start_xy] + points + [sides[-1].end_xy]
+            lengths = [math.hypot(q[0] - p[0], q[1] - p[1]) for p, q in zip(ends[:-1], ends[1:])]
+        return {
+            'closure_error_m': math.hypot(x[-1] - x[0], y[-1] - y[0]),
+            'closure_heading_deg': math.degrees(
+                (yaw[-1] - yaw[0] + math.pi) % (2.0 * math.pi) - math.pi),
+            'corners_deg': [abs(math.degrees(c)) for c in corners],
+            'corners_signed_deg': [math.degrees(c) for c in corners],
+            'sides_m': lengths,
+            'square_time_s': float(t[moving[-1]] - t[moving[0]]) if len(moving) else 0.0,
+        }
+
+    def _wall(self, t, x, y, yaw, v, w):
+        c = self.config
+        keys = ('wall_distance_m', 'wall_distance_p05_m', 'wall_distance_p95_m',
+                'wall_within_band_fraction', 'wall_heading_error_deg', 'corners', 'wall_samples')
+        out = dict.fromkeys(keys)
+        if len(t) < 2:
+            return out
+        sides, corners = self._segments(t, x, y, yaw, v, w)
+        out['corners'] = sum(1 for a in corners if abs(a) >= math.radians(WALL_CORNER_MIN_DEG))
+        have_world = (c.segments is not None and len(np.asarray(c.segments).reshape(-1))) or \
+            (c.obstacles is not None and len(np.asarray(c.obstacles).reshape(-1)))
+        if not have_world:
+            return out
+        dist, direction = nearest_surface(x, y, c.segments, c.obstacles)
+        labels = label_samples(v, w, c.turn_rate_radps, c.moving_mps)
+        straight = labels == 'straight'
+        # settled: on a straight run that has lasted settle_s, driving along the nearest
+        # surface (not toward it, as on the way to the wall at the start)
+        settled = np.zeros(len(t), dtype=bool)
+        for i0, i1 in _runs(straight):
+            settled[i0:i1 + 1] = t[i0:i1 + 1] >= t[i0] + c.settle_s
+        in_band = np.abs(dist - c.distance_m) <= c.wall_band_m
+        heading_error = heading_error_to_line(yaw, direction)
+        judged = settled & np.isfinite(dist) & (heading_error <= math.radians(ALONG_WALL_DEG))
+        out['wall_samples'] = int(judged.sum())
+        if not judged.any():
+            return out
+        wt = sample_weights(t)[judged]
+        d = dist[judged]
+        out.update(
+            wall_distance_m=_median(d),
+            wall_distance_p05_m=_percentile(d, 5),
+            wall_distance_p95_m=_percentile(d, 95),
+            wall_within_band_fraction=float(np.sum(wt * in_band[judged]) / max(np.sum(wt),
+                                                                                 NEAR_ZERO)),
+            wall_heading_error_deg=math.degrees(_median(heading_error[judged])))
+        return out
+
+    def _person_figures(self, t, x, y):
+        c = self.config
+        keys = ('person_distance_m', 'person_within_band_fraction', 'person_losses',
+                'min_person_distance_m', 'person_samples')
+        out = dict.fromkeys(keys)
+        if not self._person or len(t) < 1:
+            return out
+        p = np.array(sorted(self._person), dtype=float)
+        tp = p[:, 0]
+        keep = (tp >= t[0]) & (tp <= t[-1])
+        if not keep.any():
+            return out
+        tp, px, py = tp[keep], p[keep, 1], p[keep, 2]
+        rx, ry = np.interp(tp, t, x), np.interp(tp, t, y)
+        d = np.hypot(px - rx, py - ry)
+        err = np.abs(d - c.follow_m)
+        in_band = err <= c.band_m
+        out.update(person_distance_m=_median(d), min_person_distance_m=float(d.min()),
+                   person_samples=int(len(d)))
+        first = np.flatnonzero(in_band)
+        if not len(first):
+            out.update(person_within_band_fraction=0.0, person_losses=0)
+            return out
+        i0 = first[0]
+        wt = sample_weights(tp[i0:])
+        out['person_within_band_fraction'] = float(np.sum(wt * in_band[i0:]) /
+                                                   max(np.sum(wt), NEAR_ZERO))
+        out['person_losses'] = count_excursions(tp[i0:], err[i0:] > LOSS_BAND_FACTOR * c.band_m,
+                                                LOSS_S)
+        return out
+
+    def _goal(self, t, x, y, yaw, v, w):
+        c = self.config
+        keys = ('goal_reached', 'time_to_goal_s', 'final_goal_distance_m', 'min_goal_distance_m',
+                'goal_x_m', 'goal_y_m')
+        out = dict.fromkeys(keys)
+        if c.goal_x is None or c.goal_y is None or len(t) < 1:
+            return out
+        gx, gy = to_parent((x[0], y[0], yaw[0]), (c.goal_x, c.goal_y))
+        d = np.hypot(x - gx, y - gy)
+        reached = np.flatnonzero(d <= c.goal_tolerance_m)
+        out.update(goal_x_m=gx, goal_y_m=gy, final_goal_distance_m=float(d[-1]),
+                   min_goal_distance_m=float(d.min()), goal_reached=bool(len(reached)))
+        if len(reached):
+            moving = np.flatnonzero(self._moving(v, w))
+            start = t[moving[0]] if len(moving) else t[0]
+            out['time_to_goal_s'] = float(max(t[reached[0]] - start, 0.0))
+        return out
+
+
+def count_excursions(t, outside, min_duration_s):
+    """How many runs of `outside` samples last longer than min_duration_s."""
+    t = np.asarray(t, dtype=float)
+    count = 0
+    for i0, i1 in _runs(np.asarray(outside, dtype=bool)):
+        end = t[i1 + 1] if i1 + 1 < len(t) else t[i1]
+        if end - t[i0] > min_duration_s:
+            count += 1
+    return count

@@ -1,0 +1,358 @@
+"""Worlds for the simulator: YAML loading and validation, and their geometry.
+
+A world is plain data: wall segments, round obstacles, the robot's start pose
+and, optionally, a walking person. This module reads it from YAML, refuses a
+bad file with a message that names the file and the key, and answers the
+geometric questions the simulator and the scorer ask: where does a ray first
+hit something (many rays at once, vectorised), how far is a point from the
+nearest wall or obstacle, and which things touch a circle.
+
+The YAML format (every length in metres, every angle in radians):
+
+    robot: {x: 0.0, y: 0.0, yaw: 0.0}           # start pose in the world frame
+    walls: [[[x, y], [x, y], ...], ...]         # polylines (optional)
+    obstacles: [{x: 1.0, y: 0.5, r: 0.15}, ...] # circles (optional)
+    person:                                     # optional: a walking pair of legs
+      path: [[x, y], [x, y, pause_s], ...]      # waypoints walked in order from the first;
+                                                # an optional third value waits there, s
+      speed: 0.25                               # m/s
+      loop: true                                # back to the first waypoint (default true)
+      leg_radius: 0.06                          # default 0.06
+      leg_separation: 0.25                      # centre to centre, default 0.25
+
+No rospy here.
+"""
+import math
+import os
+from collections import namedtuple
+
+import numpy as np
+import yaml
+
+from warmup_project.geometry import Pose2D
+from warmup_project.neato import ROBOT_RADIUS_M
+
+# The package's worlds/ folder, found from this file: src/warmup_project/sim/world.py
+WORLDS_DIR = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)),
+                                           '..', '..', '..', 'worlds'))
+WORLD_SUFFIX = '.yaml'
+
+TOP_KEYS = ('robot', 'walls', 'obstacles', 'person')
+ROBOT_KEYS = ('x', 'y', 'yaw')
+OBSTACLE_KEYS = ('x', 'y', 'r')
+PERSON_KEYS = ('path', 'speed', 'loop', 'leg_radius', 'leg_separation')
+DEFAULT_LOOP = True
+DEFAULT_LEG_RADIUS_M = 0.06
+DEFAULT_LEG_SEPARATION_M = 0.25
+MAX_PERSON_SPEED_MPS = 3.0      # a walking person; anything faster is a typo
+MAX_COORDINATE_M = 1000.0       # a world bigger than a kilometre is a typo
+
+# Below this a ray is taken as parallel to a segment
+PARALLEL_EPS = 1e-12
+
+PersonConfig = namedtuple('PersonConfig',
+                          'path pauses_s speed_mps loop leg_radius_m leg_separation_m')
+PersonConfig.__doc__ = """A person's walk: path (K, 2) waypoints in world, pauses_s (K,) wait
+at each waypoint, speed_mps, loop, leg_radius_m, leg_separation_m (centre to centre)."""
+
+
+class WorldError(ValueError):
+    """A world file that cannot be used; the message names the file and the key."""
+
+
+class World(object):
+    """The static geometry of a world, plus its robot start and person config.
+
+    Attributes:
+      name         the world's name (file name without .yaml)
+      source       the file it came from (or '<memory>')
+      segments     numpy (M, 4): x1, y1, x2, y2 of every wall segment, m
+      obstacles    numpy (K, 3): x, y, r of every round obstacle, m
+      robot_start  geometry.Pose2D of the robot's start in the world frame
+      person       PersonConfig or None
+    """
+
+    def __init__(self, segments=(), obstacles=(), robot_start=Pose2D(0.0, 0.0, 0.0),
+                 person=None, name='world', source='<memory>'):
+        self.name = name
+        self.source = source
+        self.segments = np.asarray(segments, dtype=float).reshape(-1, 4)
+        self.obstacles = np.asarray(obstacles, dtype=float).reshape(-1, 3)
+        self.robot_start = Pose2D(*robot_start)
+        self.person = person
+        # Precomputed segment directions, so that each query does only the per-ray part
+        self._seg_start = self.segments[:, 0:2]
+        self._seg_vec = self.segments[:, 2:4] - self.segments[:, 0:2]
+        self._seg_len2 = np.maximum(np.einsum('ij,ij->i', self._seg_vec, self._seg_vec),
+                                    PARALLEL_EPS)
+
+    # --- rays --------------------------------------------------------------------------
+
+    def cast_rays(self, origin_x, origin_y, angles_rad, extra_circles=None):
+        """First hit of each ray from (origin_x, origin_y) at the given world angles.
+
+        extra_circles: optional (J, 3) x, y, r of moving round things (the person's legs).
+        Returns (range_m, cos_incidence): numpy arrays of len(angles_rad); range is inf
+        where the ray hits nothing; cos_incidence is |cos| of the angle between the ray
+        and the surface normal at the hit (1 = head on, 0 = grazing), 0 where no hit.
+        """
+        angles = np.asarray(angles_rad, dtype=float)
+        dx, dy = np.cos(angles), np.sin(angles)
+        best = np.full(angles.shape, np.inf)
+        cos_inc = np.zeros(angles.shape)
+        if len(self.segments):
+            self._rays_vs_segments(origin_x, origin_y, dx, dy, best, cos_inc)
+        circles = self.obstacles
+        if extra_circles is not None and len(extra_circles):
+            circles = np.vstack((circles, np.asarray(extra_circles, dtype=float).reshape(-1, 3)))
+        if len(circles):
+            _rays_vs_circles(origin_x, origin_y, dx, dy, circles, best, cos_inc)
+        return best, cos_inc
+
+    def _rays_vs_segments(self, ox, oy, dx, dy, best, cos_inc):
+        """Ray o + s*d against segment p + u*e: s = cross(p-o, e)/cross(d, e),
+        u = cross(p-o, d)/cross(d, e), a hit when s > 0 and 0 <= u <= 1."""
+        ex, ey = self._seg_vec[:, 0], self._seg_vec[:, 1]
+        wx, wy = self._seg_start[:, 0] - ox, self._seg_start[:, 1] - oy
+        denom = dx[:, None] * ey[None, :] - dy[:, None] * ex[None, :]          # (N, M)
+        parallel = np.abs(denom) < PARALLEL_EPS
+        denom = np.where(parallel, 1.0, denom)
+        s = (wx * ey - wy * ex)[None, :] / denom
+        u = (wx[None, :] * dy[:, None] - wy[None, :] * dx[:, None]) / denom
+        hit = ~parallel & (s > 0.0) & (u >= 0.0) & (u <= 1.0)
+        s = np.where(hit, s, np.inf)
+        j = np.argmin(s, axis=1)
+        rows = np.arange(len(dx))
+        s_min = s[rows, j]
+        closer = s_min < best
+        best[closer] = s_min[closer]
+        seg_len = np.sqrt(self._seg_len2[j])
+        # |cos| between ray and normal = |cross(d, e)| / |e|
+        cos_inc[closer] = np.abs(denom[rows, j] / seg_len)[closer]
+
+    # --- distances -----------------------------------------------------------------------
+
+    def closest_points(self, x, y):
+        """Distance from (x, y) to every wall segment and obstacle surface, and those points.
+
+        Returns (distance_m (L,), points (L, 2)) over the M segments then the K obstacles;
+        an obstacle's distance is negative when (x, y) is inside it.
+        """
+        p = np.array([x, y], dtype=float)
+        t = np.einsum('ij,ij->i', p - self._seg_start, self._seg_vec) / self._seg_len2
+        t = np.clip(t, 0.0, 1.0)
+        seg_pts = self._seg_start + t[:, None] * self._seg_vec
+        seg_d = np.hypot(seg_pts[:, 0] - x, seg_pts[:, 1] - y)
+        cx, cy, r = self.obstacles[:, 0], self.obstacles[:, 1], self.obstacles[:, 2]
+        centre_d = np.hypot(cx - x, cy - y)
+        safe = np.maximum(centre_d, PARALLEL_EPS)
+        obs_pts = np.column_stack((cx + (x - cx) * r / safe, cy + (y - cy) * r / safe))
+        return (np.concatenate((seg_d, centre_d - r)),
+                np.vstack((seg_pts, obs_pts)) if len(obs_pts) else seg_pts)
+
+    def distance_to_nearest(self, x, y):
+        """Distance (m) from (x, y) to the nearest wall or obstacle surface; inf if none.
+
+        Negative when the point is inside an obstacle.
+        """
+        d, _ = self.closest_points(x, y)
+        return float(d.min()) if len(d) else math.inf
+
+
+def _rays_vs_circles(ox, oy, dx, dy, circles, best, cos_inc):
+    """Ray o + s*d (|d| = 1) against circles: s = -b - sqrt(b^2 - c), b = d.(o-c),
+    c = |o-c|^2 - r^2; rays starting inside a circle see nothing of it."""
+    fx, fy = ox - circles[:, 0], oy - circles[:, 1]
+    r = circles[:, 2]
+    b = dx[:, None] * fx[None, :] + dy[:, None] * fy[None, :]                    # (N, J)
+    c = (fx * fx + fy * fy - r * r)[None, :]
+    disc = b * b - c
+    hit = (disc >= 0.0) & (c > 0.0)
+    s = -b - np.sqrt(np.where(hit, disc, 0.0))
+    s = np.where(hit & (s > 0.0), s, np.inf)
+    j = np.argmin(s, axis=1)
+    rows = np.arange(len(dx))
+    s_min = s[rows, j]
+    closer = s_min < best
+    if not closer.any():
+        return
+    best[closer] = s_min[closer]
+    # normal at the hit point: (o + s*d - centre) / r; cos = |d . normal|
+    hx = fx[j] + s_min * dx
+    hy = fy[j] + s_min * dy
+    with np.errstate(invalid='ignore', divide='ignore'):
+        cos = np.abs(dx * hx + dy * hy) / r[j]
+    cos_inc[closer] = np.clip(cos[closer], 0.0, 1.0)
+
+
+# --- loading -------------------------------------------------------------------------------
+
+def resolve_world_path(name_or_path):
+    """worlds/NAME.yaml of the package for a bare name, else the path as given."""
+    text = str(name_or_path)
+    if os.sep in text or text.endswith(WORLD_SUFFIX) or os.path.exists(text):
+        return os.path.abspath(os.path.expanduser(text))
+    return os.path.join(WORLDS_DIR, text + WORLD_SUFFIX)
+
+
+def available_worlds():
+    """The names of the worlds shipped in the package's worlds/ folder."""
+    if not os.path.isdir(WORLDS_DIR):
+        return []
+    return sorted(f[:-len(WORLD_SUFFIX)] for f in os.listdir(WORLDS_DIR)
+                  if f.endswith(WORLD_SUFFIX))
+
+
+def load_world(name_or_path):
+    """A World from a bare name (worlds/NAME.yaml) or a path to any YAML file.
+
+    Raises WorldError naming the file and the key for anything wrong.
+    """
+    path = resolve_world_path(name_or_path)
+    if not os.path.isfile(path):
+        raise WorldError('%s: no such world file (worlds shipped: %s)'
+                         % (path, ', '.join(available_worlds()) or 'none'))
+    try:
+        with open(path) as stream:
+            data = yaml.safe_load(stream)
+    except yaml.YAMLError as err:
+        raise WorldError('%s: not valid YAML: %s' % (path, err))
+    name = os.path.splitext(os.path.basename(path))[0]
+    return world_from_dict(data, source=path, name=name)
+
+
+def world_from_dict(data, source='<memory>', name='world'):
+    """A World from already-parsed YAML data; see the module docstring for the format."""
+    check = _Checker(source)
+    if not isinstance(data, dict):
+        check.fail('(top level)', 'must be a mapping with keys %s' % ', '.join(TOP_KEYS))
+    check.known_keys('(top level)', data, TOP_KEYS)
+    if 'robot' not in data:
+        check.fail('robot', 'missing (the start pose {x, y, yaw} is required)')
+    robot = check.mapping('robot', data['robot'], ROBOT_KEYS, required=ROBOT_KEYS)
+    start = Pose2D(check.number('robot.x', robot['x']), check.number('robot.y', robot['y']),
+                   check.number('robot.yaw', robot['yaw']))
+
+    segments = []
+    walls = data.get('walls', [])
+    walls = check.sequence('walls', walls if walls is not None else None)
+    for i, line in enumerate(walls):
+        key = 'walls[%d]' % i
+        points = [check.point('%s[%d]' % (key, k), p) for k, p in enumerate(check.sequence(key, line))]
+        if len(points) < 2:
+            check.fail(key, 'a wall polyline needs at least 2 points, got %d' % len(points))
+        segments += [(a[0], a[1], b[0], b[1]) for a, b in zip(points[:-1], points[1:])]
+
+    obstacles = []
+    obs = data.get('obstacles', [])
+    for i, item in enumerate(check.sequence('obstacles', obs if obs is not None else None)):
+        key = 'obstacles[%d]' % i
+        o = check.mapping(key, item, OBSTACLE_KEYS, required=OBSTACLE_KEYS)
+        r = check.number(key + '.r', o['r'])
+        if r <= 0.0:
+            check.fail(key + '.r', 'radius must be > 0, got %r' % r)
+        obstacles.append((check.number(key + '.x', o['x']), check.number(key + '.y', o['y']), r))
+
+    person = None
+    if 'person' in data:
+        person = _person(check, data['person'])
+
+    world = World(segments, obstacles, start, person, name=name, source=source)
+    clearance = world.distance_to_nearest(start.x, start.y)
+    if clearance < ROBOT_RADIUS_M:
+        check.fail('robot', 'the robot (radius %.3f m) at (%.2f, %.2f) starts inside or touching '
+                   'a wall or obstacle (clearance %.3f m)'
+                   % (ROBOT_RADIUS_M, start.x, start.y, clearance))
+    if person is not None:
+        px, py = person.path[0]
+        gap = math.hypot(px - start.x, py - start.y) - ROBOT_RADIUS_M \
+            - 0.5 * person.leg_separation_m - person.leg_radius_m
+        if gap < 0.0:
+            check.fail('person.path[0]', 'the person starts on top of the robot')
+    return world
+
+
+def _person(check, value):
+    p = check.mapping('person', value, PERSON_KEYS, required=('path', 'speed'))
+    path, pauses = [], []
+    for k, item in enumerate(check.sequence('person.path', p['path'])):
+        key = 'person.path[%d]' % k
+        if isinstance(item, (list, tuple)) and len(item) == 3:
+            path.append(check.point(key, item[:2]))
+            pause = check.number(key + '[2]', item[2])
+            if pause < 0.0:
+                check.fail(key + '[2]', 'a pause must be >= 0 s, got %r' % pause)
+            pauses.append(pause)
+        else:
+            path.append(check.point(key, item))
+            pauses.append(0.0)
+    if not path:
+        check.fail('person.path', 'needs at least one waypoint')
+    speed = check.number('person.speed', p['speed'])
+    if not 0.0 <= speed <= MAX_PERSON_SPEED_MPS:
+        check.fail('person.speed', 'must be in [0, %g] m/s, got %r' % (MAX_PERSON_SPEED_MPS, speed))
+    loop = p.get('loop', DEFAULT_LOOP)
+    if not isinstance(loop, bool):
+        check.fail('person.loop', 'must be true or false, got %r' % (loop,))
+    leg_r = check.number('person.leg_radius', p.get('leg_radius', DEFAULT_LEG_RADIUS_M))
+    leg_sep = check.number('person.leg_separation', p.get('leg_separation', DEFAULT_LEG_SEPARATION_M))
+    if leg_r <= 0.0:
+        check.fail('person.leg_radius', 'must be > 0, got %r' % leg_r)
+    if leg_sep < 2.0 * leg_r:
+        check.fail('person.leg_separation', 'must be at least twice leg_radius (%g), got %r'
+                   % (2.0 * leg_r, leg_sep))
+    return PersonConfig(np.array(path, dtype=float), np.array(pauses, dtype=float),
+                        speed, loop, leg_r, leg_sep)
+
+
+class _Checker(object):
+    """Type checks that raise WorldError naming the file and the key."""
+
+    def __init__(self, source):
+        self.source = source
+
+    def fail(self, key, message):
+        raise WorldError('%s: %s: %s' % (self.source, key, message))
+
+    def known_keys(self, key, mapping, allowed):
+        unknown = sorted(str(k) for k in mapping if k not in allowed)
+        if unknown:
+            self.fail(key if key != '(top level)' else unknown[0],
+                      'unknown key %s (allowed: %s)' % (', '.join(unknown), ', '.join(allowed)))
+
+    def mapping(self, key, value, allowed, required=()):
+        if value is None:
+            self.fail(key, 'missing value')
+        if not isinstance(value, dict):
+            self.fail(key, 'must be a mapping with keys %s, got %r' % (', '.join(allowed), value))
+        for k in value:
+            if k not in allowed:
+                self.fail('%s.%s' % (key, k), 'unknown key (allowed: %s)' % ', '.join(allowed))
+        for k in required:
+            if k not in value:
+                self.fail('%s.%s' % (key, k), 'missing')
+        return value
+
+    def sequence(self, key, value):
+        if value is None:
+            self.fail(key, 'missing value')
+        if not isinstance(value, (list, tuple)):
+            self.fail(key, 'must be a list, got %r' % (value,))
+        return value
+
+    def number(self, key, value):
+        if value is None:
+            self.fail(key, 'missing value')
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            self.fail(key, 'must be a number, got %r' % (value,))
+        value = float(value)
+        if not math.isfinite(value) or abs(value) > MAX_COORDINATE_M:
+            self.fail(key, 'must be finite and within +-%g, got %r' % (MAX_COORDINATE_M, value))
+        return value
+
+    def point(self, key, value):
+        if value is None:
+            self.fail(key, 'missing value')
+        if not isinstance(value, (list, tuple)) or len(value) != 2:
+            self.fail(key, 'must be a point [x, y], got %r' % (value,))
+        return (self.number(key + '[0]', value[0]), self.number(key + '[1]', value[1]))

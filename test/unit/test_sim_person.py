@@ -1,0 +1,70 @@
+"""The walking person: its path, pauses, loop, and stopping against the robot."""
+import math
+
+import numpy as np
+import pytest
+
+from warmup_project import neato
+from warmup_project.sim.person import Person
+from warmup_project.sim.robot import Robot
+from warmup_project.sim.world import PersonConfig, World
+
+DT = 0.01
+FAR = (100.0, 100.0)
+
+
+def config(path, speed=0.2, loop=True, pauses=None):
+    path = np.array(path, dtype=float)
+    return PersonConfig(path, np.zeros(len(path)) if pauses is None else np.array(pauses),
+                        speed, loop, 0.06, 0.25)
+
+
+def walk(person, seconds, robot_xy=FAR):
+    for _ in range(int(round(seconds / DT))):
+        person.step(DT, robot_xy, neato.ROBOT_RADIUS_M)
+
+
+def test_walks_at_its_speed_and_turns_at_waypoints():
+    person = Person(config([[0, 0], [1, 0], [1, 1]], loop=False))
+    walk(person, 7.5)      # 1.5 m at 0.2 m/s
+    assert (person.x, person.y) == pytest.approx((1.0, 0.5))
+    assert person.heading_rad == pytest.approx(math.pi / 2)
+    walk(person, 10.0)
+    assert (person.x, person.y) == pytest.approx((1.0, 1.0))    # stays at the last
+    assert person.finished
+
+
+def test_loops_back_to_the_first_waypoint():
+    person = Person(config([[0, 0], [1, 0]], speed=0.5))
+    walk(person, 3.0)      # 1.5 m: there and half-way back
+    assert (person.x, person.y) == pytest.approx((0.5, 0.0))
+
+
+def test_pauses_at_a_waypoint():
+    person = Person(config([[0, 0], [1, 0], [2, 0]], speed=0.5, pauses=[0, 2.0, 0]))
+    walk(person, 2.0)
+    assert person.x == pytest.approx(1.0) and person.waiting
+    walk(person, 1.0)
+    assert person.x == pytest.approx(1.0)
+    walk(person, 2.0)
+    assert person.x == pytest.approx(1.5)
+
+
+def test_legs_straddle_the_walking_direction():
+    person = Person(config([[0, 0], [1, 0]]))
+    legs = person.legs()
+    assert legs[0][:2] == pytest.approx((0.0, 0.125))
+    assert legs[1][:2] == pytest.approx((0.0, -0.125))
+
+
+def test_stops_against_the_robot_and_the_switches_close():
+    robot = Robot(World(), noise=False)
+    person = Person(config([[2.0, 0.0], [-2.0, 0.0]], speed=0.25, loop=False))
+    for _ in range(int(20.0 / DT)):
+        person.step(DT, robot.pose[:2], robot.radius_m)
+        robot.step(DT, person.legs())
+    assert person.blocked
+    gap = min(math.hypot(x, y) - r for x, y, r in person.legs()) - robot.radius_m
+    assert 0.0 <= gap < 0.002
+    assert robot.bump.left_front and robot.bump.right_front
+    assert robot.pose[:2] == pytest.approx((0.0, 0.0))   # the person did not push the robot

@@ -1,0 +1,126 @@
+"""World loading, every refusal, ray casting and distances against analytic answers."""
+import math
+import os
+
+import numpy as np
+import pytest
+
+from warmup_project.geometry import Pose2D
+from warmup_project.sim.world import (World, WorldError, available_worlds, load_world,
+                                      world_from_dict)
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+BROKEN = os.path.join(HERE, '..', 'data', 'worlds')
+SHIPPED = ('empty', 'room', 'corridor', 'person', 'obstacles', 'fsm')
+ROOM = [(-2, -2, 2, -2), (2, -2, 2, 2), (2, 2, -2, 2), (-2, 2, -2, -2)]
+
+
+@pytest.mark.parametrize('name', SHIPPED)
+def test_every_shipped_world_loads(name):
+    world = load_world(name)
+    assert world.name == name
+    assert world.segments.shape[1] == 4 and world.obstacles.shape[1] == 3
+    assert name in available_worlds()
+
+
+def test_world_by_path_and_contents():
+    world = load_world(os.path.join(HERE, '..', '..', 'worlds', 'room.yaml'))
+    assert world.segments.shape == (4, 4)
+    assert world.robot_start == Pose2D(0.0, 0.0, 0.0)
+    assert world.person is None
+    person = load_world('person').person
+    assert person.speed_mps <= 0.25 and person.loop
+    assert load_world('fsm').person.pauses_s.max() > 0.0
+
+
+@pytest.mark.parametrize('filename, key', [
+    ('unknown_key.yaml', 'wall'),
+    ('missing_value.yaml', 'person.speed'),
+    ('mistyped_value.yaml', 'robot.yaw'),
+    ('robot_in_wall.yaml', 'robot'),
+    ('robot_in_obstacle.yaml', 'robot'),
+])
+def test_broken_worlds_are_refused_naming_file_and_key(filename, key):
+    path = os.path.join(BROKEN, filename)
+    with pytest.raises(WorldError) as err:
+        load_world(path)
+    message = str(err.value)
+    assert filename in message
+    assert '%s:' % key in message
+
+
+@pytest.mark.parametrize('data, key', [
+    ({}, 'robot'),
+    ({'robot': {'x': 0, 'y': 0}}, 'robot.yaw'),
+    ({'robot': {'x': 0, 'y': 0, 'yaw': 0, 'z': 1}}, 'robot.z'),
+    ({'robot': {'x': 0, 'y': 0, 'yaw': True}}, 'robot.yaw'),
+    ({'robot': {'x': 0, 'y': 0, 'yaw': float('nan')}}, 'robot.yaw'),
+    ({'robot': {'x': 0, 'y': 0, 'yaw': 0}, 'walls': [[[0, 5]]]}, 'walls[0]'),
+    ({'robot': {'x': 0, 'y': 0, 'yaw': 0}, 'walls': [[[0, 5], [1]]]}, 'walls[0][1]'),
+    ({'robot': {'x': 0, 'y': 0, 'yaw': 0}, 'walls': 3}, 'walls'),
+    ({'robot': {'x': 0, 'y': 0, 'yaw': 0}, 'obstacles': [{'x': 3, 'y': 0}]}, 'obstacles[0].r'),
+    ({'robot': {'x': 0, 'y': 0, 'yaw': 0}, 'obstacles': [{'x': 3, 'y': 0, 'r': -1}]},
+     'obstacles[0].r'),
+    ({'robot': {'x': 0, 'y': 0, 'yaw': 0}, 'person': {'path': [[2, 0]]}}, 'person.speed'),
+    ({'robot': {'x': 0, 'y': 0, 'yaw': 0}, 'person': {'path': [[2, 0]], 'speed': 9}},
+     'person.speed'),
+    ({'robot': {'x': 0, 'y': 0, 'yaw': 0}, 'person': {'path': [], 'speed': 0.2}}, 'person.path'),
+    ({'robot': {'x': 0, 'y': 0, 'yaw': 0}, 'person': {'path': [[2, 0]], 'speed': 0.2,
+                                                      'loop': 'yes'}}, 'person.loop'),
+    ({'robot': {'x': 0, 'y': 0, 'yaw': 0}, 'person': {'path': [[0.1, 0]], 'speed': 0.2}},
+     'person.path[0]'),
+    ({'robot': {'x': 0, 'y': 0, 'yaw': 0}, 'person': {'path': [[2, 0, -1]], 'speed': 0.2}},
+     'person.path[0][2]'),
+])
+def test_bad_values_are_refused_naming_the_key(data, key):
+    with pytest.raises(WorldError) as err:
+        world_from_dict(data, source='test.yaml')
+    assert str(err.value).startswith('test.yaml: %s:' % key), str(err.value)
+
+
+def test_missing_file_is_refused():
+    with pytest.raises(WorldError) as err:
+        load_world('no_such_world')
+    assert 'no_such_world.yaml' in str(err.value)
+
+
+def test_rays_against_walls_match_analytic_distances():
+    world = World(ROOM)
+    angles = np.linspace(-math.pi, math.pi, 721)[:-1]
+    ranges, cos_inc = world.cast_rays(0.5, -0.3, angles)
+    # analytic: distance to each wall along the ray, the smallest positive one
+    c, s = np.cos(angles), np.sin(angles)
+    with np.errstate(divide='ignore'):
+        tx = np.where(c > 0, (2 - 0.5) / c, np.where(c < 0, (-2 - 0.5) / c, np.inf))
+        ty = np.where(s > 0, (2 + 0.3) / s, np.where(s < 0, (-2 + 0.3) / s, np.inf))
+    np.testing.assert_allclose(ranges, np.minimum(tx, ty), rtol=1e-9)
+    np.testing.assert_allclose(cos_inc[0], 1.0)       # angle -pi: head on into x = -2
+    assert np.all((cos_inc > 0) & (cos_inc <= 1.0 + 1e-12))
+
+
+def test_rays_against_circles_and_misses():
+    world = World([], [(3.0, 0.0, 0.5)])
+    ranges, cos_inc = world.cast_rays(0.0, 0.0, np.array([0.0, math.pi, math.pi / 2]))
+    assert ranges[0] == pytest.approx(2.5)
+    assert cos_inc[0] == pytest.approx(1.0)
+    assert math.isinf(ranges[1]) and math.isinf(ranges[2])
+    # a ray tangent-ish: offset 0.4 from the centre -> range 3 - sqrt(0.25 - 0.16)
+    ranges, cos_inc = world.cast_rays(0.0, 0.4, np.array([0.0]))
+    assert ranges[0] == pytest.approx(3.0 - math.sqrt(0.25 - 0.16))
+    assert cos_inc[0] == pytest.approx(math.sqrt(0.25 - 0.16) / 0.5)
+
+
+def test_extra_circles_block_walls():
+    world = World(ROOM)
+    ranges, _ = world.cast_rays(0.0, 0.0, np.array([0.0]), extra_circles=[(1.0, 0.0, 0.1)])
+    assert ranges[0] == pytest.approx(0.9)
+
+
+def test_distance_to_nearest():
+    world = World(ROOM, [(1.0, 1.0, 0.2)])
+    assert world.distance_to_nearest(0.0, 0.0) == pytest.approx(math.sqrt(2) - 0.2)
+    assert world.distance_to_nearest(-1.5, 0.0) == pytest.approx(0.5)
+    assert world.distance_to_nearest(1.0, 1.1) == pytest.approx(-0.1)   # inside the obstacle
+    assert math.isinf(World().distance_to_nearest(0.0, 0.0))
+    # beyond a segment's end: distance to the end point
+    assert World([(0, 0, 1, 0)]).distance_to_nearest(2.0, 1.0) == pytest.approx(math.sqrt(2))
