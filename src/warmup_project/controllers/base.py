@@ -11,7 +11,12 @@ A behaviour subclasses Controller and writes:
 The base turns messages into plain data: `self.pose` (x, y, yaw in odom), `self.scan`
 (neato.Scan, points in base_link), `self.bump` (neato.Bump). run() loops at ~rate_hz,
 stops the robot (zero Twist) whenever a needed input is stale or unusable, and
-always sends a zero Twist when it ends, however it ends. No rospy.init_node here:
+always sends a zero Twist when it ends, however it ends.
+
+What counts as unusable: no message yet or none for ~stale_s; a scan that cannot be read,
+in a frame with no transform to base_link, or with fewer than ~min_valid_beams returns
+(a blind laser); an odometry pose that is not finite. Odometry spikes are dropped and
+odometry resets absorbed (perception/odometry.py), so `self.pose` is continuous. No rospy.init_node here:
 the state machine builds several controllers inside one node.
 
 Common params (each read once at construction, under `param_ns`, default '~'):
@@ -19,6 +24,8 @@ Common params (each read once at construction, under `param_ns`, default '~'):
   stale_s (default 1.0)       an input older than this stops the robot
   max_linear_mps (0.3)        speed limit forward/back
   max_angular_radps (2.0)     turn rate limit
+  min_valid_beams (1)         a scan with fewer returns stops the robot: by default only an
+                              all-missing scan (a real room gives 65 to 155 returns of 361)
 """
 import math
 
@@ -32,6 +39,7 @@ from visualization_msgs.msg import MarkerArray
 from warmup_project import neato
 from warmup_project.geometry import Pose2D, yaw_from_quaternion, all_finite
 from warmup_project.params import Param, read_params
+from warmup_project.perception.odometry import OdomContinuity
 
 COMMON_PARAMS = (
     Param('rate_hz', 10.0, 'control loop rate, Hz', low=1.0, high=100.0),
@@ -40,6 +48,8 @@ COMMON_PARAMS = (
           low=0.0, high=neato.MAX_LINEAR_MPS, low_open=True),
     Param('max_angular_radps', 2.0, 'turn rate limit, rad/s',
           low=0.0, high=neato.MAX_ANGULAR_RADPS, low_open=True),
+    Param('min_valid_beams', 1, 'a scan with fewer returns than this is a blind laser',
+          low=0, high=neato.SCAN_BEAMS),
 )
 
 WARN_PERIOD_S = 2.0       # throttle for repeated warnings
@@ -66,6 +76,7 @@ class Controller(object):
         self.bump_time_s = None
         self._fault = {}            # input -> why it is unusable now
         self._laser_poses = {}      # frame_id -> (x, y, yaw) in base_link
+        self._odom = OdomContinuity()
         self._tf_buffer = None
         self.cmd_pub = rospy.Publisher(cmd_topic, Twist, queue_size=1)
         self.marker_pub = rospy.Publisher(marker_topic or (self.NAME + '/markers'),
@@ -88,9 +99,15 @@ class Controller(object):
             self._fault['odom'] = 'odometry pose is not finite (x=%r, y=%r, yaw=%r)' % (
                 p.x, p.y, yaw)
             return
+        now_s = rospy.get_time()
+        pose = self._odom.update(now_s, Pose2D(p.x, p.y, yaw))
+        if pose is None:
+            rospy.logwarn_throttle(WARN_PERIOD_S, '%s: odometry jumped to (%.2f, %.2f); held '
+                                   'back until it is confirmed' % (self.NAME, p.x, p.y))
+            return
         self._fault.pop('odom', None)
-        self.pose = Pose2D(p.x, p.y, yaw)
-        self.odom_time_s = rospy.get_time()
+        self.pose = pose
+        self.odom_time_s = now_s
 
     def on_scan(self, msg):
         laser_pose = self._laser_pose(msg.header.frame_id)
@@ -102,6 +119,11 @@ class Controller(object):
             scan = neato.scan_from_msg(msg, laser_pose)
         except (neato.ScanError, ValueError, TypeError) as err:
             self._fault['scan'] = 'scan refused: %s' % err
+            return
+        if len(scan) < self.params.min_valid_beams:
+            self._fault['scan'] = ('the laser is blind: %d returns of %d beams (need %d)'
+                                   % (len(scan), scan.beams, self.params.min_valid_beams))
+            self.scan, self.scan_time_s = scan, rospy.get_time()
             return
         self._fault.pop('scan', None)
         self.scan = scan

@@ -1,0 +1,81 @@
+"""Odometry the controllers can trust: spikes dropped, resets absorbed. Pure, no rospy.
+
+The real Neato's odometry pose is good but not clean: the recordings hold jumps of more
+than 5 cm between two 20 Hz messages, and `reset_odom` (or a driver restart) moves the
+pose back to (0, 0) in the middle of a run. A square planned in odom, or a goal fixed in
+odom, would be thrown off by either.
+
+OdomContinuity takes raw poses and gives a continuous pose:
+  - a pose that implies a speed above max_speed_mps (or a turn rate above max_turn_radps)
+    since the last accepted one is a *jump*: it is held back;
+  - a jump that is not confirmed by the next messages (the pose comes back) was a spike,
+    and is dropped;
+  - a jump confirmed by `confirm` consecutive messages that agree with each other is a
+    *reset*: it is accepted, and an offset is kept so that the pose handed out carries on
+    from where it was. The controllers never see the discontinuity.
+
+    odom = OdomContinuity()
+    pose = odom.update(t_s, raw_pose)   # Pose2D, or None while a jump is being judged
+"""
+import math
+
+from warmup_project.geometry import Pose2D, angle_diff, compose, inverse
+
+MAX_SPEED_MPS = 1.0        # the robot does 0.3 m/s; anything past this is not motion
+MAX_TURN_RADPS = 6.0       # the robot turns at 2.4 rad/s at most
+SLACK_M = 0.02             # position change always allowed between two messages
+SLACK_RAD = 0.05           # heading change always allowed
+CONFIRM = 3                # messages that must agree before a jump counts as a reset
+AGREE_M = 0.05             # ...agreeing within this
+
+
+class OdomContinuity(object):
+    def __init__(self, max_speed_mps=MAX_SPEED_MPS, max_turn_radps=MAX_TURN_RADPS,
+                 confirm=CONFIRM):
+        self.max_speed_mps, self.max_turn_radps, self.confirm = (
+            max_speed_mps, max_turn_radps, confirm)
+        self.reset()
+
+    def reset(self):
+        self.offset = Pose2D(0.0, 0.0, 0.0)   # continuous = offset o raw
+        self.last_raw = None
+        self.last_t = None
+        self.pending = []                     # raw poses of an unconfirmed jump
+        self.spikes = 0
+        self.resets = 0
+
+    def _plausible(self, a, b, dt_s):
+        dt_s = max(dt_s, 0.0)
+        step = math.hypot(b[0] - a[0], b[1] - a[1])
+        turn = abs(angle_diff(b[2], a[2]))
+        return (step <= SLACK_M + self.max_speed_mps * dt_s and
+                turn <= SLACK_RAD + self.max_turn_radps * dt_s)
+
+    def update(self, t_s, raw):
+        """Take a raw odometry pose; the continuous pose, or None while judging a jump."""
+        raw = Pose2D(*raw)
+        if self.last_raw is None or (self.last_t is not None and t_s < self.last_t):
+            # the first pose, or time went backwards (a replay restarted): start afresh
+            self.last_raw, self.last_t, self.pending = raw, t_s, []
+            return compose(self.offset, raw)
+        if self._plausible(self.last_raw, raw, t_s - self.last_t):
+            if self.pending:
+                self.spikes += 1      # the pose came back: what jumped was a spike
+            self.pending = []
+            self.last_raw, self.last_t = raw, t_s
+            return compose(self.offset, raw)
+        # a jump: hold it until it is confirmed or denied
+        if self.pending and not self._plausible(self.pending[-1], raw, t_s - self.last_t) and \
+                math.hypot(raw[0] - self.pending[-1][0], raw[1] - self.pending[-1][1]) > AGREE_M:
+            self.pending = []         # jumping about: start judging again from this one
+        self.pending.append(raw)
+        if len(self.pending) < self.confirm:
+            return None
+        # confirmed: the odometry frame moved. Keep the continuous pose where it was.
+        continuous_before = compose(self.offset, self.last_raw)
+        first = self.pending[0]
+        self.offset = compose(continuous_before, inverse(first))
+        self.resets += 1
+        self.pending = []
+        self.last_raw, self.last_t = raw, t_s
+        return compose(self.offset, raw)
