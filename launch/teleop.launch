@@ -1,0 +1,32 @@
+<!-- Keyboard teleop. It reads the keyboard of the terminal roslaunch runs in.
+     roslaunch warmup_project teleop.launch sim:=true    with the simulator
+     (or in a terminal of its own: rosrun warmup_project teleop) -->
+<launch>
+  <arg name="sim" default="false" doc="start neato_sim"/>
+  <arg name="world" default="room" doc="world name in worlds/ or a YAML path"/>
+  <arg name="rviz" default="false" doc="start rviz with rviz/warmup.rviz"/>
+  <arg name="speed" default="1" doc="simulator real-time factor"/>
+  <arg name="seed" default="0" doc="simulator noise seed"/>
+  <arg name="noise" default="true" doc="simulator sensor noise"/>
+  <arg name="guard" default="true" doc="put cmd_guard between teleop and the robot"/>
+  <arg name="linear_mps" default="0.2" doc="forward speed at start"/>
+  <arg name="angular_radps" default="1.0" doc="turn rate at start"/>
+  <arg name="key_timeout_s" default="0.0" doc="stop after this long without a key; 0 = never"/>
+
+  <include if="$(arg sim)" file="$(find warmup_project)/launch/sim.launch">
+    <arg name="world" value="$(arg world)"/>
+    <arg name="speed" value="$(arg speed)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="noise" value="$(arg noise)"/>
+    <arg name="rviz" value="$(arg rviz)"/>
+  </include>
+  <!-- teleop sends its command at ~rate_hz whether or not a key comes, so the guard's
+       timeout only fires if teleop dies -->
+  <include if="$(arg guard)" file="$(find warmup_project)/launch/guard.launch"/>
+  <node pkg="warmup_project" type="teleop" name="teleop" output="screen" required="true">
+    <remap from="cmd_vel" to="$(eval 'cmd_vel_in' if guard else 'cmd_vel')"/>
+    <param name="linear_mps" value="$(arg linear_mps)"/>
+    <param name="angular_radps" value="$(arg angular_radps)"/>
+    <param name="key_timeout_s" value="$(arg key_timeout_s)"/>
+  </node>
+</launch>
