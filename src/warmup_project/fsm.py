@@ -124,13 +124,20 @@ class WarmupMachine(object):
                 parts.append('%s: %s' % (name, status()))
         return ' | '.join(parts)
 
+    def on_shutdown(self):
+        """ROS is shutting down (these hooks run while publishing still works): preempt the
+        active state, stop the robot, and say the machine's end state now."""
+        self.machine.request_preempt()
+        self.follow.stop()
+        self.square.stop()
+        self.publish_state(PREEMPTED.upper())
+
     def run(self):
         """Execute the machine until it ends; returns its outcome."""
         if self.params.status_period_s > 0:
             rospy.Timer(rospy.Duration(self.params.status_period_s),
                         lambda _: rospy.loginfo('fsm: ' + self.status_line()), reset=True)
-        # SMACH preempts the active state when ROS shuts down
-        rospy.on_shutdown(self.machine.request_preempt)
+        rospy.on_shutdown(self.on_shutdown)
         outcome = self.machine.execute()
         self.follow.stop()
         self.square.stop()

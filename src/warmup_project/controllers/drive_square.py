@@ -82,6 +82,14 @@ class DriveSquare(Controller):
             return DONE
         return linear, angular
 
+    def status(self):
+        """One line for the state machine's status: the side and the state."""
+        seq = self.sequencer
+        if seq.done:
+            return 'done'
+        return 'side %d of %d, %s' % (min(seq.side + 1, self.params.sides), self.params.sides,
+                                      self.state)
+
     def draw(self):
         seq = self.sequencer
         if seq.corners is None:

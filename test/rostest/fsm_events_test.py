@@ -1,0 +1,111 @@
+#!/usr/bin/python3
+"""The state machine's edges: a real contact triggers the square like sim/press_bump does,
+and a shutdown in either state stops the robot and ends the machine as 'preempted'.
+
+The machine under test is started by this script (rosrun, a unique node name each), so that
+it can be sent SIGINT as roslaunch or Ctrl-C would.
+"""
+import os
+import signal
+import subprocess
+import sys
+import unittest
+
+import rospy
+import rostest
+from std_msgs.msg import Int8MultiArray, String
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import simtest  # noqa: E402
+
+STILL_MPS = 0.01
+MOVING_MPS = 0.05
+STOP_WITHIN_SIM_S = 0.5
+
+
+class Machine(object):
+    """rosrun warmup_project fsm with its own name and params; its output is kept."""
+
+    def __init__(self, name, **params):
+        args = ['rosrun', 'warmup_project', 'fsm', '__name:=' + name]
+        args += ['_%s:=%s' % kv for kv in params.items()]
+        self.proc = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                                     universal_newlines=True)
+
+    def interrupt(self, timeout_wall_s=30):
+        self.proc.send_signal(signal.SIGINT)
+        out, _ = self.proc.communicate(timeout=timeout_wall_s)
+        return self.proc.returncode, out
+
+    def kill(self):
+        if self.proc.poll() is None:
+            self.proc.kill()
+            self.proc.wait()
+
+
+class FsmEventsTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        simtest.wait_for_sim()
+        cls.truth = simtest.GroundTruth()
+        cls.states = simtest.Recorder('fsm/state', String)
+        cls.bumps = simtest.Recorder('bump', Int8MultiArray, queue_size=1000)
+
+    def state(self):
+        msg = self.states.latest()
+        return msg.data if msg else None
+
+    def wait_state(self, name, timeout_wall_s=60):
+        simtest.wait_until(lambda: self.state() == name, timeout_wall_s, 'fsm state ' + name)
+
+    def speed(self):
+        v, w = self.truth.twist()
+        return abs(v) + abs(w) * 0.124
+
+    def shutdown_in(self, initial_state):
+        simtest.reset_sim()
+        self.states.clear()
+        m = Machine('fsm_shutdown_' + initial_state.lower(), initial_state=initial_state,
+                    status_period_s=0)
+        try:
+            self.wait_state(initial_state)
+            if initial_state == 'DRIVE_SQUARE':
+                simtest.wait_until(lambda: self.speed() > MOVING_MPS, 30, 'the square to start')
+            else:
+                simtest.sleep_sim(2.0)
+            code, out = m.interrupt()
+        finally:
+            m.kill()
+        simtest.sleep_sim(STOP_WITHIN_SIM_S)
+        self.assertLess(self.speed(), STILL_MPS, 'the robot kept moving after the shutdown')
+        self.assertIn('outcome preempted', out)
+        self.assertEqual(code, 0, out[-2000:])
+        self.assertEqual(self.state(), 'PREEMPTED')
+
+    def test_shutdown_while_following(self):
+        self.shutdown_in('PERSON_FOLLOW')
+
+    def test_shutdown_while_drawing_the_square(self):
+        self.shutdown_in('DRIVE_SQUARE')
+
+    def test_real_contact_triggers_the_square(self):
+        simtest.reset_sim()
+        self.states.clear()
+        self.bumps.clear()
+        m = Machine('fsm_contact', status_period_s=0)
+        try:
+            self.wait_state('PERSON_FOLLOW')
+            self.wait_state('DRIVE_SQUARE', 120)
+            pressed = [msg.data for _, msg in self.bumps.snapshot() if any(msg.data)]
+            self.assertTrue(pressed, 'DRIVE_SQUARE without a bump switch closing')
+            self.assertTrue(any(d[1] or d[0] for d in pressed),
+                            'the person came from the left: a left switch should close')
+            simtest.wait_until(lambda: self.speed() > MOVING_MPS, 30, 'the square to start')
+        finally:
+            m.interrupt()
+            m.kill()
+
+
+if __name__ == '__main__':
+    rospy.init_node('fsm_events_test')
+    rostest.rosrun('warmup_project', 'fsm_events_test', FsmEventsTest)
