@@ -1,0 +1,42 @@
+<!-- Wall following: keep ~distance_m from the nearest wall, turning at inside and outside corners.
+     roslaunch warmup_project wall_follow.launch sim:=true              in the corridor world
+     roslaunch warmup_project wall_follow.launch sim:=true side:=left   follow the inner island
+     roslaunch warmup_project wall_follow.launch                        on a real Neato's driver -->
+<launch>
+  <arg name="sim" default="false" doc="start neato_sim; false: a real robot's driver is running"/>
+  <arg name="world" default="corridor" doc="world name in worlds/ or a YAML path"/>
+  <arg name="rviz" default="false" doc="start rviz with rviz/warmup.rviz"/>
+  <arg name="speed" default="1" doc="simulator real-time factor"/>
+  <arg name="seed" default="1" doc="simulator noise seed"/>
+  <arg name="noise" default="true" doc="simulator sensor noise"/>
+
+  <arg name="distance_m" default="0.5" doc="distance to keep from the wall, m"/>
+  <arg name="side" default="auto" doc="left, right, or auto (the side of the nearest wall at start)"/>
+  <arg name="linear_mps" default="0.2" doc="cruising speed, m/s"/>
+  <arg name="kp_dist" default="4.0" doc="turn rate per m of distance error"/>
+  <arg name="kp_angle" default="2.0" doc="turn rate per rad of angle error"/>
+  <arg name="look_ahead_m" default="0.65" doc="a wall ahead nearer than this is an inside corner, m"/>
+  <arg name="corner_turn_radps" default="1.0" doc="turn rate at an inside corner, rad/s"/>
+  <arg name="rate_hz" default="10.0" doc="control loop rate, Hz"/>
+
+  <include if="$(arg sim)" file="$(find warmup_project)/launch/sim.launch">
+    <arg name="world" value="$(arg world)"/>
+    <arg name="speed" value="$(arg speed)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="noise" value="$(arg noise)"/>
+    <arg name="rviz" value="$(arg rviz)"/>
+  </include>
+  <node if="$(eval not sim and rviz)" pkg="rviz" type="rviz" name="rviz"
+        args="-d $(find warmup_project)/rviz/warmup.rviz"/>
+
+  <node pkg="warmup_project" type="wall_follow" name="wall_follow" output="screen" required="true">
+    <param name="distance_m" value="$(arg distance_m)"/>
+    <param name="side" value="$(arg side)"/>
+    <param name="linear_mps" value="$(arg linear_mps)"/>
+    <param name="kp_dist" value="$(arg kp_dist)"/>
+    <param name="kp_angle" value="$(arg kp_angle)"/>
+    <param name="look_ahead_m" value="$(arg look_ahead_m)"/>
+    <param name="corner_turn_radps" value="$(arg corner_turn_radps)"/>
+    <param name="rate_hz" value="$(arg rate_hz)"/>
+  </node>
+</launch>

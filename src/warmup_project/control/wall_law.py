@@ -1,0 +1,336 @@
+"""Wall following: a PD-style law on (distance error, angle error) and the corner state machine.
+
+Pure Python, no rospy. Frames: base_link (x forward, y left) for what the robot sees,
+odom for what it remembers; metres, radians, m/s, rad/s.
+
+The law, for a wall on side s (+1 left, -1 right) at perpendicular distance d whose
+direction relative to the heading is a (perception.wall.WallEstimate.angle_rad):
+
+    w = w_ff + s * kp_dist * clamp(d - distance_m, +-max_dist_error_m) + kp_angle * a
+    v = linear_mps * clamp(1 - |a| / slow_angle_rad, min_speed_fraction, 1)
+
+The heading error acts as the derivative of the distance error (d' = -s v sin(-a)),
+so this is a PD law on the distance: with v = 0.2 m/s, kp_dist = 4 and kp_angle = 2
+the closed loop is about critically damped (s^2 + kp_angle s + kp_dist v).
+
+Corners (WallFollowMachine):
+  SEARCH   no wall known on the side: drive straight until one is seen.
+  FOLLOW   the law on the tracked wall (TrackedWall: the followed wall kept in odom; a fit
+           that agrees with it is blended in, a glimpse of another wall is ignored, a wall
+           lost to missing beams is still followed). A wall ahead within look_ahead_m ->
+           INSIDE. Once the robot has driven past the farthest end seen on the wall by
+           pass_m -> OUTSIDE.
+  INSIDE   an inside corner: turn away from the wall, creeping forward only while the
+           wall ahead is farther than distance_m, until the way has been clear for
+           clear_steps steps and a wall on the side runs parallel (or, after 45 degrees of
+           turn, up to OVERSHOOT_RAD past parallel) -> FOLLOW.
+  OUTSIDE  an outside corner: circle the remembered wall end at radius distance_m, the
+           same law with the corner point as the wall (plus the circle's feed-forward
+           turn rate), until a wall on the side that runs ahead is parallel again -> FOLLOW.
+"""
+import math
+
+from warmup_project.geometry import angle_diff, clamp, to_local, to_parent
+
+SEARCH, FOLLOW, INSIDE, OUTSIDE = 'search', 'follow', 'inside', 'outside'
+STATES = (SEARCH, FOLLOW, INSIDE, OUTSIDE)
+
+# Defaults (the controller exposes each as a ~param)
+DEFAULT_DISTANCE_M = 0.5
+DEFAULT_LINEAR_MPS = 0.2
+DEFAULT_KP_DIST = 4.0             # rad/s per m of distance error
+DEFAULT_KP_ANGLE = 2.0            # rad/s per rad of angle error
+DEFAULT_MAX_DIST_ERROR_M = 0.25   # the distance error is clamped: a far wall is approached
+                                  # at a bounded angle
+DEFAULT_SLOW_ANGLE_RAD = math.radians(60.0)
+DEFAULT_MIN_SPEED_FRACTION = 0.25
+DEFAULT_LOOK_AHEAD_M = 0.65       # a wall ahead nearer than this is an inside corner
+DEFAULT_CLEAR_MARGIN_M = 0.2      # the way is clear again beyond look_ahead_m + this
+DEFAULT_CORNER_TURN_RADPS = 1.0   # turn rate at an inside corner
+DEFAULT_CORNER_LINEAR_MPS = 0.1   # top speed while turning at an inside corner
+DEFAULT_EXIT_ANGLE_RAD = math.radians(8.0)    # a wall this parallel ends a corner
+DEFAULT_EXIT_AHEAD_M = 0.3        # ...if it runs at least this far ahead (outside corners)
+DEFAULT_PASS_M = 0.0              # drive this far past the wall's end before circling it
+DEFAULT_GATE_ANGLE_RAD = math.radians(8.0)   # a fit within this angle...
+DEFAULT_GATE_OFFSET_M = 0.08                 # ...and this offset of the tracked wall: same wall
+DEFAULT_BLEND = 0.5               # weight of a new fit in the tracked wall (still in odom)
+DEFAULT_CLEAR_STEPS = 3           # the way ahead must look clear this many steps in a row (beams
+                                  # go missing in runs: one scan may miss the wall ahead)
+DEFAULT_SWITCH_STEPS = 5          # a different wall while following is believed after this many
+                                  # steps in a row; until then the tracked wall is followed
+OVERSHOOT_RAD = math.radians(30.0)   # a corner's turn may carry the robot past parallel while
+                                     # missing beams hide the wall: a wall found up to this far
+                                     # past parallel (on the side the turn carries it to) also
+                                     # ends the corner; the law straightens the rest
+MIN_INSIDE_TURN_RAD = math.radians(45.0)  # ...at an inside corner only after this much turn (so
+                                          # the wall followed into the corner never qualifies)
+SWITCH_MAX_ANGLE_RAD = math.radians(35.0)   # ...and only if it runs roughly along the heading
+                                            # (a wall across the way is a corner, not a switch)
+YOUNG_UPDATES = 5                 # a track's first fits are gated YOUNG_GATE_FACTOR times wider:
+YOUNG_GATE_FACTOR = 2.5           # the fit it started from, at a corner, may be rough
+
+
+class TrackedWall(object):
+    """The wall being followed, kept in odom: a line through `point` along unit `direction`
+    (oriented the way the robot drives along it), and the farthest forward end seen on it.
+
+    Fits that agree with it (gates) are blended in; it is read back from any pose as the
+    (distance_m, angle_rad) pair the law wants. The wall is still in odom, so blending
+    adds no lag, only odometry's slow drift.
+    """
+
+    def __init__(self, pose, wall, gate_angle_rad=DEFAULT_GATE_ANGLE_RAD,
+                 gate_offset_m=DEFAULT_GATE_OFFSET_M, blend=DEFAULT_BLEND):
+        self.gate_angle_rad = gate_angle_rad
+        self.gate_offset_m = gate_offset_m
+        self.blend = blend
+        self.point, self.direction, end = self._odom_line(pose, wall)
+        self.end_along_m = self._along(end)
+        self.end_was_ahead = self.passed_end_m(pose) < 0.0
+        self.updates = 0
+
+    @staticmethod
+    def _odom_line(pose, wall):
+        start, end = to_parent(pose, wall.start_xy), to_parent(pose, wall.end_xy)
+        heading = pose.yaw + wall.angle_rad
+        return start, (math.cos(heading), math.sin(heading)), end
+
+    def _along(self, p):
+        dx, dy = p[0] - self.point[0], p[1] - self.point[1]
+        return dx * self.direction[0] + dy * self.direction[1]
+
+    def _offset(self, p):
+        dx, dy = p[0] - self.point[0], p[1] - self.point[1]
+        return dx * self.direction[1] - dy * self.direction[0]
+
+    @property
+    def end_xy(self):
+        return (self.point[0] + self.direction[0] * self.end_along_m,
+                self.point[1] + self.direction[1] * self.end_along_m)
+
+    def agrees(self, pose, wall):
+        """Whether a fit (base_link, seen from pose) is this wall."""
+        start, u, end = self._odom_line(pose, wall)
+        angle = math.atan2(self.direction[0] * u[1] - self.direction[1] * u[0],
+                           self.direction[0] * u[0] + self.direction[1] * u[1])
+        mid = (0.5 * (start[0] + end[0]), 0.5 * (start[1] + end[1]))
+        widen = YOUNG_GATE_FACTOR if self.updates < YOUNG_UPDATES else 1.0
+        return (abs(angle) <= widen * self.gate_angle_rad and
+                abs(self._offset(mid)) <= widen * self.gate_offset_m)
+
+    def update(self, pose, wall):
+        """Blend in a fit that agrees (call agrees() first); the end moves only forward."""
+        start, u, end = self._odom_line(pose, wall)
+        old_end = self.end_xy
+        # blend the feet of the perpendicular from the robot, and the directions
+        foot_old = self.foot(pose)
+        foot_new = to_parent(pose, wall.foot_xy)
+        angle = math.atan2(self.direction[0] * u[1] - self.direction[1] * u[0],
+                           self.direction[0] * u[0] + self.direction[1] * u[1])
+        heading = math.atan2(self.direction[1], self.direction[0]) + self.blend * angle
+        self.direction = (math.cos(heading), math.sin(heading))
+        self.point = (foot_old[0] + self.blend * (foot_new[0] - foot_old[0]),
+                      foot_old[1] + self.blend * (foot_new[1] - foot_old[1]))
+        self.end_along_m = max(self._along(old_end), self._along(end))
+        self.updates += 1
+        if self.passed_end_m(pose) < 0.0:
+            self.end_was_ahead = True
+
+    def foot(self, pose):
+        t = self._along((pose.x, pose.y))
+        return (self.point[0] + self.direction[0] * t, self.point[1] + self.direction[1] * t)
+
+    def seen_from(self, pose):
+        """(distance_m, angle_rad) of the tracked line from pose, as a WallEstimate gives them."""
+        distance = abs(self._offset((pose.x, pose.y)))
+        heading = math.atan2(self.direction[1], self.direction[0])
+        angle = (heading - pose.yaw + math.pi / 2.0) % math.pi - math.pi / 2.0
+        return distance, angle
+
+    def passed_end_m(self, pose):
+        """How far the robot's centre is past the farthest end seen, along the wall."""
+        return self._along((pose.x, pose.y)) - self.end_along_m
+
+
+class WallLaw(object):
+    """The PD-style law: (side sign, distance, angle) -> (linear_mps, angular_radps)."""
+
+    def __init__(self, distance_m=DEFAULT_DISTANCE_M, linear_mps=DEFAULT_LINEAR_MPS,
+                 kp_dist=DEFAULT_KP_DIST, kp_angle=DEFAULT_KP_ANGLE,
+                 max_dist_error_m=DEFAULT_MAX_DIST_ERROR_M,
+                 slow_angle_rad=DEFAULT_SLOW_ANGLE_RAD,
+                 min_speed_fraction=DEFAULT_MIN_SPEED_FRACTION):
+        self.distance_m = distance_m
+        self.linear_mps = linear_mps
+        self.kp_dist = kp_dist
+        self.kp_angle = kp_angle
+        self.max_dist_error_m = max_dist_error_m
+        self.slow_angle_rad = slow_angle_rad
+        self.min_speed_fraction = min_speed_fraction
+
+    def compute(self, side_sign, distance_m, angle_rad, feedforward_radps=0.0):
+        error = clamp(distance_m - self.distance_m, -self.max_dist_error_m,
+                      self.max_dist_error_m)
+        w = feedforward_radps + side_sign * self.kp_dist * error + self.kp_angle * angle_rad
+        fraction = clamp(1.0 - abs(angle_rad) / self.slow_angle_rad, self.min_speed_fraction, 1.0)
+        return self.linear_mps * fraction, w
+
+
+def point_as_wall(side_sign, point_xy):
+    """A point (base_link) taken as a wall on side s: (distance_m, angle_rad) for the law.
+
+    The angle is the point's bearing minus the side's perpendicular (s * pi/2), so a point
+    straight to the side gives 0, exactly as a parallel wall would.
+    """
+    bearing = math.atan2(point_xy[1], point_xy[0])
+    return math.hypot(point_xy[0], point_xy[1]), angle_diff(bearing, side_sign * math.pi / 2.0)
+
+
+class WallFollowMachine(object):
+    """The corner state machine around WallLaw. step() is pure given its inputs.
+
+    step(pose, wall, ahead_m, front_m=None):
+      pose     geometry.Pose2D of base_link in odom (now)
+      wall     WallEstimate of the wall on the followed side, in base_link, or None
+      ahead_m  free distance straight ahead (perception.wall.free_ahead_m etc.)
+      front_m  perpendicular distance to the wall ahead, if one is fitted (inside corners)
+    returns (linear_mps, angular_radps). Attributes for drawing and tests: state,
+    tracked (TrackedWall in FOLLOW, else None), corner_xy (odom, the outside corner being
+    circled, or None), corners (corners completed), transitions (list of (from, to)).
+    """
+
+    def __init__(self, side_sign, law=None, look_ahead_m=DEFAULT_LOOK_AHEAD_M,
+                 clear_margin_m=DEFAULT_CLEAR_MARGIN_M,
+                 corner_turn_radps=DEFAULT_CORNER_TURN_RADPS,
+                 corner_linear_mps=DEFAULT_CORNER_LINEAR_MPS,
+                 exit_angle_rad=DEFAULT_EXIT_ANGLE_RAD, exit_ahead_m=DEFAULT_EXIT_AHEAD_M,
+                 pass_m=DEFAULT_PASS_M, gate_angle_rad=DEFAULT_GATE_ANGLE_RAD,
+                 gate_offset_m=DEFAULT_GATE_OFFSET_M, blend=DEFAULT_BLEND,
+                 clear_steps=DEFAULT_CLEAR_STEPS, switch_steps=DEFAULT_SWITCH_STEPS):
+        if side_sign not in (1.0, -1.0, 1, -1):
+            raise ValueError('side_sign must be +1 (left) or -1 (right), got %r' % side_sign)
+        self.side_sign = float(side_sign)
+        self.law = law or WallLaw()
+        self.look_ahead_m = look_ahead_m
+        self.clear_margin_m = clear_margin_m
+        self.corner_turn_radps = corner_turn_radps
+        self.corner_linear_mps = corner_linear_mps
+        self.exit_angle_rad = exit_angle_rad
+        self.exit_ahead_m = exit_ahead_m
+        self.pass_m = pass_m
+        self.gate = dict(gate_angle_rad=gate_angle_rad, gate_offset_m=gate_offset_m, blend=blend)
+        self.clear_steps = int(clear_steps)
+        self.switch_steps = int(switch_steps)
+        self.reset()
+
+    def reset(self):
+        self.state = SEARCH
+        self.tracked = None
+        self.corner_xy = None
+        self.corners = 0
+        self.transitions = []
+        self._clear_count = 0
+        self._other_count = 0
+        self._entry_yaw = None
+
+    def _go(self, state):
+        if state != self.state:
+            self.transitions.append((self.state, state))
+            if self.state in (INSIDE, OUTSIDE) and state == FOLLOW:
+                self.corners += 1
+            self.state = state
+        if state != FOLLOW:
+            self.tracked = None
+        if state != OUTSIDE:
+            self.corner_xy = None
+        self._clear_count = self._other_count = 0
+        self._entry_yaw = None
+
+    def _aligned(self, wall, turn_sign, need_ahead, allow_overshoot=True):
+        """A corner's end: the wall on the side runs parallel (or just past it, the way the
+        turn of sign turn_sign carries it) and, if need_ahead, runs on ahead of the robot."""
+        if wall is None:
+            return False
+        past = -turn_sign * wall.angle_rad       # > 0: the turn has gone past parallel
+        if abs(wall.angle_rad) > self.exit_angle_rad and not (
+                allow_overshoot and 0.0 < past <= OVERSHOOT_RAD):
+            return False
+        return (not need_ahead) or wall.end_xy[0] >= self.exit_ahead_m
+
+    def _follow(self, pose, wall):
+        """Enter or stay in FOLLOW on this fit; returns the command."""
+        self._go(FOLLOW)
+        if self.tracked is None:
+            self.tracked = TrackedWall(pose, wall, **self.gate)
+        return self._follow_tracked(pose)
+
+    def _follow_tracked(self, pose):
+        d, a = self.tracked.seen_from(pose)
+        return self.law.compute(self.side_sign, d, a)
+
+    def _passed_end(self, pose):
+        t = self.tracked
+        return t is not None and t.end_was_ahead and t.passed_end_m(pose) > self.pass_m
+
+    def _start_outside(self, pose):
+        corner = self.tracked.end_xy
+        self._go(OUTSIDE)
+        self.corner_xy = corner
+        return self._circle(pose)
+
+    def _circle(self, pose):
+        s = self.side_sign
+        d, a = point_as_wall(s, to_local(pose, self.corner_xy))
+        v, _ = self.law.compute(s, d, a)
+        return self.law.compute(s, d, a, feedforward_radps=s * v / self.law.distance_m)
+
+    def step(self, pose, wall, ahead_m, front_m=None):
+        """One step; front_m: perpendicular distance to the wall ahead if known (else ahead_m)."""
+        s = self.side_sign
+        if self.state == SEARCH:
+            if ahead_m < self.look_ahead_m:
+                self._go(INSIDE)
+            elif wall is not None:
+                return self._follow(pose, wall)
+            else:
+                return self.law.linear_mps, 0.0
+
+        if self.state == FOLLOW:
+            if ahead_m < self.look_ahead_m:
+                self._go(INSIDE)
+            else:
+                if wall is not None:
+                    if self.tracked.agrees(pose, wall):
+                        self.tracked.update(pose, wall)
+                        self._other_count = 0
+                    elif abs(wall.angle_rad) <= SWITCH_MAX_ANGLE_RAD:
+                        self._other_count += 1
+                        if self._other_count >= self.switch_steps:   # it really is another wall
+                            self.tracked = TrackedWall(pose, wall, **self.gate)
+                            self._other_count = 0
+                if self._passed_end(pose):
+                    return self._start_outside(pose)
+                return self._follow_tracked(pose)
+
+        if self.state == INSIDE:
+            if self._entry_yaw is None:
+                self._entry_yaw = pose.yaw
+            turned = abs(angle_diff(pose.yaw, self._entry_yaw))
+            clear = ahead_m > self.look_ahead_m + self.clear_margin_m
+            self._clear_count = self._clear_count + 1 if clear else 0
+            if self._clear_count >= self.clear_steps and self._aligned(
+                    wall, -s, need_ahead=False, allow_overshoot=turned >= MIN_INSIDE_TURN_RAD):
+                return self._follow(pose, wall)
+            # creep on while the wall ahead is farther than distance_m: the turn then ends
+            # with the new wall at distance_m
+            front = ahead_m if front_m is None else min(front_m, ahead_m)
+            creep = clamp(front - self.law.distance_m, 0.0, self.corner_linear_mps)
+            return creep, -s * self.corner_turn_radps
+
+        # OUTSIDE: circle the corner
+        if ahead_m < self.look_ahead_m:
+            self._go(INSIDE)
+            return 0.0, -s * self.corner_turn_radps
+        if self._aligned(wall, s, need_ahead=True):
+            return self._follow(pose, wall)
+        return self._circle(pose)

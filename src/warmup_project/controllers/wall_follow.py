@@ -1,0 +1,222 @@
+"""WallFollow: drive along the nearest wall at ~distance_m, round inside and outside corners.
+
+Perception (perception/wall.py): the latest scan, moved to where the robot is now (it
+runs at ~rate_hz, the laser at 5 Hz), gives the wall on the followed side (RANSAC and
+total least squares on the nearest returns of that side) and the free distance ahead
+(the robot-wide strip, or a fitted wall across the heading). Control
+(control/wall_law.py): the PD-style law and the corner state machine.
+
+Params (private, with defaults; the Controller base adds rate_hz, stale_s and the limits):
+  distance_m (0.5)            distance to keep from the wall, m
+  side ('auto')               'left', 'right', or 'auto' = the side of the nearest wall at start
+  linear_mps (0.2)            cruising speed, m/s
+  kp_dist (4.0)               turn rate per metre of distance error, rad/s/m
+  kp_angle (2.0)              turn rate per radian of angle error, rad/s/rad
+  max_dist_error_m (0.25)     the distance error is clamped to this, m
+  look_ahead_m (0.65)         a wall ahead nearer than this is an inside corner, m
+  clear_margin_m (0.2)        the way counts as clear again beyond look_ahead_m + this, m
+  corner_turn_radps (1.0)     turn rate at an inside corner, rad/s
+  corner_linear_mps (0.1)     top speed while turning at an inside corner, m/s
+  exit_angle_rad (0.14)       a wall this parallel ends a corner (or up to 30 deg past it), rad
+  exit_ahead_m (0.3)          ...and after an outside corner it must run this far ahead, m
+  pass_m (0.0)                drive this far past the wall's end before circling it, m
+  neighbourhood_m (0.8)       returns this close to the nearest one take part in the wall fit, m
+  inlier_m (0.03)             a return this close to the line is on it, m
+  min_inliers (6)             fewer returns on a line: no wall
+  max_range_m (3.0)           returns farther than this are ignored, m
+  strip_margin_m (0.05)       the strip ahead is the robot's radius plus this on each side, m
+  front_half_angle_rad (0.6)  the sector where a wall across the heading is looked for, rad
+  backoff_s (0.5)             on a bump, back off this long, s
+  backoff_mps (0.1)           ...at this speed, m/s
+
+Markers on wall_follow/markers: the fitted wall line, the nearest point, the wall ahead,
+the outside corner being circled, the state.
+"""
+import math
+
+import rospy
+
+from warmup_project import markers, neato
+from warmup_project.control import wall_law
+from warmup_project.controllers.base import Controller, run_node
+from warmup_project.params import Param
+from warmup_project.perception import wall as wallp
+
+SIDES = ('auto', wallp.LEFT, wallp.RIGHT)
+MARKER_NS = 'wall_follow'
+STATE_TEXT_XY = (0.0, 0.0)
+
+
+class WallFollow(Controller):
+    NAME = 'wall_follow'
+    NEEDS = ('odom', 'scan')
+    PARAMS = (
+        Param('distance_m', wall_law.DEFAULT_DISTANCE_M, 'distance to keep from the wall, m',
+              low=neato.MIN_VISIBLE_RANGE_M + 0.05, high=2.0),
+        Param('side', 'auto', "side of the wall: left, right, or auto (the nearest at start)",
+              choices=SIDES),
+        Param('linear_mps', wall_law.DEFAULT_LINEAR_MPS, 'cruising speed, m/s',
+              low=0.0, high=neato.MAX_LINEAR_MPS, low_open=True),
+        Param('kp_dist', wall_law.DEFAULT_KP_DIST, 'turn rate per m of distance error',
+              low=0.0, high=50.0),
+        Param('kp_angle', wall_law.DEFAULT_KP_ANGLE, 'turn rate per rad of angle error',
+              low=0.0, high=20.0),
+        Param('max_dist_error_m', wall_law.DEFAULT_MAX_DIST_ERROR_M,
+              'distance error clamp, m', low=0.01, high=2.0),
+        Param('look_ahead_m', wall_law.DEFAULT_LOOK_AHEAD_M,
+              'a wall ahead nearer than this is an inside corner, m', low=0.2, high=3.0),
+        Param('clear_margin_m', wall_law.DEFAULT_CLEAR_MARGIN_M,
+              'the way is clear beyond look_ahead_m + this, m', low=0.0, high=2.0),
+        Param('corner_turn_radps', wall_law.DEFAULT_CORNER_TURN_RADPS,
+              'turn rate at an inside corner, rad/s', low=0.1, high=neato.MAX_ANGULAR_RADPS),
+        Param('corner_linear_mps', wall_law.DEFAULT_CORNER_LINEAR_MPS,
+              'top speed turning at an inside corner, m/s', low=0.0, high=neato.MAX_LINEAR_MPS),
+        Param('exit_angle_rad', round(wall_law.DEFAULT_EXIT_ANGLE_RAD, 3),
+              'a wall this parallel ends a corner, rad', low=0.02, high=1.0),
+        Param('exit_ahead_m', wall_law.DEFAULT_EXIT_AHEAD_M,
+              'after an outside corner the new wall must run this far ahead, m',
+              low=0.0, high=2.0),
+        Param('pass_m', wall_law.DEFAULT_PASS_M,
+              "drive this far past the wall's end before circling it, m", low=-0.5, high=1.0),
+        Param('neighbourhood_m', wallp.DEFAULT_NEIGHBOURHOOD_M,
+              'returns this close to the nearest one take part in the fit, m', low=0.1, high=3.0),
+        Param('inlier_m', wallp.DEFAULT_INLIER_M, 'a return this close to the line is on it, m',
+              low=0.005, high=0.3),
+        Param('min_inliers', wallp.DEFAULT_MIN_INLIERS, 'fewer returns on a line: no wall',
+              low=2, high=100),
+        Param('max_range_m', wallp.DEFAULT_MAX_RANGE_M, 'returns farther are ignored, m',
+              low=0.5, high=neato.SCAN_RANGE_MAX_M),
+        Param('strip_margin_m', 0.05, "the strip ahead: robot radius plus this each side, m",
+              low=0.0, high=0.5),
+        Param('front_half_angle_rad', 0.6,
+              'half-width of the sector where a wall across the heading is sought, rad',
+              low=0.1, high=1.5),
+        Param('backoff_s', 0.5, 'on a bump, back off this long, s', low=0.0, high=5.0),
+        Param('backoff_mps', 0.1, 'back-off speed, m/s', low=0.0, high=neato.MAX_LINEAR_MPS),
+    )
+
+    def __init__(self, param_ns='~', overrides=None, **kwargs):
+        super(WallFollow, self).__init__(param_ns, overrides, **kwargs)
+        p = self.params
+        self.finder = wallp.WallFinder(neighbourhood_m=p.neighbourhood_m, inlier_m=p.inlier_m,
+                                       min_inliers=p.min_inliers, max_range_m=p.max_range_m)
+        self.law = wall_law.WallLaw(distance_m=p.distance_m, linear_mps=p.linear_mps,
+                                    kp_dist=p.kp_dist, kp_angle=p.kp_angle,
+                                    max_dist_error_m=p.max_dist_error_m)
+        self.half_width_m = neato.ROBOT_RADIUS_M + p.strip_margin_m
+        self.scan_pose = None       # odom pose of base_link when the latest scan came
+        self.machine = None         # built once the side is known
+        self.side = None
+        self.wall = None            # the followed wall now, base_link (for draw())
+        self.front_wall = None
+        self.ahead_m = float('inf')
+        self._backoff_until_s = None
+        self.reset()
+
+    def reset(self):
+        super(WallFollow, self).reset()
+        self.side = None if self.params.side == 'auto' else self.params.side
+        self.machine = self._machine(self.side) if self.side else None
+        self.wall = self.front_wall = None
+        self._backoff_until_s = None
+
+    def _machine(self, side):
+        p = self.params
+        return wall_law.WallFollowMachine(
+            wallp.SIDE_SIGN[side], self.law, look_ahead_m=p.look_ahead_m,
+            clear_margin_m=p.clear_margin_m, corner_turn_radps=p.corner_turn_radps,
+            corner_linear_mps=p.corner_linear_mps, exit_angle_rad=p.exit_angle_rad,
+            exit_ahead_m=p.exit_ahead_m, pass_m=p.pass_m)
+
+    # --- callbacks ----------------------------------------------------------------------
+
+    def on_scan(self, msg):
+        super(WallFollow, self).on_scan(msg)
+        self.scan_pose = self.pose
+
+    def on_bump_pressed(self):
+        if self.params.backoff_s > 0.0:
+            self._backoff_until_s = rospy.get_time() + self.params.backoff_s
+
+    # --- the behaviour --------------------------------------------------------------------
+
+    def points_now(self):
+        """The latest scan's returns in base_link as the robot stands now."""
+        if self.scan_pose is None or self.pose is None:
+            return self.scan.xy
+        return wallp.reframe_points(self.scan.xy, self.scan_pose, self.pose)
+
+    def perceive(self, xy):
+        """(wall on the followed side or None, free distance ahead) from points in base_link."""
+        hw = self.params.front_half_angle_rad
+        self.front_wall = self.finder.compute(xy, sector_rad=(-hw, hw))
+        ahead = min(wallp.free_ahead_m(xy, self.half_width_m),
+                    wallp.line_crossing_ahead_m(self.front_wall, self.half_width_m,
+                                                self.half_width_m))
+        side_wall = self.finder.compute(xy, sector_rad=wallp.SIDE_SECTORS[self.side])
+        if side_wall is not None and side_wall.side not in (self.side, wallp.FRONT):
+            side_wall = None        # a wall behind, or across on the other side: not this one
+        return side_wall, ahead
+
+    def choose_side(self, xy):
+        """The side of the nearest wall, or None when no wall is seen."""
+        nearest = self.finder.compute(xy)
+        if nearest is None:
+            return None
+        return wallp.LEFT if nearest.foot_xy[1] > 0.0 else wallp.RIGHT
+
+    def step(self, now_s):
+        xy = self.points_now()
+        if self._backoff_until_s is not None:
+            if now_s < self._backoff_until_s:
+                return -self.params.backoff_mps, 0.0
+            self._backoff_until_s = None
+        if self.side is None:
+            self.side = self.choose_side(xy)
+            if self.side is None:
+                self.ahead_m = wallp.free_ahead_m(xy, self.half_width_m)
+                if self.ahead_m < self.params.look_ahead_m:
+                    return 0.0, self.params.corner_turn_radps   # a wall will come into view
+                return self.params.linear_mps, 0.0
+            rospy.loginfo('%s: following the wall on the %s' % (self.NAME, self.side))
+            self.machine = self._machine(self.side)
+        self.wall, self.ahead_m = self.perceive(xy)
+        before = self.machine.state
+        front = self.front_wall
+        front_m = front.distance_m if front is not None and front.side == wallp.FRONT else None
+        cmd = self.machine.step(self.pose, self.wall, self.ahead_m, front_m)
+        if self.machine.state != before:
+            rospy.loginfo('%s: %s -> %s at (%.2f, %.2f, %.0f deg) odom' % (
+                self.NAME, before, self.machine.state, self.pose.x, self.pose.y,
+                math.degrees(self.pose.yaw)))
+        return cmd
+
+    def draw(self):
+        out = []
+        base = neato.BASE_FRAME
+        if self.wall is not None:
+            out.append(markers.line_strip(MARKER_NS, 0, base, [self.wall.start_xy,
+                                                               self.wall.end_xy], color='cyan'))
+            out.append(markers.sphere(MARKER_NS, 1, base, self.wall.nearest_xy, color='yellow',
+                                      diameter_m=0.1))
+        else:
+            out += [markers.delete(MARKER_NS, 0, base), markers.delete(MARKER_NS, 1, base)]
+        if self.front_wall is not None and math.isfinite(self.ahead_m):
+            out.append(markers.line_strip(MARKER_NS, 2, base, [self.front_wall.start_xy,
+                                                               self.front_wall.end_xy],
+                                          color='orange'))
+        else:
+            out.append(markers.delete(MARKER_NS, 2, base))
+        corner = self.machine.corner_xy if self.machine is not None else None
+        if corner is not None:
+            out.append(markers.sphere(MARKER_NS, 3, neato.ODOM_FRAME, corner, color='magenta'))
+        else:
+            out.append(markers.delete(MARKER_NS, 3, neato.ODOM_FRAME))
+        state = self.machine.state if self.machine is not None else 'choosing a side'
+        out.append(markers.text(MARKER_NS, 4, base, STATE_TEXT_XY,
+                                '%s %s' % (self.side or '', state)))
+        return out
+
+
+def main():
+    run_node(WallFollow, 'wall_follow')
