@@ -35,7 +35,7 @@ from warmup_project.geometry import compose
 from warmup_project.neato import (LASER_POSE, MIN_VISIBLE_RANGE_M, NO_RETURN, SCAN_ANGLE_MIN_RAD,
                                   SCAN_BEAMS, SCAN_INCREMENT_RAD, SCAN_RANGE_MAX_M)
 
-RANGE_NOISE_SIGMA_M = 0.005
+RANGE_NOISE_SIGMA_M = 0.002       # a still robot's returns scatter 1.7 mm about each beam's median
 RANGE_RESOLUTION_M = 0.001
 # Lognormal run lengths in beams: median and log-space sigma. sigma = ln(p90 / median) / z90.
 Z90 = 1.2816
@@ -44,6 +44,7 @@ MISS_RUN_SIGMA = math.log(52.0 / 8.0) / Z90
 HIT_RUN_MEDIAN_BEAMS = 5.0
 HIT_RUN_SIGMA = math.log(28.0 / 5.0) / Z90
 HIT_RUN_MAX_BEAMS = 45      # the recordings' runs of returns have a light tail (99th pct 45)
+MISS_RUN_MAX_BEAMS = 285    # the longest missing run in a recorded scan that has returns
 FAR_START_M = 3.5
 FAR_DROP_MAX = 0.8
 GRAZING_COS = 0.2           # incidence beyond about 78 degrees from the normal
@@ -99,6 +100,7 @@ class Laser(object):
             miss = self.rng.lognormal(math.log(MISS_RUN_MEDIAN_BEAMS), MISS_RUN_SIGMA, RUNS_PER_DRAW)
             hit = self.rng.lognormal(math.log(HIT_RUN_MEDIAN_BEAMS), HIT_RUN_SIGMA, RUNS_PER_DRAW)
             hit = np.minimum(hit, HIT_RUN_MAX_BEAMS)
+            miss = np.minimum(miss, MISS_RUN_MAX_BEAMS)
             pair = np.ceil(np.column_stack((miss, hit)).ravel()).astype(int)
             lengths.append(pair)
             total += int(pair.sum())
