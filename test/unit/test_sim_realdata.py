@@ -27,10 +27,11 @@ import pytest
 from warmup_project.geometry import Pose2D
 from warmup_project.sim.laser import Laser
 from warmup_project.sim.world import load_world
+from warmup_project.tools.scan_stats import DISTINCT_BEAMS, circular_runs, missing_mask
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-BAGS = os.environ.get('WARMUP_BAGS') or os.path.join(ROOT, '..', 'shared', 'bags')
-DISTINCT_BEAMS = 360
+from conftest import bags_dir  # noqa: E402
+
+BAGS = bags_dir()
 SIM_SCANS = 400
 SEED = 11
 FRACTION_TOLERANCE = 0.06
@@ -39,25 +40,13 @@ P90_RUN_TOLERANCE = 0.25
 POSE_SPREAD_M = 1.2        # robot poses drawn within +-this of the room's centre
 
 
-def missing_runs(missing):
-    """Lengths of the runs of True in a circular boolean array."""
-    if missing.all():
-        return [len(missing)]
-    if not missing.any():
-        return []
-    rolled = np.roll(missing, -int(np.argmin(missing)))      # start on a return
-    edges = np.diff(np.concatenate(([0], rolled.astype(int), [0])))
-    return list(np.flatnonzero(edges == -1) - np.flatnonzero(edges == 1))
-
-
 def statistics(scans):
     """(mean missing fraction, median run, 90th percentile run) over scans of ranges."""
     fractions, runs = [], []
     for ranges in scans:
-        missing = ~(np.asarray(ranges[:DISTINCT_BEAMS], dtype=float) > 0.0) | \
-            ~np.isfinite(np.asarray(ranges[:DISTINCT_BEAMS], dtype=float))
+        missing = missing_mask(ranges, DISTINCT_BEAMS)
         fractions.append(missing.mean())
-        runs += missing_runs(missing)
+        runs += circular_runs(missing)
     return float(np.mean(fractions)), float(np.median(runs)), float(np.percentile(runs, 90))
 
 
