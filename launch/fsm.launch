@@ -15,6 +15,9 @@
   <arg name="record" default="" doc="a bag path: record the run for plot_run"/>
   <arg name="initial_state" default="PERSON_FOLLOW" doc="PERSON_FOLLOW or DRIVE_SQUARE"/>
   <arg name="follow_m" default="0.8" doc="distance kept to the person"/>
+  <arg name="search_bearing_rad" default="3.14"
+       doc="after a square the person may be anywhere: look for them within this bearing"/>
+  <arg name="search_range_m" default="3.5" doc="and this range"/>
   <arg name="side_m" default="1.0" doc="side of the square"/>
   <arg name="status_period_s" default="1.0" doc="live status line period; 0 = off"/>
 
@@ -35,6 +38,8 @@
     <param name="initial_state" value="$(arg initial_state)"/>
     <param name="status_period_s" value="$(arg status_period_s)"/>
     <param name="follow/follow_m" value="$(arg follow_m)"/>
+    <param name="follow/window_bearing_rad" value="$(arg search_bearing_rad)"/>
+    <param name="follow/window_range_m" value="$(arg search_range_m)"/>
     <param name="square/side_m" value="$(arg side_m)"/>
   </node>
 

@@ -130,9 +130,15 @@ class Controller(object):
         self.scan_time_s = rospy.get_time()
 
     def on_bump(self, msg):
-        type_name = msg._connection_header.get('type', '') if msg._connection_header else ''
+        """Any bump type: raw bytes (rospy.AnyMsg, decoded by the connection's type) or, when
+        something else in this process subscribed to bump with a concrete type first and rospy
+        shares that connection, an already decoded message."""
         try:
-            self.bump = neato.bump_from_bytes(type_name, msg._buff)
+            if hasattr(msg, '_buff'):
+                header = msg._connection_header or {}
+                self.bump = neato.bump_from_bytes(header.get('type', ''), msg._buff)
+            else:
+                self.bump = neato.bump_from_msg(msg)
         except Exception as err:   # a malformed message must never kill the node
             rospy.logwarn_throttle(WARN_PERIOD_S, '%s: bump message refused: %s'
                                    % (self.NAME, err))

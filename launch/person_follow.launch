@@ -1,0 +1,50 @@
+<!-- Person following.
+     roslaunch warmup_project person_follow.launch sim:=true            the simulator's person world
+     roslaunch warmup_project person_follow.launch sim:=true method:=baseline   the original's method
+     roslaunch warmup_project person_follow.launch                      a real Neato's driver is running -->
+<launch>
+  <arg name="sim" default="false" doc="start neato_sim; false: a real robot's driver is running"/>
+  <arg name="world" default="person" doc="simulator world: a name in worlds/ or a YAML path"/>
+  <arg name="rviz" default="false" doc="start rviz with rviz/warmup.rviz"/>
+  <arg name="speed" default="1" doc="simulator real-time factor"/>
+  <arg name="seed" default="1" doc="simulator noise seed"/>
+  <arg name="noise" default="true" doc="simulator sensor noise"/>
+  <arg name="guard" default="true" doc="put cmd_guard between the controller and the robot"/>
+
+  <arg name="follow_m" default="0.8" doc="distance kept to the person, m (at least 0.3)"/>
+  <arg name="method" default="tracker" doc="'tracker' or 'baseline' (the original's centre of mass)"/>
+  <arg name="window_bearing_rad" default="0.7854" doc="half-width of the front window, rad"/>
+  <arg name="window_range_m" default="2.0" doc="depth of the front window, m"/>
+  <arg name="k_distance" default="1.2" doc="m/s per m of distance error"/>
+  <arg name="k_bearing" default="2.0" doc="rad/s per rad of bearing"/>
+  <arg name="feedforward" default="1.0" doc="tracker: fraction of the person's speed fed forward"/>
+  <arg name="gate_m" default="0.35" doc="tracker: association gate, m"/>
+  <arg name="coast_s" default="1.0" doc="tracker: keep an unseen track this long, s"/>
+  <arg name="max_reverse_mps" default="0.1" doc="fastest backing off, m/s"/>
+
+  <include if="$(arg sim)" file="$(find warmup_project)/launch/sim.launch">
+    <arg name="world" value="$(arg world)"/>
+    <arg name="speed" value="$(arg speed)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="noise" value="$(arg noise)"/>
+    <arg name="rviz" value="$(arg rviz)"/>
+  </include>
+  <node if="$(eval not sim and rviz)" pkg="rviz" type="rviz" name="rviz"
+        args="-d $(find warmup_project)/rviz/warmup.rviz"/>
+
+  <include if="$(arg guard)" file="$(find warmup_project)/launch/guard.launch"/>
+
+  <node pkg="warmup_project" type="person_follow" name="person_follow" output="screen">
+    <remap if="$(arg guard)" from="cmd_vel" to="cmd_vel_in"/>
+    <param name="follow_m" value="$(arg follow_m)"/>
+    <param name="method" value="$(arg method)"/>
+    <param name="window_bearing_rad" value="$(arg window_bearing_rad)"/>
+    <param name="window_range_m" value="$(arg window_range_m)"/>
+    <param name="k_distance" value="$(arg k_distance)"/>
+    <param name="k_bearing" value="$(arg k_bearing)"/>
+    <param name="feedforward" value="$(arg feedforward)"/>
+    <param name="gate_m" value="$(arg gate_m)"/>
+    <param name="coast_s" value="$(arg coast_s)"/>
+    <param name="max_reverse_mps" value="$(arg max_reverse_mps)"/>
+  </node>
+</launch>

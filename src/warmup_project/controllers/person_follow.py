@@ -1,0 +1,168 @@
+"""PersonFollow: keep a walking person ~follow_m ahead; stop when they are lost; end on a bump.
+
+Each new scan goes to the person estimator (perception.person), with the odometry pose so that
+the robot's own motion does not move the person:
+  method 'tracker'   PersonTracker: walls out, leg clusters, the person-sized candidate
+                     nearest the track's prediction within ~gate_m, coasting ~coast_s
+                     through missing beams; a new track starts in the front window only.
+  method 'baseline'  the original's: the centre of mass of the points in the front window.
+control.person_law turns the estimate into (v, w): proportional on distance and bearing, the
+person's forward speed fed forward (tracker only), reversing limited and never with something
+close behind. No estimate (never locked, or lost): the robot stops and waits.
+
+step() returns 'bumped' as soon as a bump switch is pressed (also a press shorter than one
+control period); a switch already closed when run() starts (stuck, or still held from the press
+that ended the last run) is ignored until it opens. reset() forgets the track and the press, so
+that a new run() follows again.
+The state machine builds it as PersonFollow(param_ns='~follow/').
+
+Markers on person_follow/markers (base_link): the person estimate (sphere: green when seen in
+this scan, yellow while coasting) and the front window (line strip).
+
+Params (besides the base's rate_hz, stale_s, max_linear_mps, max_angular_radps): see PARAMS.
+"""
+import math
+
+import rospy
+
+from warmup_project import markers, neato
+from warmup_project.control.person_law import (
+    DEFAULT_FEEDFORWARD, DEFAULT_FOLLOW_M, DEFAULT_K_BEARING, DEFAULT_K_DISTANCE,
+    DEFAULT_MAX_REVERSE_MPS, DEFAULT_REAR_MARGIN_M, MIN_FOLLOW_M, PersonLaw, rear_clearance)
+from warmup_project.controllers.base import BUMPED, WARN_PERIOD_S, Controller, run_node
+from warmup_project.params import Param
+from warmup_project.perception import person
+
+TRACKER, BASELINE = 'tracker', 'baseline'
+DEFAULT_WINDOW_BEARING_RAD = math.radians(45.0)
+DEFAULT_WINDOW_RANGE_M = 2.0
+MAX_WINDOW_RANGE_M = neato.SCAN_RANGE_MAX_M
+WINDOW_ARC_STEPS = 16               # segments of the window's arc in its marker
+PERSON_MARKER_M = 0.25
+NS_PERSON, NS_WINDOW = 'person', 'window'
+
+
+class PersonFollow(Controller):
+    NAME = 'person_follow'
+    NEEDS = ('odom', 'scan')
+    PARAMS = (
+        Param('follow_m', DEFAULT_FOLLOW_M, 'distance to keep to the person, m (the laser sees '
+              'nothing under 0.2 m)', low=MIN_FOLLOW_M, high=3.0),
+        Param('method', TRACKER, "'tracker' (leg clusters, walls out, a gated track) or "
+              "'baseline' (the original's centre of mass of the front window)",
+              choices=(TRACKER, BASELINE)),
+        Param('window_bearing_rad', DEFAULT_WINDOW_BEARING_RAD, 'half-width of the front '
+              'window, rad (baseline: the points averaged; tracker: where a track may start)',
+              low=0.05, high=math.pi),
+        Param('window_range_m', DEFAULT_WINDOW_RANGE_M, 'depth of the front window, m',
+              low=0.3, high=MAX_WINDOW_RANGE_M),
+        Param('k_distance', DEFAULT_K_DISTANCE, 'm/s of speed per m of distance error',
+              low=0.0, high=10.0),
+        Param('k_bearing', DEFAULT_K_BEARING, 'rad/s of turn per rad of bearing',
+              low=0.0, high=20.0),
+        Param('feedforward', DEFAULT_FEEDFORWARD, "tracker: fraction of the person's forward "
+              'speed added to the command (0: the original law)', low=0.0, high=2.0),
+        Param('gate_m', person.GATE_M, "tracker: a candidate this near the track's prediction "
+              'continues it, m', low=0.05, high=2.0),
+        Param('coast_s', person.COAST_S, 'tracker: keep the track this long unseen, s',
+              low=0.0, high=10.0),
+        Param('max_reverse_mps', DEFAULT_MAX_REVERSE_MPS, 'fastest backing off, m/s',
+              low=0.0, high=neato.MAX_LINEAR_MPS),
+        Param('rear_margin_m', DEFAULT_REAR_MARGIN_M, 'no backing off with anything this near '
+              'behind the body, m', low=0.0, high=2.0),
+    )
+
+    def __init__(self, param_ns='~', overrides=None, **kwargs):
+        super(PersonFollow, self).__init__(param_ns, overrides, **kwargs)
+        p = self.params
+        self.law = PersonLaw(p.follow_m, p.k_distance, p.k_bearing,
+                             p.feedforward if p.method == TRACKER else 0.0,
+                             p.max_linear_mps, p.max_angular_radps, p.max_reverse_mps,
+                             p.rear_margin_m)
+        if p.method == TRACKER:
+            self.estimator = person.PersonTracker(
+                gate_m=p.gate_m, coast_s=p.coast_s, acquire_bearing_rad=p.window_bearing_rad,
+                acquire_range_m=p.window_range_m)
+        else:
+            self.estimator = person.CentroidBaseline(p.window_bearing_rad, p.window_range_m)
+        self.person = None          # the latest PersonEstimate (base_link) or None
+        self._scan_used = None      # the scan object last given to the estimator
+        self._bump_latched = False
+        self._held_at_start = False
+        self._ever_locked = False
+
+    # --- the bumper ---------------------------------------------------------------------
+
+    def on_bump_pressed(self):
+        if not self._held_at_start:
+            self._bump_latched = True
+
+    def run(self, preempt=None):
+        # a press remembered from before this run (another behaviour was driving) is not ours,
+        # and neither is a switch still closed now (stuck, or the press that ended the last
+        # run): only a press after every switch has opened ends this run
+        self._bump_latched = False
+        self._held_at_start = neato.any_pressed(self.bump)
+        return super(PersonFollow, self).run(preempt)
+
+    def reset(self):
+        super(PersonFollow, self).reset()
+        self.estimator.reset()
+        self.person = None
+        self._scan_used = None
+        self._bump_latched = False
+        self._ever_locked = False
+
+    def status(self):
+        """One line for the state machine's status: where the person is."""
+        if self.person is None:
+            return 'no person'
+        return 'person at %.2f m, %.0f deg' % (self.person.range_m,
+                                                math.degrees(self.person.bearing_rad))
+
+    # --- the behaviour --------------------------------------------------------------------
+
+    def step(self, now_s):
+        if self._held_at_start and not neato.any_pressed(self.bump):
+            self._held_at_start = False
+        if self._bump_latched or (neato.any_pressed(self.bump) and not self._held_at_start):
+            rospy.loginfo('%s: bumped; stopping' % self.NAME)
+            return BUMPED
+        if self.scan is not self._scan_used:
+            self._scan_used = self.scan
+            self.person = self.estimator.update(self.scan.xy, self.scan_time_s, self.pose)
+            if self.person is not None and not self._ever_locked:
+                self._ever_locked = True
+                rospy.loginfo('%s: person found at %.2f m, %.0f deg' % (
+                    self.NAME, self.person.range_m, math.degrees(self.person.bearing_rad)))
+        elif self.person is not None:
+            # between scans: the track seen from where the robot is now
+            self.person = self.estimator.predict(now_s, self.pose)
+        if self.person is None:
+            rospy.loginfo_throttle(WARN_PERIOD_S, '%s: %s; waiting' % (
+                self.NAME, 'person lost' if self._ever_locked else 'no person in the window'))
+            return 0.0, 0.0
+        return self.law.compute(self.person.range_m, self.person.bearing_rad,
+                                self.person.vx_mps,
+                                rear_clearance(self.scan.xy, neato.ROBOT_RADIUS_M))
+
+    def draw(self):
+        frame = neato.BASE_FRAME
+        p = self.params
+        half, depth = p.window_bearing_rad, p.window_range_m
+        arc = [(depth * math.cos(-half + 2.0 * half * k / WINDOW_ARC_STEPS),
+                depth * math.sin(-half + 2.0 * half * k / WINDOW_ARC_STEPS))
+               for k in range(WINDOW_ARC_STEPS + 1)]
+        out = [markers.line_strip(NS_WINDOW, 0, frame, [(0.0, 0.0)] + arc, color='cyan',
+                                  closed=True)]
+        if self.person is None:
+            out.append(markers.delete(NS_PERSON, 0, frame))
+        else:
+            out.append(markers.sphere(NS_PERSON, 0, frame, self.person.xy,
+                                      color='green' if self.person.seen else 'yellow',
+                                      diameter_m=PERSON_MARKER_M))
+        return out
+
+
+def main():
+    run_node(PersonFollow, 'person_follow')

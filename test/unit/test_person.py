@@ -1,0 +1,415 @@
+"""Person perception (perception/person.py) and the follow law (control/person_law.py).
+
+Synthetic scans are ray-cast here from the Neato's laser (361 beams, 0.0 = no return, the
+laser 0.10 m behind the centre and turned by pi) over legs, walls and obstacles, with most
+beams missing in runs as on the real robot; then the real recordings in ../shared/bags
+(WARMUP_BAGS overrides the folder; skipped when absent).
+"""
+import math
+import os
+
+import numpy as np
+import pytest
+
+from warmup_project import neato
+from warmup_project.control.person_law import MIN_FOLLOW_M, PersonLaw, rear_clearance
+from warmup_project.geometry import Pose2D, to_local, to_parent
+from warmup_project.perception import person as P
+
+LEG_R = 0.06
+LEG_SEP = 0.25
+SCAN_DT = 0.2
+
+
+# --- a small ray caster for synthetic Neato scans ---------------------------------------
+
+def _ray_circle(ox, oy, dx, dy, cx, cy, r):
+    fx, fy = ox - cx, oy - cy
+    b = fx * dx + fy * dy
+    c = fx * fx + fy * fy - r * r
+    disc = b * b - c
+    t = np.where(disc >= 0, -b - np.sqrt(np.maximum(disc, 0.0)), np.inf)
+    return np.where(t > 0, t, np.inf)
+
+
+def _ray_segment(ox, oy, dx, dy, a, b):
+    ex, ey = b[0] - a[0], b[1] - a[1]
+    den = dx * ey - dy * ex
+    with np.errstate(divide='ignore', invalid='ignore'):
+        t = ((a[0] - ox) * ey - (a[1] - oy) * ex) / den
+        u = ((a[0] - ox) * dy - (a[1] - oy) * dx) / den
+    ok = (np.abs(den) > 1e-12) & (t > 0) & (u >= 0) & (u <= 1)
+    return np.where(ok, t, np.inf)
+
+
+def legs_of(cx, cy, heading_rad=0.0):
+    """Two leg circles of a person at (cx, cy) walking along heading (legs side by side,
+    across it: with heading 0 a person ahead of the robot shows both legs)."""
+    ox, oy = -math.sin(heading_rad) * LEG_SEP / 2, math.cos(heading_rad) * LEG_SEP / 2
+    return [(cx + ox, cy + oy, LEG_R), (cx - ox, cy - oy, LEG_R)]
+
+
+def dropout_mask(rng, n, missing_fraction, mean_missing_run=10.0):
+    """True where a beam is missing: alternating runs, mean missing run ~mean_missing_run."""
+    if missing_fraction <= 0.0:
+        return np.zeros(n, dtype=bool)
+    mean_present = mean_missing_run * (1.0 - missing_fraction) / missing_fraction
+    mask = np.zeros(n, dtype=bool)
+    i, missing = int(rng.integers(0, 5)), bool(rng.integers(0, 2))
+    while i < n:
+        mean = mean_missing_run if missing else mean_present
+        k = int(rng.geometric(1.0 / max(1.0, mean)))
+        mask[i:i + k] = missing
+        i += k
+        missing = not missing
+    return mask
+
+
+def render(robot, circles=(), segments=(), rng=None, missing=0.0, noise_m=0.005):
+    """A Neato LaserScan's ranges seen from robot (Pose2D in world): 0.0 = no return."""
+    lx, ly = to_parent(robot, neato.LASER_POSE[:2])
+    angles = neato.SCAN_ANGLE_MIN_RAD + neato.SCAN_INCREMENT_RAD * np.arange(neato.SCAN_BEAMS)
+    world = robot.yaw + neato.LASER_YAW_RAD + angles
+    dx, dy = np.cos(world), np.sin(world)
+    best = np.full(neato.SCAN_BEAMS, np.inf)
+    for cx, cy, r in circles:
+        best = np.minimum(best, _ray_circle(lx, ly, dx, dy, cx, cy, r))
+    for a, b in segments:
+        best = np.minimum(best, _ray_segment(lx, ly, dx, dy, a, b))
+    if rng is not None and noise_m > 0:
+        best = best + rng.normal(0.0, noise_m, best.shape)
+    ranges = np.where((best >= neato.MIN_VISIBLE_RANGE_M) & (best <= neato.SCAN_RANGE_MAX_M),
+                      best, 0.0)
+    if rng is not None and missing > 0:
+        ranges[dropout_mask(rng, len(ranges), missing)] = 0.0
+    ranges[-1] = ranges[0]
+    return ranges
+
+
+def scan_xy(ranges):
+    return neato.scan_to_points(ranges, neato.SCAN_ANGLE_MIN_RAD, neato.SCAN_INCREMENT_RAD).xy
+
+
+def room(half_m=3.0):
+    c = [(-half_m, -half_m), (half_m, -half_m), (half_m, half_m), (-half_m, half_m)]
+    return [(c[i], c[(i + 1) % 4]) for i in range(4)]
+
+
+ORIGIN = Pose2D(0.0, 0.0, 0.0)
+
+
+# --- the baseline ------------------------------------------------------------------------
+
+def test_window_centroid_averages_the_front_window_only():
+    xy = np.array([[1.0, 0.1], [1.2, -0.1], [-1.0, 0.0], [0.5, 3.0], [3.0, 0.0]])
+    c = P.window_centroid(xy, math.radians(45), 2.0)
+    assert c == pytest.approx((1.1, 0.0))
+    assert P.window_centroid(np.zeros((0, 2)), 0.5, 2.0) is None
+    assert P.window_centroid(np.array([[-1.0, 0.0]]), 0.5, 2.0) is None
+
+
+def test_baseline_is_pulled_by_a_wall_in_the_window():
+    ranges = render(ORIGIN, legs_of(1.0, 0.0), [((1.6, -2.0), (1.6, 2.0))])
+    est = P.CentroidBaseline(math.radians(45), 2.0).update(scan_xy(ranges), 0.0)
+    assert est.kind == P.CENTROID
+    assert est.x_m > 1.2           # the wall behind drags the "person" away from the legs
+
+
+# --- clusters, walls, candidates ------------------------------------------------------
+
+def test_clusters_split_at_gaps_and_join_across_the_back():
+    xy = np.array([[-1.0, -0.01], [1.0, 0.0], [1.0, 0.05], [1.0, 0.5], [1.0, 0.55],
+                   [-1.0, 0.01]])
+    groups = P.clusters(P.sort_by_bearing(xy, origin=(0.0, 0.0)), 0.1)
+    sizes = sorted(len(g) for g in groups)
+    assert sizes == [2, 2, 2]      # the two points behind (+-180 deg) are one cluster
+    split = P.clusters(np.array([[1.0, 0.0], [1.0, 0.02], [1.0, 0.04]]), 0.1,
+                       split=[False, True, False], wrap=False)
+    assert [len(g) for g in split] == [1, 1]
+
+
+def test_find_walls_takes_the_wall_and_leaves_the_legs():
+    rng = np.random.default_rng(3)
+    ranges = render(ORIGIN, legs_of(1.0, 0.3), [((1.8, -3.0), (1.8, 3.0))], rng, missing=0.5)
+    xy = P.sort_by_bearing(scan_xy(ranges))
+    mask, walls = P.find_walls(xy)
+    assert len(walls) >= 1
+    on_wall = np.abs(xy[:, 0] - 1.8) < 0.05
+    assert np.all(mask[on_wall])
+    near_legs = np.hypot(xy[:, 0] - 1.0, xy[:, 1] - 0.3) < 0.3
+    assert near_legs.any() and not np.any(mask[near_legs])
+
+
+def test_a_pair_of_legs_is_a_pair_candidate_at_the_person_centre():
+    ranges = render(ORIGIN, legs_of(1.2, -0.2))
+    cands, _, _, _ = P.detect(scan_xy(ranges))
+    pairs = [c for c in cands if c.kind == P.PAIR]
+    assert len(pairs) == 1
+    assert math.hypot(pairs[0].x_m - 1.2, pairs[0].y_m + 0.2) < 0.05
+
+
+def test_big_things_and_flat_surfaces_are_not_candidates():
+    # a 0.7 m drum, a 1 m box face, a wall: none is person-sized
+    ranges = render(ORIGIN, [(1.5, 1.0, 0.35)],
+                    [((1.2, -0.9), (1.2, 0.1)), ((2.5, -3.0), (2.5, 3.0))])
+    cands, _, _, _ = P.detect(scan_xy(ranges))
+    assert [c for c in cands if c.kind != P.LEG] == []
+
+
+# --- the tracker -------------------------------------------------------------------------
+
+def walk_scene(rng, steps, missing, person_xy, robot=lambda k: ORIGIN, extra=(), walls=None,
+               hidden=(), heading_rad=0.0):
+    """Yield (k, time, robot pose, true person, xy) for a walking person in a room."""
+    walls = room() if walls is None else walls
+    for k in range(steps):
+        px, py = person_xy(k * SCAN_DT)
+        pose = robot(k)
+        circles = ([] if k in hidden else legs_of(px, py, heading_rad)) + list(extra)
+        ranges = render(pose, circles, walls, rng, missing)
+        yield k, k * SCAN_DT, pose, (px, py), scan_xy(ranges)
+
+
+def walk_past_obstacles(seed):
+    """One run of the scene below: (scan of the first estimate or None, scans with an
+    estimate, largest estimate error)."""
+    rng = np.random.default_rng(seed)
+    # the person walks at 0.25 m/s obliquely across the robot's front (one leg partly hiding
+    # the other), from 0.8 m to 1.8 m away, passing 0.4 m from a thin post and 0.4 m from a
+    # drum's surface, in front of a wall
+    heading = math.radians(30)
+    vx, vy = 0.25 * math.cos(heading), 0.25 * math.sin(heading)
+    person = lambda t: (0.5 + vx * t, -0.6 + vy * t)
+    extra = [(2.2, 1.25, 0.35), (1.5, 0.3, 0.02)]
+    walls = room() + [((2.8, -3.0), (2.8, 3.0))]
+    # a track may start within 2 m, the follower's window depth
+    tracker = P.PersonTracker(acquire_bearing_rad=math.radians(60), acquire_range_m=2.0)
+    lock, have, errors = None, 0, [0.0]
+    for k, t, pose, truth, xy in walk_scene(rng, WALK_STEPS, 0.75, person, extra=extra,
+                                            walls=walls, heading_rad=heading):
+        est = tracker.update(xy, t, pose)
+        if est is not None:
+            lock = k if lock is None else lock
+            have += 1
+            errors.append(math.hypot(est.x_m - truth[0], est.y_m - truth[1]))
+    return lock, have, max(errors)
+
+
+WALK_STEPS = 30
+WALK_SEEDS = range(1, 13)
+
+
+def test_tracker_follows_a_walking_person_by_walls_and_obstacles():
+    # 75 % of the beams missing, in runs. A new track waits for 3 sightings, 2 of them
+    # person-like; with a leg half hidden these are rare, so the lock may come late. Known
+    # limit: a drum in the window, broken by missing beams into leg-sized pieces, can be
+    # taken when it is seen twice as a pair before the person is (here it stands just
+    # beyond the window, 2.2 m away, as in 2 of these 12 runs with a 2.5 m window it was
+    # taken); allowed in at most 1 of the 12 runs.
+    clean = 0
+    for seed in WALK_SEEDS:
+        lock, have, worst = walk_past_obstacles(seed)
+        assert lock is not None, 'seed %d: never locked' % seed
+        assert have >= 0.8 * (WALK_STEPS - lock), 'seed %d: track not kept' % seed
+        clean += worst < 0.3
+    assert clean >= len(WALK_SEEDS) - 1
+
+
+def test_tracker_coasts_through_missing_scans_then_reports_lost():
+    rng = np.random.default_rng(7)
+    person = lambda t: (1.0, 0.0)
+    tracker = P.PersonTracker()
+    hidden = set(range(10, 13)) | set(range(20, 40))
+    out = []
+    for k, t, pose, truth, xy in walk_scene(rng, 40, 0.0, person, hidden=hidden):
+        out.append(tracker.update(xy, t, pose))
+    assert all(e is not None for e in out[3:20])          # locked, and kept through 0.6 s
+    assert [out[k].kind for k in (10, 11, 12)] == [P.COAST] * 3
+    assert not out[10].seen and out[12].unseen_s == pytest.approx(0.6)
+    lost_after = int(math.ceil(P.COAST_S / SCAN_DT)) + 1
+    assert out[20 + lost_after] is None                    # lost after coast_s unseen
+    assert all(e is None for e in out[20 + lost_after:])
+
+
+@pytest.mark.parametrize('seed', range(6))
+def test_a_wall_is_never_taken_for_a_person(seed):
+    rng = np.random.default_rng(100 + seed)
+    tracker = P.PersonTracker(acquire_bearing_rad=math.pi, acquire_range_m=2.5)
+    # a room corner ahead, the robot turning slowly in place: walls only, 70-80 % missing
+    for k in range(60):
+        pose = Pose2D(1.2, 1.0, 0.05 * k)
+        ranges = render(pose, (), room(2.0) + [((-2.0, 0.5), (0.0, 0.5))], rng,
+                        missing=0.7 + 0.1 * (k % 2))
+        assert tracker.update(scan_xy(ranges), k * SCAN_DT, pose) is None
+
+
+def test_tracker_keeps_a_standing_person_while_the_robot_turns():
+    tracker = P.PersonTracker()
+    rng = np.random.default_rng(11)
+    person_world = (1.0, 0.2)
+    for k in range(20):
+        pose = Pose2D(0.0, 0.0, 0.08 * k)      # 0.4 rad/s in place
+        ranges = render(pose, legs_of(*person_world), room(), rng, missing=0.5)
+        est = tracker.update(scan_xy(ranges), k * SCAN_DT, pose)
+        if k >= P.CONFIRM_SCANS + 1:
+            assert est is not None
+            local = to_local(pose, person_world)
+            # within half the leg separation: a lone leg may stand for the person a while
+            assert math.hypot(est.x_m - local[0], est.y_m - local[1]) < 0.15
+            assert math.hypot(est.vx_mps, est.vy_mps) < 0.3    # it does not walk
+
+
+def test_tracker_predict_between_scans_and_after_an_odometry_jump():
+    tracker = P.PersonTracker()
+    for k in range(6):
+        tracker.update(scan_xy(render(ORIGIN, legs_of(1.0 + 0.05 * k, 0.0))), k * SCAN_DT,
+                       ORIGIN)
+    est = tracker.predict(5 * SCAN_DT + 0.1, Pose2D(0.1, 0.0, 0.0))
+    assert est.x_m == pytest.approx(1.25 - 0.1 + 0.025, abs=0.05)   # moved with the robot
+    jumped = Pose2D(3.0, 0.0, 0.0)
+    assert tracker.update(scan_xy(render(jumped, [])), 6 * SCAN_DT, jumped) is None
+    assert tracker.track_odom is None
+
+
+def test_tracker_resets_when_time_goes_backwards():
+    tracker = P.PersonTracker()
+    for k in range(5):
+        tracker.update(scan_xy(render(ORIGIN, legs_of(1.0, 0.0))), 10.0 + k * SCAN_DT)
+    assert tracker.estimate is not None
+    assert tracker.update(scan_xy(render(ORIGIN, legs_of(1.0, 0.0))), 1.0) is None
+
+
+def test_tracker_takes_degenerate_scans():
+    tracker = P.PersonTracker()
+    for t, xy in enumerate([np.zeros((0, 2)), np.array([[np.nan, 1.0]]), np.array([[0.5, 0.5]]),
+                            np.full((5, 2), 1.0)]):
+        assert tracker.update(xy, float(t)) is None
+
+
+# --- the law -------------------------------------------------------------------------------
+
+def test_law_is_proportional_on_distance_and_bearing():
+    law = PersonLaw(follow_m=0.8, k_distance=1.0, k_bearing=2.0, feedforward=0.0)
+    v, w = law.compute(1.0, 0.0)
+    assert v == pytest.approx(0.2) and w == 0.0
+    v, w = law.compute(0.8, 0.3)
+    assert v == pytest.approx(0.0) and w == pytest.approx(0.6)
+    v, _ = law.compute(3.0, 0.0)
+    assert v == pytest.approx(law.max_linear_mps)
+    v, _ = law.compute(1.0, math.radians(100))
+    assert v == 0.0                                  # turn first, do not drive sideways
+
+
+def test_law_feeds_the_persons_speed_forward():
+    law = PersonLaw(follow_m=0.8, feedforward=1.0)
+    assert law.compute(0.8, 0.0, person_forward_mps=0.2)[0] == pytest.approx(0.2)
+
+
+def test_law_backs_off_slowly_and_never_into_something():
+    law = PersonLaw(follow_m=0.8, k_distance=1.0, max_reverse_mps=0.1, rear_margin_m=0.15)
+    assert law.compute(0.4, 0.0)[0] == pytest.approx(-0.1)
+    assert law.compute(0.4, 0.0, rear_clearance_m=0.1)[0] == 0.0
+    assert law.compute(float('nan'), 0.0) == (0.0, 0.0)
+
+
+def test_law_refuses_to_follow_closer_than_the_laser_sees():
+    with pytest.raises(ValueError):
+        PersonLaw(follow_m=MIN_FOLLOW_M - 0.05)
+
+
+def test_rear_clearance():
+    xy = np.array([[-0.5, 0.0], [-0.3, 0.5], [1.0, 0.0]])
+    assert rear_clearance(xy, 0.165) == pytest.approx(0.335)
+    assert rear_clearance(np.array([[1.0, 0.0]]), 0.165) == float('inf')
+
+
+def test_controller_params_refuse_a_follow_distance_under_0_3_m():
+    pytest.importorskip('rospy')
+    from warmup_project.controllers.base import COMMON_PARAMS
+    from warmup_project.controllers.person_follow import PersonFollow
+    from warmup_project.params import ParamError, read_params
+    table = COMMON_PARAMS + PersonFollow.PARAMS
+    p = read_params(table, {}.get, prefix='~')
+    assert p.follow_m == 0.8 and p.method == 'tracker'
+    with pytest.raises(ParamError, match='follow_m'):
+        read_params(table, {'~follow_m': 0.2}.get, prefix='~')
+    with pytest.raises(ParamError, match='method'):
+        read_params(table, {'~method': 'magic'}.get, prefix='~')
+
+
+# --- the real recordings ------------------------------------------------------------------
+
+def bags_dir():
+    root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    return os.environ.get('WARMUP_BAGS', os.path.join(root, '..', 'shared', 'bags'))
+
+
+def read_bag(name):
+    """[(time s, Scan, odom Pose2D or None)] of a recording's /scan, with the latest /odom."""
+    rosbag = pytest.importorskip('rosbag')
+    path = os.path.join(bags_dir(), name)
+    if not os.path.exists(path):
+        pytest.skip('recording %s not found (set WARMUP_BAGS to the bags folder)' % path)
+    from warmup_project.geometry import yaw_from_quaternion
+    out, pose = [], None
+    with rosbag.Bag(path) as bag:
+        for topic, msg, _ in bag.read_messages(topics=['/scan', '/odom']):
+            if topic == '/odom':
+                p, q = msg.pose.pose.position, msg.pose.pose.orientation
+                pose = Pose2D(p.x, p.y, yaw_from_quaternion(q.x, q.y, q.z, q.w))
+            else:
+                out.append((msg.header.stamp.to_sec(), neato.scan_from_msg(msg), pose))
+    return out
+
+
+def run_tracker(scans, **kwargs):
+    tracker = P.PersonTracker(**kwargs)
+    return [(t, tracker.update(s.xy, t, pose)) for t, s, pose in scans]
+
+
+def test_follow_recording_2017_person_tracked_steadily():
+    scans = read_bag('person_follow_2017-02-04.bag')
+    track = run_tracker(scans)
+    est = [e for _, e in track if e is not None]
+    assert len(est) >= 0.8 * len(track)
+    ranges = [e.range_m for e in est]
+    bearings = [e.bearing_rad for e in est]
+    assert abs(np.median(ranges) - 1.3) <= 0.2
+    assert np.all(np.abs(bearings) <= math.radians(60))
+    jumps = sum(1 for (_, a), (_, b) in zip(track, track[1:])
+                if a is not None and b is not None and math.hypot(a.x_m - b.x_m,
+                                                                  a.y_m - b.y_m) > 0.3)
+    assert jumps <= 5
+
+
+def test_follow_recording_2018_with_bumps_runs_through():
+    scans = read_bag('person_follow_bumps_2018-09-17.bag')
+    track = run_tracker(scans)
+    assert len(track) == len(scans)
+    assert any(e is not None for _, e in track)
+
+
+def test_static_robot_recording_track_follows_the_walking_person():
+    scans = read_bag('person_walk_static_robot_2017-01-30.bag')
+    t0 = scans[0][0]
+    # the scene without the person: the first 2 s, before anyone walks in
+    background = np.vstack([s.xy for t, s, _ in scans if t - t0 < 2.0])
+    # the person walks round the robot, close to it: a track may start on any side
+    track = run_tracker(scans, acquire_bearing_rad=math.pi)
+    in_walk, near = 0, 0
+    for (t, s, _), (_, est) in zip(scans, track):
+        if t - t0 < 2.0:
+            assert est is None                  # nobody there yet: no track
+        if not 11.0 <= t - t0 <= 25.0:
+            continue
+        in_walk += 1
+        if est is None or not est.seen:
+            continue
+        # the estimate is on something that is not part of the static scene: the person
+        d_bg = np.min(np.hypot(*(s.xy[:, None, :] - background[None, :, :]).transpose(2, 0, 1)),
+                      axis=1)
+        moving = s.xy[d_bg > 0.1]
+        assert len(moving) and np.min(np.hypot(*(moving - est.xy).T)) < 0.3
+        near += 1
+    assert near >= 0.15 * in_walk
+    assert sum(1 for t, e in track if 11.0 <= t - t0 <= 25.0 and e is not None) >= 0.4 * in_walk
