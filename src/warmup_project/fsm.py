@@ -113,16 +113,14 @@ class WarmupMachine(object):
         self.state_pub.publish(String(data=label))
         self.marker_pub.publish(markers.array([
             markers.text('fsm_state', 0, MARKER_FRAME, (0.0, 0.0), label, color='white',
-                         z_m=STATE_TEXT_Z_M)]))
+                         z_m=STATE_TEXT_Z_M, frame_locked=True)]))
 
     def status_line(self):
-        """One line: the state, the person's distance, the square's progress."""
-        parts = ['state %s' % self.state]
-        for name, controller in (('person', self.follow), ('square', self.square)):
-            status = getattr(controller, 'status', None)
-            if status is not None:
-                parts.append('%s: %s' % (name, status()))
-        return ' | '.join(parts)
+        """One line: the state and the active controller's status (the person's distance, or
+        the square's progress)."""
+        active = {PERSON_FOLLOW: self.follow, DRIVE_SQUARE: self.square}.get(self.state)
+        status = getattr(active, 'status', None)
+        return 'state %s%s' % (self.state, ' | ' + status() if status is not None else '')
 
     def on_shutdown(self):
         """ROS is shutting down (these hooks run while publishing still works): preempt the

@@ -101,9 +101,11 @@ def cylinder(ns, marker_id, frame, xy, radius_m, height_m=0.3, color='grey', sta
 
 
 def text(ns, marker_id, frame, xy, label, color='white', height_m=TEXT_HEIGHT_M, z_m=0.6,
-         stamp=None):
-    """Text floating at xy, z_m above the floor."""
+         stamp=None, frame_locked=False):
+    """Text floating at xy, z_m above the floor; frame_locked: rviz moves it with its frame
+    (a label above the robot in base_link)."""
     m = _base(ns, marker_id, frame, Marker.TEXT_VIEW_FACING, color, stamp)
+    m.frame_locked = frame_locked
     m.pose.position.x, m.pose.position.y, m.pose.position.z = float(xy[0]), float(xy[1]), z_m
     m.scale.z = height_m
     m.text = str(label)

@@ -24,12 +24,24 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import simtest  # noqa: E402
 
 SCREEN = '1280x900x24'
+
+
+def rgb_of(name):
+    """A markers.COLORS colour as 0-255 RGB, as rviz draws it unlit."""
+    from warmup_project.markers import COLORS
+    return tuple(int(round(255 * c)) for c in COLORS[name][:3])
+
+
 DRAW_WALL_S = 25.0          # wall time rviz gets to start and draw
 MIN_SCAN_PIXELS = 30        # red scan dots
 MIN_WALL_PIXELS = 300       # the world's walls (MarkerArray on sim/world)
 MIN_ROBOT_PIXELS = 50       # the robot's body marker
 WALL_RGB, WALL_TOL = (153, 153, 153), 8
-ROBOT_RGB, ROBOT_TOL = (50, 80, 157), 30
+ROBOT_RGB, ROBOT_TOL = rgb_of('blue'), 30          # the simulator's robot body
+PERSON_RGB, PERSON_TOL = rgb_of('green'), 30       # the follower's person estimate, the legs
+TEXT_RGB, TEXT_TOL = rgb_of('white'), 20           # the state machine's state
+MIN_PERSON_PIXELS = 30
+MIN_TEXT_PIXELS = 30
 VIEW_LEFT, VIEW_TOP, VIEW_BOTTOM = 0.3, 0.08, 0.85
 LOG_PROBLEM = re.compile(r'\[ *(ERROR|WARN)\]')
 # Debian's rviz asks rospack for a package it does not ship; not ours, not an rviz log line
@@ -107,11 +119,15 @@ class RvizTest(unittest.TestCase):
                         if LOG_PROBLEM.search(line) and not any(k in line for k in KNOWN_NOISE)]
         walls = colour_pixels(img, WALL_RGB, WALL_TOL)
         robot = colour_pixels(img, ROBOT_RGB, ROBOT_TOL)
-        rospy.loginfo('rviz_test: %d scan, %d wall, %d robot pixels; %d log problems'
-                      % (scan, walls, robot, len(problems)))
+        person = colour_pixels(img, PERSON_RGB, PERSON_TOL)
+        label = colour_pixels(img, TEXT_RGB, TEXT_TOL)
+        rospy.loginfo('rviz_test: %d scan, %d wall, %d robot, %d person, %d text pixels; '
+                      '%d log problems' % (scan, walls, robot, person, label, len(problems)))
         self.assertGreaterEqual(scan, MIN_SCAN_PIXELS, 'no laser scan drawn in %s' % out)
         self.assertGreaterEqual(walls, MIN_WALL_PIXELS, 'no world markers drawn in %s' % out)
         self.assertGreaterEqual(robot, MIN_ROBOT_PIXELS, 'no robot marker drawn in %s' % out)
+        self.assertGreaterEqual(person, MIN_PERSON_PIXELS, 'no person marker drawn in %s' % out)
+        self.assertGreaterEqual(label, MIN_TEXT_PIXELS, 'no state text drawn in %s' % out)
         self.assertEqual(problems, [], 'rviz logged: %s' % problems[:5])
 
 
