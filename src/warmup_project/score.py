@@ -70,17 +70,19 @@ RATE_WINDOW_S = 0.4      # rates from poses alone: centred difference over this 
 ScoreConfig = namedtuple('ScoreConfig', (
     'task side_m follow_m band_m distance_m wall_band_m goal_x goal_y goal_tolerance_m '
     'segments obstacles turn_rate_radps moving_mps min_side_m min_corner_deg settle_s '
-    'bump_window_s'))
+    'bump_window_s start_pose'))
 ScoreConfig.__new__.__defaults__ = (
     'any', 1.0, 0.8, 0.2, 0.5, 0.05, None, None, 0.2,
     None, None, TURN_RATE_RADPS, MOVING_MPS, MIN_SIDE_M, MIN_CORNER_DEG, SETTLE_S,
-    BUMP_WINDOW_S)
+    BUMP_WINDOW_S, None)
 ScoreConfig.__doc__ = """What the scorer judges against.
 
 task: one of TASKS; side_m (square); follow_m, band_m (person); distance_m, wall_band_m
 (wall); goal_x, goal_y (the goal in the robot's start frame, None = no goal),
 goal_tolerance_m (goal); segments (M, 4) x1 y1 x2 y2 and obstacles (K, 3) x y r of the
-world, for the wall figures (None = no world); segmentation thresholds as above."""
+world, for the wall figures (None = no world); segmentation thresholds as above;
+start_pose (x, y, yaw) in world, the frame the goal is given in (None = the first pose
+sample, which is wrong if the scorer starts after the robot has moved)."""
 
 Side = namedtuple('Side', 'i0 i1 heading_rad start_xy end_xy')
 Side.__doc__ = """A straight side: sample indices [i0, i1], chord heading, chord end points."""
@@ -496,7 +498,8 @@ class Scorer(object):
         out = dict.fromkeys(keys)
         if c.goal_x is None or c.goal_y is None or len(t) < 1:
             return out
-        gx, gy = to_parent((x[0], y[0], yaw[0]), (c.goal_x, c.goal_y))
+        start = c.start_pose if c.start_pose is not None else (x[0], y[0], yaw[0])
+        gx, gy = to_parent(start, (c.goal_x, c.goal_y))
         d = np.hypot(x - gx, y - gy)
         reached = np.flatnonzero(d <= c.goal_tolerance_m)
         out.update(goal_x_m=gx, goal_y_m=gy, final_goal_distance_m=float(d[-1]),

@@ -83,16 +83,18 @@ def _goal_coordinate(value, name):
 
 def config_from_params(p):
     """A score.ScoreConfig from the node's params (loads the world if one is named)."""
-    segments = obstacles = None
+    segments = obstacles = start_pose = None
     if p.world:
         from warmup_project.sim.world import load_world    # only the loader, no simulation
         world = load_world(p.world)
         segments, obstacles = world.segments, world.obstacles
+        start_pose = tuple(world.robot_start)
     return score.ScoreConfig(
         task=p.task, side_m=p.side_m, follow_m=p.follow_m, band_m=p.band_m,
         distance_m=p.distance_m, wall_band_m=p.wall_band_m,
         goal_x=_goal_coordinate(p.goal_x, 'goal_x'), goal_y=_goal_coordinate(p.goal_y, 'goal_y'),
         goal_tolerance_m=p.goal_tolerance_m, segments=segments, obstacles=obstacles,
+        start_pose=start_pose,
         turn_rate_radps=p.turn_rate_radps, moving_mps=p.moving_mps, min_side_m=p.min_side_m,
         min_corner_deg=p.min_corner_deg, settle_s=p.settle_s, bump_window_s=p.bump_window_s)
 

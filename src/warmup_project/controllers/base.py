@@ -100,7 +100,10 @@ class Controller(object):
                 p.x, p.y, yaw)
             return
         now_s = rospy.get_time()
-        pose = self._odom.update(now_s, Pose2D(p.x, p.y, yaw))
+        # jumps are judged against the time the pose was true (its stamp), not its arrival:
+        # a node that lags receives two poses close together that were measured far apart
+        stamp_s = msg.header.stamp.to_sec() or now_s
+        pose = self._odom.update(stamp_s, Pose2D(p.x, p.y, yaw))
         if pose is None:
             rospy.logwarn_throttle(WARN_PERIOD_S, '%s: odometry jumped to (%.2f, %.2f); held '
                                    'back until it is confirmed' % (self.NAME, p.x, p.y))

@@ -1,0 +1,82 @@
+<!-- Obstacle avoidance: drive to a goal (relative to the start) through obstacles on a potential field.
+     roslaunch warmup_project obstacle_avoid.launch sim:=true                     the obstacles world
+     roslaunch warmup_project obstacle_avoid.launch sim:=true method:=baseline    the original's plain field
+     roslaunch warmup_project obstacle_avoid.launch sim:=true world:=$(rospack find warmup_project)/worlds/fields/field_03.yaml
+         goal_file:=$(rospack find warmup_project)/worlds/fields/goals/field_03.yaml
+     roslaunch warmup_project obstacle_avoid.launch goal_x:=2.0 goal_y:=0.5      on a real Neato's driver -->
+<launch>
+  <arg name="sim" default="false" doc="start neato_sim; false: a real robot's driver is running"/>
+  <arg name="world" default="obstacles" doc="world name in worlds/ or a YAML path"/>
+  <arg name="rviz" default="false" doc="start rviz with rviz/warmup.rviz"/>
+  <arg name="speed" default="1" doc="simulator real-time factor"/>
+  <arg name="seed" default="1" doc="simulator noise seed"/>
+  <arg name="noise" default="true" doc="simulator sensor noise"/>
+  <arg name="score" default="false" doc="judge the run by ground truth (sim only): scorer node, figures on score/figures"/>
+  <arg name="result" default="" doc="with score: a JSON file for the figures at shutdown"/>
+
+  <arg name="goal_file" default="" doc="a YAML file with goal_x and goal_y (worlds/fields/goals/); overrides goal_x, goal_y"/>
+  <arg name="goal_x" default="3.5" doc="goal ahead of the start pose, m (the obstacles world's goal)"/>
+  <arg name="goal_y" default="0.0" doc="goal left of the start pose, m"/>
+  <arg name="goal_tolerance_m" default="0.15" doc="done within this of the goal (by odometry), m"/>
+  <arg name="method" default="improved" doc="improved, or baseline (the original's plain field)"/>
+  <arg name="attract_gain" default="1.0" doc="attraction far from the goal"/>
+  <arg name="attract_scale_m" default="0.5" doc="attraction = gain * tanh(distance / scale), m"/>
+  <arg name="repel_gain" default="0.35" doc="repulsion per unit of 1/clearance"/>
+  <arg name="influence_m" default="1.0" doc="obstacle points nearer than this repel, m"/>
+  <arg name="corridor_margin_m" default="0.09" doc="improved: the corridor is the body plus this each side, m"/>
+  <arg name="ahead_m" default="1.0" doc="improved: how far ahead the corridor is checked, m"/>
+  <arg name="memory_s" default="1.0" doc="improved: obstacle points are remembered this long, s"/>
+  <arg name="stuck_window_s" default="4.0" doc="improved: progress is judged over this, s"/>
+  <arg name="stuck_progress_m" default="0.15" doc="improved: less progress over the window is a local minimum, m"/>
+  <arg name="follow_m" default="0.45" doc="improved: escape keeps the boundary this far, m"/>
+  <arg name="escape_max_s" default="20.0" doc="improved: longest escape, s"/>
+  <arg name="cruise_mps" default="0.25" doc="forward speed with the way clear, m/s"/>
+  <arg name="turn_gain" default="2.0" doc="turn rate per rad of bearing to the force"/>
+  <arg name="backoff_s" default="0.6" doc="improved: on a bump, back off this long, s"/>
+  <arg name="bump_turn_s" default="0.8" doc="improved: then turn away this long, s"/>
+  <arg name="rate_hz" default="10.0" doc="control loop rate, Hz"/>
+
+  <include if="$(arg sim)" file="$(find warmup_project)/launch/sim.launch">
+    <arg name="world" value="$(arg world)"/>
+    <arg name="speed" value="$(arg speed)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="noise" value="$(arg noise)"/>
+    <arg name="rviz" value="$(arg rviz)"/>
+  </include>
+  <node if="$(eval not sim and rviz)" pkg="rviz" type="rviz" name="rviz"
+        args="-d $(find warmup_project)/rviz/warmup.rviz"/>
+
+  <!-- not required: at the goal the node ends and the simulator stays up -->
+  <node pkg="warmup_project" type="obstacle_avoid" name="obstacle_avoid" output="screen">
+    <param unless="$(eval goal_file != '')" name="goal_x" value="$(arg goal_x)"/>
+    <param unless="$(eval goal_file != '')" name="goal_y" value="$(arg goal_y)"/>
+    <rosparam if="$(eval goal_file != '')" command="load" file="$(arg goal_file)"/>
+    <param name="goal_tolerance_m" value="$(arg goal_tolerance_m)"/>
+    <param name="method" value="$(arg method)"/>
+    <param name="attract_gain" value="$(arg attract_gain)"/>
+    <param name="attract_scale_m" value="$(arg attract_scale_m)"/>
+    <param name="repel_gain" value="$(arg repel_gain)"/>
+    <param name="influence_m" value="$(arg influence_m)"/>
+    <param name="corridor_margin_m" value="$(arg corridor_margin_m)"/>
+    <param name="ahead_m" value="$(arg ahead_m)"/>
+    <param name="memory_s" value="$(arg memory_s)"/>
+    <param name="stuck_window_s" value="$(arg stuck_window_s)"/>
+    <param name="stuck_progress_m" value="$(arg stuck_progress_m)"/>
+    <param name="follow_m" value="$(arg follow_m)"/>
+    <param name="escape_max_s" value="$(arg escape_max_s)"/>
+    <param name="cruise_mps" value="$(arg cruise_mps)"/>
+    <param name="turn_gain" value="$(arg turn_gain)"/>
+    <param name="backoff_s" value="$(arg backoff_s)"/>
+    <param name="bump_turn_s" value="$(arg bump_turn_s)"/>
+    <param name="rate_hz" value="$(arg rate_hz)"/>
+  </node>
+
+  <node if="$(arg score)" pkg="warmup_project" type="score" name="score" output="screen">
+    <param name="task" value="goal"/>
+    <param name="world" value="$(arg world)"/>
+    <param unless="$(eval goal_file != '')" name="goal_x" value="$(arg goal_x)"/>
+    <param unless="$(eval goal_file != '')" name="goal_y" value="$(arg goal_y)"/>
+    <rosparam if="$(eval goal_file != '')" command="load" file="$(arg goal_file)"/>
+    <param name="result" value="$(arg result)"/>
+  </node>
+</launch>

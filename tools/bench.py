@@ -1,0 +1,276 @@
+#!/usr/bin/python3
+"""The project's benchmark: prints figures, asserts nothing (tests assert; this measures).
+
+    make bench                         (or: source ws/devel/setup.bash; tools/bench.py)
+    tools/bench.py --only perception   one part: perception, latency, behaviours, speed
+
+1. perception: compute time of each perception step per scan, on every scan of the real
+   recordings (pure code, no ROS): median and 99th percentile, ms.
+2. latency: scan-to-cmd_vel latency of each controller in the simulator at speed 1: from a
+   scan's arrival to the next command (wall ms), median and 99th percentile.
+3. behaviours: the acceptance figures of ours and of the original's baselines, side by side,
+   from the scorer (ground truth), seeds 1 to 5.
+4. speed: the simulator with one controller and the scorer at speed 1, 10, 20 and as fast as
+   it goes: the real-time factor achieved and the square's figures at each (they should not
+   change with the speed).
+Each simulated run is a roslaunch on a private port plus a small client process; the
+figures come back as JSON on the client's stdout.
+"""
+import argparse
+import glob
+import json
+import os
+import random
+import signal
+import subprocess
+import sys
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, 'src'))
+BAGS = os.environ.get('WARMUP_BAGS') or os.path.join(ROOT, '..', 'shared', 'bags')
+SEEDS = (1, 2, 3, 4, 5)
+START_WALL_S = 60.0
+
+
+def percentile(values, q):
+    import numpy as np
+    return float(np.percentile(values, q)) if len(values) else float('nan')
+
+
+# --- 1. perception on the recordings ---------------------------------------------------
+
+def bench_perception():
+    import rosbag
+    from warmup_project import neato
+    from warmup_project.perception.field import PotentialField
+    from warmup_project.perception.person import CentroidBaseline, PersonTracker
+    from warmup_project.perception.wall import WallFinder
+    steps = {'wall fit (WallFinder)': WallFinder().compute,
+             'person tracker (PersonTracker)': None,
+             'person baseline (CentroidBaseline)': None,
+             'obstacle field (PotentialField)': None}
+    times = {k: [] for k in steps}
+    field = PotentialField()
+    scans = 0
+    for path in sorted(glob.glob(os.path.join(BAGS, '*.bag'))):
+        tracker, baseline = PersonTracker(), CentroidBaseline()
+        with rosbag.Bag(path) as bag:
+            for _, msg, stamp in bag.read_messages(topics=['/scan']):
+                scan = neato.scan_from_msg(msg)
+                t = stamp.to_sec()
+                scans += 1
+                for name, call in (
+                        ('wall fit (WallFinder)', lambda: steps['wall fit (WallFinder)'](scan.xy)),
+                        ('person tracker (PersonTracker)', lambda: tracker.update(scan.xy, t)),
+                        ('person baseline (CentroidBaseline)', lambda: baseline.update(scan.xy, t)),
+                        ('obstacle field (PotentialField)',
+                         lambda: field.compute(scan.xy, (3.0, 0.0)))):
+                    t0 = time.perf_counter()
+                    call()
+                    times[name].append(1000.0 * (time.perf_counter() - t0))
+    lines = ['| perception step | median ms | p99 ms |', '|---|---|---|']
+    for name, ms in times.items():
+        lines.append('| %s | %.2f | %.2f |' % (name, percentile(ms, 50), percentile(ms, 99)))
+    return 'On %d scans of the recordings:\n\n' % scans + '\n'.join(lines)
+
+
+# --- simulated runs ------------------------------------------------------------------------
+
+def free_port():
+    import socket
+    s = socket.socket()
+    s.bind(('127.0.0.1', 0))
+    port = s.getsockname()[1]
+    s.close()
+    return port
+
+
+def run_sim(launch, args, client_args, timeout_wall_s):
+    """roslaunch LAUNCH ARGS on a private master, run the client, return its JSON."""
+    port = free_port()
+    env = dict(os.environ, ROS_MASTER_URI='http://localhost:%d' % port,
+               ROS_HOME=os.path.join(ROOT, 'artifacts', 'bench_ros_home'))
+    cmd = ['roslaunch', '-p', str(port), 'warmup_project', launch] + \
+          ['%s:=%s' % kv for kv in args.items()]
+    launcher = subprocess.Popen(cmd, env=env, stdout=subprocess.DEVNULL,
+                                stderr=subprocess.DEVNULL, start_new_session=True)
+    try:
+        out = subprocess.run([sys.executable, os.path.abspath(__file__), '--client'] +
+                             client_args, env=env, stdout=subprocess.PIPE,
+                             stderr=subprocess.PIPE, universal_newlines=True,
+                             timeout=timeout_wall_s + START_WALL_S)
+        if out.returncode != 0:
+            return {'error': out.stderr.strip().splitlines()[-1:] or ['client failed']}
+        return json.loads(out.stdout.strip().splitlines()[-1])
+    except subprocess.TimeoutExpired:
+        return {'error': 'timed out'}
+    finally:
+        os.killpg(launcher.pid, signal.SIGINT)
+        try:
+            launcher.wait(20)
+        except subprocess.TimeoutExpired:
+            os.killpg(launcher.pid, signal.SIGKILL)
+
+
+def client(argv):
+    """Runs inside the launched system: waits, measures, prints one JSON line."""
+    p = argparse.ArgumentParser()
+    p.add_argument('--client', action='store_true')
+    p.add_argument('--sim-s', type=float, required=True)
+    p.add_argument('--until-node-exits', default='')
+    p.add_argument('--latency', action='store_true')
+    a = p.parse_args(argv)
+    import rosgraph
+    import rospy
+    from geometry_msgs.msg import Twist
+    from sensor_msgs.msg import LaserScan
+    from std_srvs.srv import Trigger
+    master = rosgraph.Master('/bench_client')
+    deadline = time.time() + START_WALL_S
+    while True:     # rospy reads /use_sim_time once, at init_node: wait for the launch to set it
+        try:
+            if master.getParam('/use_sim_time'):
+                break
+        except Exception:   # the master is not up yet, or the param is not set yet
+            pass
+        if time.time() > deadline:
+            raise SystemExit('no /use_sim_time on the master')
+        time.sleep(0.1)
+    rospy.init_node('bench_client', anonymous=True, disable_signals=True)
+    rospy.wait_for_service('score/report', timeout=START_WALL_S)
+    deadline = time.time() + START_WALL_S
+    while rospy.get_time() == 0.0 and time.time() < deadline:
+        time.sleep(0.01)
+    scans, lat = [], []
+
+    def on_scan(_):
+        scans.append(time.time())
+
+    def on_cmd(_):
+        now = time.time()
+        while scans:
+            lat.append(1000.0 * (now - scans.pop(0)))
+    if a.latency:
+        rospy.Subscriber('scan', LaserScan, on_scan, queue_size=10)
+        rospy.Subscriber('cmd_vel', Twist, on_cmd, queue_size=10)
+    def node_alive(name):
+        try:
+            master.lookupNode('/' + name)
+            return True
+        except rosgraph.MasterError:
+            return False
+    wall0, sim0 = time.time(), rospy.get_time()
+    while rospy.get_time() - sim0 < a.sim_s:
+        if a.until_node_exits and not node_alive(a.until_node_exits):
+            break
+        time.sleep(0.05)
+    wall, sim = time.time() - wall0, rospy.get_time() - sim0
+    figures = json.loads(rospy.ServiceProxy('score/report', Trigger)().message)
+    out = {'rtf': sim / wall if wall > 0 else None, 'sim_s': sim, 'figures': figures}
+    if a.latency:
+        out['latency_ms'] = [percentile(lat, 50), percentile(lat, 99)]
+    print(json.dumps(out))
+
+
+# --- 2., 3., 4. ------------------------------------------------------------------------
+
+BEHAVIOURS = [
+    # (label, launch, args, sim seconds, node that ends when done or '', figure keys)
+    ('square, ours', 'drive_square.launch', {}, 40.0, 'drive_square',
+     ('closure_error_m', 'corners_deg', 'sides_m', 'square_time_s', 'bumps')),
+    ('wall, ours', 'wall_follow.launch', {}, 90.0, '',
+     ('wall_distance_m', 'wall_within_band_fraction', 'wall_heading_error_deg', 'corners',
+      'bumps')),
+    ('person, ours', 'person_follow.launch', {'method': 'tracker'}, 60.0, '',
+     ('person_distance_m', 'person_within_band_fraction', 'person_losses', 'bumps')),
+    ('person, original baseline', 'person_follow.launch', {'method': 'baseline'}, 60.0, '',
+     ('person_distance_m', 'person_within_band_fraction', 'person_losses', 'bumps')),
+    ('obstacles, ours', 'obstacle_avoid.launch', {'method': 'improved'}, 60.0,
+     'obstacle_avoid', ('goal_reached', 'time_to_goal_s', 'final_goal_distance_m', 'bumps')),
+    ('obstacles, original baseline', 'obstacle_avoid.launch', {'method': 'baseline'}, 60.0,
+     'obstacle_avoid', ('goal_reached', 'time_to_goal_s', 'final_goal_distance_m', 'bumps')),
+]
+
+
+def fmt(v):
+    if isinstance(v, float):
+        return '%.3g' % v
+    if isinstance(v, list):
+        return '[' + ', '.join(fmt(x) for x in v) + ']'
+    return str(v)
+
+
+def bench_latency():
+    lines = ['| controller | scan to cmd_vel, median ms | p99 ms |', '|---|---|---|']
+    for label, launch, args, sim_s, node, _ in BEHAVIOURS:
+        if 'baseline' in label or 'square' in label:
+            continue        # the square runs on odometry alone
+        r = run_sim(launch, dict(args, sim='true', score='true', speed=1, seed=1),
+                    ['--sim-s', '20', '--latency'], 40)
+        med, p99 = r.get('latency_ms', [float('nan')] * 2)
+        lines.append('| %s | %.0f | %.0f |' % (label.split(',')[0], med, p99))
+    return '\n'.join(lines)
+
+
+def bench_behaviours(speed):
+    lines = ['| run | seeds | figures (median over seeds where numeric; per seed otherwise) |',
+             '|---|---|---|']
+    for label, launch, args, sim_s, node, keys in BEHAVIOURS:
+        per_seed = []
+        for seed in SEEDS:
+            r = run_sim(launch, dict(args, sim='true', score='true', speed=speed, seed=seed),
+                        ['--sim-s', str(sim_s), '--until-node-exits', node], sim_s / speed + 30)
+            per_seed.append(r.get('figures', {}))
+        cells = []
+        for k in keys:
+            vals = [f.get(k) for f in per_seed]
+            nums = [v for v in vals if isinstance(v, (int, float)) and not isinstance(v, bool)]
+            if len(nums) == len(vals) and nums:
+                cells.append('%s %s (%s..%s)' % (k, fmt(percentile(nums, 50)), fmt(min(nums)),
+                                                fmt(max(nums))))
+            else:
+                cells.append('%s %s' % (k, ' / '.join(fmt(v) for v in vals)))
+        lines.append('| %s | %d | %s |' % (label, len(SEEDS), '; '.join(cells)))
+    return '\n'.join(lines)
+
+
+def bench_speed():
+    lines = ['| ~speed asked | real-time factor achieved (wall follower + scorer + sim) | '
+             'wall distance m, in band | square closure m | square corners deg |',
+             '|---|---|---|---|---|']
+    for speed in (1, 10, 20, 0):
+        wall = run_sim('wall_follow.launch', dict(sim='true', score='true', speed=speed, seed=1),
+                       ['--sim-s', '60'], 90)
+        square = run_sim('drive_square.launch', dict(sim='true', score='true', speed=speed,
+                                                     seed=1),
+                         ['--sim-s', '40', '--until-node-exits', 'drive_square'], 60)
+        wf, sf = wall.get('figures', {}), square.get('figures', {})
+        lines.append('| %s | %s | %s, %s | %s | %s |' % (
+            speed or 'as fast as possible', fmt(wall.get('rtf')), fmt(wf.get('wall_distance_m')),
+            fmt(wf.get('wall_within_band_fraction')), fmt(sf.get('closure_error_m')),
+            fmt(sf.get('corners_deg'))))
+    return ('Seed 1, one controller and the scorer with the simulator; the figures should not '
+            'change with the speed:\n\n' + '\n'.join(lines))
+
+
+def main():
+    if '--client' in sys.argv:
+        return client(sys.argv[1:])
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument('--only', choices=('perception', 'latency', 'behaviours', 'speed'))
+    p.add_argument('--speed', type=float, default=10.0, help='speed factor of the behaviour runs')
+    a = p.parse_args()
+    random.seed(0)
+    parts = [('perception', bench_perception), ('latency', bench_latency),
+             ('behaviours', lambda: bench_behaviours(a.speed)), ('speed', bench_speed)]
+    print('# warmup_project benchmark (%s, %d cores)\n' % (os.uname().nodename, os.cpu_count()))
+    for name, fn in parts:
+        if a.only and a.only != name:
+            continue
+        t0 = time.time()
+        print('## %s\n\n%s\n\n(%.0f s)\n' % (name, fn(), time.time() - t0), flush=True)
+
+
+if __name__ == '__main__':
+    sys.exit(main())
