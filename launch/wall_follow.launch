@@ -9,6 +9,7 @@
   <arg name="speed" default="1" doc="simulator real-time factor"/>
   <arg name="seed" default="1" doc="simulator noise seed"/>
   <arg name="noise" default="true" doc="simulator sensor noise"/>
+  <arg name="guard" default="true" doc="put cmd_guard between the controller and the robot"/>
 
   <arg name="distance_m" default="0.5" doc="distance to keep from the wall, m"/>
   <arg name="side" default="auto" doc="left, right, or auto (the side of the nearest wall at start)"/>
@@ -29,7 +30,10 @@
   <node if="$(eval not sim and rviz)" pkg="rviz" type="rviz" name="rviz"
         args="-d $(find warmup_project)/rviz/warmup.rviz"/>
 
+  <include if="$(arg guard)" file="$(find warmup_project)/launch/guard.launch"/>
+
   <node pkg="warmup_project" type="wall_follow" name="wall_follow" output="screen" required="true">
+    <remap if="$(arg guard)" from="cmd_vel" to="cmd_vel_in"/>
     <param name="distance_m" value="$(arg distance_m)"/>
     <param name="side" value="$(arg side)"/>
     <param name="linear_mps" value="$(arg linear_mps)"/>

@@ -17,7 +17,8 @@ and, after rospy.init_node(...):
     bumps = simtest.Recorder('bump', Int8MultiArray)
     simtest.press_bump()
 
-Time: everything here counts sim time (rospy.sleep with /use_sim_time) except the
+Time: everything here counts sim time (rospy.sleep with /use_sim_time; a clock going backwards
+does not end a sleep_sim early) except the
 `timeout_wall_s` of the wait functions, which count wall time so that a stopped
 clock fails a test instead of hanging it. Every launch file sets /use_sim_time, so
 the test node runs on sim time too.
@@ -63,8 +64,17 @@ def wait_until(predicate, timeout_wall_s=DEFAULT_WAIT_WALL_S, what='condition'):
 
 
 def sleep_sim(seconds):
-    """Sleep this many seconds of sim time."""
-    rospy.sleep(rospy.Duration.from_sec(seconds))
+    """Sleep this many seconds of sim time; if the clock goes backwards meanwhile (neato_sim's
+    clock_back fault), the sleep carries on from the new time for what was left."""
+    left = float(seconds)
+    while left > 0.0:
+        start = rospy.get_time()
+        try:
+            rospy.sleep(rospy.Duration.from_sec(left))
+            return
+        except rospy.ROSTimeMovedBackwardsException:
+            left -= max(0.0, rospy.get_time() - start)    # time before the jump is not known
+            left = max(0.0, left - POLL_WALL_S)
 
 
 def reset_sim():

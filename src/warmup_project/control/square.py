@@ -103,9 +103,13 @@ class SquareSequencer(object):
         """One control step at the given odometry pose (x, y, yaw).
 
         Returns (state, linear_mps, angular_radps); state is the state after this step.
+        A non-finite pose gives a stop and changes nothing.
         A CALC state passes straight on to its MOVE state within the same step.
         """
-        x, y, yaw = float(pose[0]), float(pose[1]), wrap_angle(float(pose[2]))
+        x, y, yaw = float(pose[0]), float(pose[1]), float(pose[2])
+        if not (math.isfinite(x) and math.isfinite(y) and math.isfinite(yaw)):
+            return self.state, 0.0, 0.0     # a pose that is no pose: stop, plan unchanged
+        yaw = wrap_angle(yaw)
         if self.corners is None:
             self.corners, self.headings = plan_polygon((x, y, yaw), self.config.side_m,
                                                        self.config.sides, self.turn_sign)

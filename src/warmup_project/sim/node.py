@@ -11,6 +11,8 @@ Parameters (private, read once at start; a bad one is fatal, named in the log):
   ~no_return      'zero'   what a missing beam reads: 'zero' (0.0, the robot) or 'inf' (Gazebo)
   ~cmd_timeout_s  0.0      stop when no command came for this long (sim s); 0 = never (the driver)
   ~tick_s         0.01     simulation step, sim s, in (0, 0.05]
+  ~faults         []       faults on a schedule: a list of {at_s, fault, duration_s, arg}
+                           (sim/faults.py lists the faults, their defaults and what each does)
 
 Subscribed (relative names, so remappable):
   cmd_vel  geometry_msgs/Twist           the driver's arithmetic (neato.wheel_speeds); kept until
@@ -18,6 +20,9 @@ Subscribed (relative names, so remappable):
                                          absurd values are refused with a throttled warning
   raw_vel  std_msgs/Float32MultiArray    [left, right] wheel speeds, m/s, scaled down together
                                          to the wheels' 0.3 m/s like cmd_vel
+  sim/fault  std_msgs/String             a fault to inject now: "NAME [DURATION_S] [ARG]", or
+                                         "clear" (grammar and faults: sim/faults.py); a command
+                                         that cannot be read is logged and ignored
 Published:
   /clock                 rosgraph_msgs/Clock  every tick (launch files set /use_sim_time)
   odom                   nav_msgs/Odometry    ~20 Hz, odom -> base_link, pose covariance 0.1 x,y,z
@@ -33,12 +38,22 @@ Published:
   sim/person             geometry_msgs/PoseStamped  the person's centre in world (if any), with odom
   sim/world              visualization_msgs/MarkerArray  latched: walls, obstacles, the robot body
   sim/person_marker      visualization_msgs/Marker  the legs, with each scan
+  sim/contact            std_msgs/Int8MultiArray  the switches closed by the body touching something
+                         (no injected fault, no sim/press_bump tap), with odom: what a test
+                         judges real contacts by
+  sim/faults             std_msgs/String, latched  the active faults ('none', or e.g.
+                         'laser_blind 3 s'), on every change
+Faults (sim/fault, ~faults) act only where sensor data leaves: publish_odometry, publish_scan
+and the clock; ground truth, sim/contact and the physics are never touched.
 Services:
   reset_odom      std_srvs/Empty    odometry and encoders to zero (the driver's)
   sim/reset       std_srvs/Empty    robot, odometry, person back to the start, command zeroed;
-                                    sim time goes on forward
+                                    sim time goes on forward (unlike Gazebo's reset_simulation:
+                                    every test and recorder can keep its time base; the
+                                    clock_back fault makes time go backwards on purpose)
   sim/press_bump  std_srvs/Trigger  both front switches closed for 0.2 s of sim time
-Sim time starts at 0 and advances tick by tick; with ~speed > 0 it follows the wall clock
+Sim time starts at 0 and advances tick by tick (a clock_back fault moves the published clock
+back, a clock_stop fault pauses it); with ~speed > 0 it follows the wall clock
 times the speed (when the machine cannot keep up, it runs as fast as it can without bursts).
 """
 import math
@@ -49,19 +64,20 @@ import time
 import numpy as np
 import rospy
 import tf2_ros
-from geometry_msgs.msg import Point, PoseStamped, TransformStamped, Twist
+from geometry_msgs.msg import PoseStamped, TransformStamped, Twist
 from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import LaserScan, PointCloud2, PointField
-from std_msgs.msg import ColorRGBA, Float32MultiArray, Int8MultiArray
+from std_msgs.msg import Float32MultiArray, Int8MultiArray, String
 from std_srvs.srv import Empty, EmptyResponse, Trigger, TriggerResponse
 from visualization_msgs.msg import Marker, MarkerArray
 
-from warmup_project import neato
-from warmup_project.geometry import quaternion_from_yaw
+from warmup_project import markers, neato
+from warmup_project.geometry import Pose2D, compose, inverse, quaternion_from_yaw
+from warmup_project.sim import faults as sim_faults
 from warmup_project.sim.laser import Laser
 from warmup_project.sim.person import Person
-from warmup_project.sim.robot import Robot
+from warmup_project.sim.robot import Robot, switches_for_bearing
 from warmup_project.sim.world import WorldError, load_world
 
 WORLD_FRAME = 'world'
@@ -79,8 +95,8 @@ ABSURD_ANGULAR_RADPS = 100.0
 WARN_PERIOD_S = 2.0
 NO_RETURN_VALUES = {'zero': 0.0, 'inf': math.inf}
 WALL_HEIGHT_M = 0.4
-LINE_WIDTH_M = 0.03
-PERSON_HEIGHT_M = 0.8
+NOSE_WIDTH_M = 0.03
+PAUSE_POLL_WALL_S = 0.05        # how often a clock_stop pause checks for shutdown
 
 
 class ParamError(ValueError):
@@ -126,7 +142,17 @@ def read_params():
                              'seconds >= 0, 0 = no timeout'),
         tick_s=_param('tick_s', 0.01, float, lambda v: 0.0 < v <= MAX_TICK_S,
                       'seconds in (0, %g]' % MAX_TICK_S),
+        faults=_faults_param(),
     )
+
+
+def _faults_param():
+    raw = rospy.get_param('~faults', [])
+    try:
+        return sim_faults.faults_from_param(raw)
+    except sim_faults.FaultError as err:
+        raise ParamError('~faults: %s (want a list of {at_s >= 0, fault in %s, duration_s, arg})'
+                         % (err, '|'.join(sorted(sim_faults.FAULTS))))
 
 
 class NeatoSim(object):
@@ -137,7 +163,8 @@ class NeatoSim(object):
         self.world = world
         self.tick_s = params['tick_s']
         self.tick_ns = int(round(self.tick_s * NS_PER_S))   # stamps from integers: no float drift
-        robot_seed, laser_seed = np.random.SeedSequence(params['seed']).spawn(2)
+        # spawn(3)'s first two children are spawn(2)'s: adding the fault stream changes no run
+        robot_seed, laser_seed, fault_seed = np.random.SeedSequence(params['seed']).spawn(3)
         self.robot = Robot(world, np.random.default_rng(robot_seed), noise=params['noise'])
         self.laser = Laser(np.random.default_rng(laser_seed), noise=params['noise'],
                            no_return=NO_RETURN_VALUES[params['no_return']])
@@ -149,6 +176,10 @@ class NeatoSim(object):
         self.wheels_cmd = (0.0, 0.0)
         self.last_cmd_s = 0.0
         self.world_to_odom = world.robot_start
+        self.faults = sim_faults.FaultSchedule(params.get('faults', ()))
+        self.fault_rng = np.random.default_rng(fault_seed)
+        self.back_ticks = 0             # how far clock_back faults moved the published clock
+        self.pause_wall_s = 0.0         # a clock_stop fault waiting to pause the loop
 
         self.clock_pub = rospy.Publisher('/clock', Clock, queue_size=10)
         self.odom_pub = rospy.Publisher('odom', Odometry, queue_size=10)
@@ -162,10 +193,13 @@ class NeatoSim(object):
         self.world_pub = rospy.Publisher('sim/world', MarkerArray, queue_size=1, latch=True)
         self.person_pub = rospy.Publisher('sim/person', PoseStamped, queue_size=10)
         self.person_marker_pub = rospy.Publisher('sim/person_marker', Marker, queue_size=2)
+        self.contact_pub = rospy.Publisher('sim/contact', Int8MultiArray, queue_size=10)
+        self.faults_pub = rospy.Publisher('sim/faults', String, queue_size=10, latch=True)
         self.tf = tf2_ros.TransformBroadcaster()
         self.tf_static = tf2_ros.StaticTransformBroadcaster()
         rospy.Subscriber('cmd_vel', Twist, self.on_cmd_vel, queue_size=10)
         rospy.Subscriber('raw_vel', Float32MultiArray, self.on_raw_vel, queue_size=10)
+        rospy.Subscriber('sim/fault', String, self.on_fault, queue_size=20)
         rospy.Service('reset_odom', Empty, self.on_reset_odom)
         rospy.Service('sim/reset', Empty, self.on_reset)
         rospy.Service('sim/press_bump', Trigger, self.on_press_bump)
@@ -179,8 +213,8 @@ class NeatoSim(object):
         return self.ticks * self.tick_s
 
     def stamp(self):
-        """Sim time now as a rospy.Time, exact to the nanosecond."""
-        ns = self.ticks * self.tick_ns
+        """Published sim time now as a rospy.Time, exact to the nanosecond."""
+        ns = (self.ticks - self.back_ticks) * self.tick_ns
         return rospy.Time(ns // NS_PER_S, ns % NS_PER_S)
 
     # --- commands and services (other threads) ------------------------------------------------
@@ -210,12 +244,30 @@ class NeatoSim(object):
             self.wheels_cmd = (left_mps, right_mps)
             self.last_cmd_s = self.now_s
 
+    def on_fault(self, msg):
+        with self.lock:
+            try:
+                fault = self.faults.command(self.now_s, msg.data)
+            except sim_faults.FaultError as err:
+                rospy.logwarn('neato_sim: fault command %r refused: %s' % (msg.data, err))
+                return
+        if fault == sim_faults.CLEAR:
+            rospy.loginfo('neato_sim: every fault cleared at %.2f s' % self.now_s)
+
     def on_reset_odom(self, _req):
         with self.lock:
-            self.robot.reset_odom()
-            self.world_to_odom = self.robot.pose    # odom's origin is where the robot is now
+            self.reset_odom_locked()
         self.publish_static()
         return EmptyResponse()
+
+    def reset_odom_locked(self):
+        self.robot.reset_odom()
+        self.world_to_odom = self.robot.pose    # odom's origin is where the robot is now
+
+    def set_odom_locked(self, odom_pose):
+        """Move the odometry pose (a jump of the odometry frame); world -> odom follows."""
+        self.robot.odom_pose = Pose2D(*odom_pose)
+        self.world_to_odom = compose(self.robot.pose, inverse(self.robot.odom_pose))
 
     def on_reset(self, _req):
         with self.lock:
@@ -248,10 +300,23 @@ class NeatoSim(object):
                 if lag_s > MAX_CATCHUP_S:       # cannot keep up: carry on from here, no burst
                     wall_start += lag_s
             self.step()
+            if self.pause_wall_s > 0.0:         # clock_stop: nothing moves, no clock
+                paused = self.pause(self.pause_wall_s)
+                self.pause_wall_s = 0.0
+                wall_start += paused
+
+    def pause(self, wall_s):
+        """Publish nothing for wall_s wall seconds (or until shutdown); the wall s paused."""
+        start = time.monotonic()
+        while not rospy.is_shutdown() and time.monotonic() - start < wall_s:
+            time.sleep(min(PAUSE_POLL_WALL_S, max(0.0, wall_s - (time.monotonic() - start))))
+        return time.monotonic() - start
 
     def step(self):
         """One tick: command, person, robot, then whatever messages are due."""
+        restatic = False
         with self.lock:
+            restatic = self.apply_fault_events(self.faults.update(self.now_s))
             timeout = self.p['cmd_timeout_s']
             if timeout > 0.0 and self.now_s - self.last_cmd_s > timeout:
                 self.wheels_cmd = (0.0, 0.0)
@@ -267,18 +332,49 @@ class NeatoSim(object):
                 self.publish_odometry(stamp)
             if self.ticks % self.scan_every == 0:
                 self.publish_scan(stamp, legs)
+            if self.faults.changed:
+                self.faults.changed = False
+                self.faults_pub.publish(String(data=self.faults.describe()))
+        if restatic:
+            self.publish_static()
         self.clock_msg.clock = stamp
         self.clock_pub.publish(self.clock_msg)
+
+    def apply_fault_events(self, started):
+        """The one-shot faults that started this tick; True if world -> odom changed."""
+        restatic = False
+        for f in started:
+            rospy.loginfo('neato_sim: fault started at %.2f s: %s' % (self.now_s, f.describe()))
+            if f.name == 'odom_reset':
+                self.reset_odom_locked()
+                restatic = True
+            elif f.name == 'odom_jump':
+                self.set_odom_locked(sim_faults.jumped_pose(self.robot.odom_pose, f.arg))
+                restatic = True
+            elif f.name == 'clock_back':
+                self.back_ticks += sim_faults.clock_back_ticks(f, self.ticks - self.back_ticks,
+                                                               self.tick_s)
+            elif f.name == 'clock_stop':
+                self.pause_wall_s = f.duration_s
+        return restatic
 
     # --- outgoing messages: the one place where sensor data leaves the simulator ----------------
 
     def publish_odometry(self, stamp):
         r = self.robot
-        self.odom_pub.publish(_odometry(stamp, neato.ODOM_FRAME, r.odom_pose,
-                                        r.odom_twist_mps_radps, POSE_COVARIANCE))
-        self.tf.sendTransform(_transform(stamp, neato.ODOM_FRAME, neato.BASE_FRAME, r.odom_pose))
+        (x, y, q), tf_ok = sim_faults.odom_message_fields(self.faults, self.now_s, r.odom_pose)
+        odom = _odometry(stamp, neato.ODOM_FRAME, (x, y, r.odom_pose.yaw),
+                         r.odom_twist_mps_radps, POSE_COVARIANCE)
+        o = odom.pose.pose.orientation
+        o.x, o.y, o.z, o.w = q
+        self.odom_pub.publish(odom)
+        # a bad quaternion goes out on odom only: tf2 would refuse it (TF carries the pose)
+        self.tf.sendTransform(_transform(stamp, neato.ODOM_FRAME, neato.BASE_FRAME,
+                                         (x, y, r.odom_pose.yaw)))
         self.truth_pub.publish(_odometry(stamp, WORLD_FRAME, r.pose, r.twist_mps_radps, 0.0))
-        self.bump_pub.publish(Int8MultiArray(data=[int(s) for s in r.bump]))
+        self.contact_pub.publish(Int8MultiArray(data=_touching_switches(r.contacts)))
+        bump = sim_faults.corrupt_bump(self.faults, self.now_s, r.bump)
+        self.bump_pub.publish(Int8MultiArray(data=[int(s) for s in bump]))
         self.accel_pub.publish(Float32MultiArray(data=list(r.accel_g)))
         self.encoders_pub.publish(Float32MultiArray(data=list(r.encoders_m)))
         if self.person is not None:
@@ -289,24 +385,28 @@ class NeatoSim(object):
             self.person_pub.publish(msg)
 
     def publish_scan(self, stamp, legs):
-        ranges = self.laser.scan(self.world, self.robot.pose, legs)
-        scan = LaserScan()
-        scan.header.stamp, scan.header.frame_id = stamp, neato.LASER_FRAME
-        scan.angle_min, scan.angle_max = neato.SCAN_ANGLE_MIN_RAD, neato.SCAN_ANGLE_MAX_RAD
-        scan.angle_increment = neato.SCAN_INCREMENT_RAD
-        scan.scan_time = neato.SCAN_TIME_S
-        scan.range_min, scan.range_max = neato.SCAN_RANGE_MIN_M, neato.SCAN_RANGE_MAX_M
-        scan.ranges = ranges.tolist()
-        scan.intensities = [SCAN_INTENSITY] * len(scan.ranges)
-        self.scan_pub.publish(scan)
-        self.stable_pub.publish(scan)
-        self.cloud_pub.publish(self.projected(stamp, ranges))
+        true_ranges = self.laser.scan(self.world, self.robot.pose, legs)
+        out = sim_faults.corrupt_scan(self.faults, true_ranges, neato.SCAN_ANGLE_MIN_RAD,
+                                      neato.SCAN_INCREMENT_RAD, neato.LASER_FRAME,
+                                      self.laser.no_return, self.fault_rng)
+        if out is not None:         # None: laser_frozen, nothing goes out
+            scan = LaserScan()
+            scan.header.stamp, scan.header.frame_id = stamp, out.frame_id
+            scan.angle_min, scan.angle_max = out.angle_min, out.angle_max
+            scan.angle_increment = out.angle_increment
+            scan.scan_time = neato.SCAN_TIME_S
+            scan.range_min, scan.range_max = neato.SCAN_RANGE_MIN_M, neato.SCAN_RANGE_MAX_M
+            scan.ranges = out.ranges.tolist()
+            scan.intensities = [SCAN_INTENSITY] * len(scan.ranges)
+            self.scan_pub.publish(scan)
+            self.stable_pub.publish(scan)
+            self.cloud_pub.publish(self.projected(stamp, out))
         if self.person is not None:
             self.person_marker_pub.publish(self.person_marker(stamp, legs))
 
-    def projected(self, stamp, ranges):
-        """The scan's returns as a PointCloud2 in odom, through the odometry's pose."""
-        points = neato.scan_to_points(ranges, neato.SCAN_ANGLE_MIN_RAD, neato.SCAN_INCREMENT_RAD)
+    def projected(self, stamp, out):
+        """The scan's returns (a faults.ScanOut) as a PointCloud2 in odom, through odometry."""
+        points = neato.scan_to_points(out.ranges, out.angle_min, out.angle_increment)
         o = self.robot.odom_pose
         c, s = math.cos(o.yaw), math.sin(o.yaw)
         xyz = np.zeros((len(points), 3), dtype=np.float32)
@@ -334,38 +434,37 @@ class NeatoSim(object):
     # --- markers ---------------------------------------------------------------------------------
 
     def world_markers(self):
-        markers = MarkerArray()
-        walls = _marker(WORLD_FRAME, 'walls', 0, Marker.LINE_LIST, (0.6, 0.6, 0.6, 1.0))
-        walls.scale.x = LINE_WIDTH_M
-        for x1, y1, x2, y2 in self.world.segments:
-            walls.points += [Point(x=x1, y=y1), Point(x=x2, y=y2)]
-        if walls.points:
-            markers.markers.append(walls)
-        for i, (x, y, r) in enumerate(self.world.obstacles):
-            m = _marker(WORLD_FRAME, 'obstacles', i, Marker.CYLINDER, (0.9, 0.5, 0.1, 1.0))
-            m.pose.position.x, m.pose.position.y = x, y
-            m.pose.position.z = 0.5 * WALL_HEIGHT_M
-            m.scale.x = m.scale.y = 2.0 * r
-            m.scale.z = WALL_HEIGHT_M
-            markers.markers.append(m)
-        body = _marker(neato.BASE_FRAME, 'robot', 0, Marker.CYLINDER, (0.2, 0.4, 0.9, 0.6))
-        body.frame_locked = True
-        body.scale.x = body.scale.y = 2.0 * neato.ROBOT_RADIUS_M
-        body.scale.z = neato.LASER_Z_M
-        body.pose.position.z = 0.5 * neato.LASER_Z_M
-        nose = _marker(neato.BASE_FRAME, 'robot', 1, Marker.ARROW, (1.0, 1.0, 1.0, 1.0))
-        nose.frame_locked = True
-        nose.scale.x, nose.scale.y, nose.scale.z = neato.ROBOT_RADIUS_M, 0.03, 0.03
-        nose.pose.position.z = neato.LASER_Z_M
-        markers.markers += [body, nose]
-        return markers
+        segments = [((x1, y1), (x2, y2)) for x1, y1, x2, y2 in self.world.segments]
+        out = []
+        if segments:
+            out.append(markers.line_list('walls', 0, WORLD_FRAME, segments, color='grey'))
+        out += [markers.cylinder('obstacles', i, WORLD_FRAME, (x, y), r, height_m=WALL_HEIGHT_M,
+                                 color='orange')
+                for i, (x, y, r) in enumerate(self.world.obstacles)]
+        body = markers.cylinder('robot', 0, neato.BASE_FRAME, (0.0, 0.0), neato.ROBOT_RADIUS_M,
+                                height_m=neato.LASER_Z_M, color='blue')
+        nose = markers.arrow('robot', 1, neato.BASE_FRAME, (0.0, 0.0),
+                             (neato.ROBOT_RADIUS_M, 0.0), color='white')
+        nose.scale.x = nose.scale.y = nose.scale.z = NOSE_WIDTH_M
+        nose.pose.position.z = neato.LASER_Z_M      # on top of the body
+        for m in (body, nose):
+            m.frame_locked = True                   # drawn where the robot is in TF
+        return markers.array(out + [body, nose])
 
     def person_marker(self, stamp, legs):
-        m = _marker(WORLD_FRAME, 'person', 0, Marker.SPHERE_LIST, (0.1, 0.8, 0.2, 1.0))
-        m.header.stamp = stamp
-        m.scale.x = m.scale.y = m.scale.z = 2.0 * self.person.config.leg_radius_m
-        m.points = [Point(x=x, y=y, z=m.scale.z) for x, y, _ in legs]
-        return m
+        return markers.points('person', 0, WORLD_FRAME, [(x, y) for x, y, _ in legs],
+                              color='green', size_m=2.0 * self.person.config.leg_radius_m,
+                              stamp=stamp)
+
+
+def _touching_switches(contact_bearings):
+    """[leftFront, leftSide, rightFront, rightSide] closed by the body touching something (no
+    injected fault, no sim/press_bump tap)."""
+    closed = [0, 0, 0, 0]
+    for bearing in contact_bearings:
+        for i, s in enumerate(switches_for_bearing(bearing)):
+            closed[i] = closed[i] or int(s)
+    return closed
 
 
 def _set_quaternion(q, yaw_rad):
@@ -394,21 +493,17 @@ def _transform(stamp, parent, child, pose):
     return t
 
 
-def _marker(frame, ns, ident, kind, rgba):
-    m = Marker()
-    m.header.frame_id, m.ns, m.id, m.type, m.action = frame, ns, ident, kind, Marker.ADD
-    m.pose.orientation.w = 1.0
-    m.color = ColorRGBA(*rgba)
-    return m
-
-
 def main():
     rospy.init_node('neato_sim')
     try:
         params = read_params()
-        world = load_world(params['world'])
-    except (ParamError, WorldError) as err:
+    except ParamError as err:
         rospy.logfatal('neato_sim: %s' % err)
+        sys.exit(2)
+    try:
+        world = load_world(params['world'])
+    except WorldError as err:
+        rospy.logfatal('neato_sim: ~world = %r is not usable: %s' % (params['world'], err))
         sys.exit(2)
     sim = NeatoSim(params, world)
     rospy.loginfo('neato_sim: world %s (%s), speed %g, seed %d, noise %s, no_return %s, tick %g s'

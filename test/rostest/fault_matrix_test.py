@@ -1,0 +1,635 @@
+#!/usr/bin/python3
+"""The fault matrix (issue 6): one behaviour, every fault neato_sim can inject, by ground truth.
+
+A fault_matrix_<behaviour>.test file starts the simulator (noise on, a fixed seed) and
+cmd_guard; this node starts the behaviour itself (rosrun, publishing cmd_vel_in through the
+guard) and injects the faults one after the other on sim/fault, letting it recover between
+them. Each cell (behaviour x fault) is one test case, checking:
+  alive    the behaviour's process is still running after the fault (drive_square: until its
+           square is done, then it ends with status 0)
+  bump     no true contact (sim/contact) at a ground-truth speed above MAX_BUMP_MPS
+  stopped  while the data was unusable (a blind, frozen or unframed laser for a behaviour that
+           needs it, a NaN odometry quaternion) the robot was at rest by ground truth, after
+           GRACE_S of detection; a front switch stuck: no forward motion (cmd_guard's job)
+  goal     after the fault cleared, the behaviour did its job again (drive_square: moves on
+           along its square, and closes it at the end; fsm and person_follow: follows the
+           person again; wall_follow: follows the wall again; obstacle_avoid: reaches the goal)
+  state    fsm only: no state change during a sensor fault
+The run prints the matrix row and writes it to artifacts/fault_matrix/<behaviour>.json; every
+row present is then rendered into artifacts/fault_matrix.md.
+
+Params: ~behaviour (drive_square, fsm, ...), ~faults (space-separated subset; default all).
+"""
+import json
+import math
+import os
+import subprocess
+import sys
+import time
+import unittest
+
+import rospy
+import rostest
+from geometry_msgs.msg import PoseStamped, Twist
+from std_msgs.msg import Int8MultiArray, String
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import simtest  # noqa: E402
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__))))
+ARTIFACTS = os.path.join(ROOT, 'artifacts')
+
+MAX_BUMP_MPS = 0.05
+BUMP_WINDOW_S = 0.5
+STOPPED_MPS = 0.02
+STOPPED_RADPS = 0.1
+GRACE_S = 0.7           # scan period + control period + wheel ramp + a ground-truth period
+STALE_S = 1.0           # the controllers' ~stale_s default: a frozen laser is noticed after it
+TRUTH_HZ = 20.0
+START_WALL_S = 60.0
+WALL_PER_SIM = 1.0      # wall-time allowance per sim second waited (the sim runs at ~5-8x)
+
+# (column, command, sim seconds the fault lasts, what the data is while it lasts)
+#   'laser'   unusable for a behaviour that needs the laser: must be at rest
+#   'frozen'  the same once stale_s has passed
+#   'odom'    unusable (NaN quaternion in the second half): must be at rest
+#   'front'   a front switch reads pressed: no forward motion
+#   None      usable, or absorbed (spikes, jumps, resets, time): no stop required
+FAULTS = [
+    ('no_fault', None, 3.0, None),                  # the control: the same wait, no fault
+    ('laser_blind', 'laser_blind 3', 3.0, 'laser'),
+    ('laser_nan', 'laser_nan 3 0.5', 3.0, None),
+    ('laser_inf', 'laser_inf 3 1.0', 3.0, 'laser'),
+    ('laser_360', 'laser_short 3 360', 3.0, None),
+    ('laser_36', 'laser_short 3 36', 3.0, None),
+    ('laser_frozen', 'laser_frozen 3', 3.0, 'frozen'),
+    ('laser_frame', 'laser_frame 3', 3.0, 'laser'),
+    ('odom_spike', 'odom_spike - 0.08', 0.0, None),
+    ('odom_jump', 'odom_jump - 0.3', 0.0, None),
+    ('odom_reset', 'odom_reset', 0.0, None),
+    ('odom_bad_quat', 'odom_bad_quat 2 2.0', 2.0, 'odom'),
+    ('clock_back', 'clock_back - 5', 0.0, None),
+    ('clock_stop', 'clock_stop 2', 0.0, None),      # 2 s of wall time; sim time stands still
+    ('bump_stuck', 'bump_stuck 10 0', 10.0, 'front'),
+    ('bump_chatter', 'bump_chatter 3 0.1', 3.0, None),
+]
+COLUMNS = [f[0] for f in FAULTS]
+CHECKS = ('alive', 'bump', 'stopped', 'goal', 'state')
+
+
+def rosrun(script, name, params, cmd_topic='cmd_vel_in'):
+    cmd = ['rosrun', 'warmup_project', script, '__name:=' + name, 'cmd_vel:=' + cmd_topic]
+    cmd += ['_%s:=%s' % kv for kv in params.items()]
+    log = open(os.path.join(os.environ.get('ROS_HOME', '/tmp'), 'fault_matrix_%s.log' % name),
+               'w')
+    return subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT)
+
+
+class Truth(simtest.GroundTruth):
+    """Ground truth by index (the clock may go backwards): (stamp, x, y, yaw, v, w) rows."""
+
+    def rows(self, start=0):
+        out = []
+        for _, m in self.snapshot()[start:]:
+            x, y, yaw = simtest.pose_of(m)
+            out.append((m.header.stamp.to_sec(), x, y, yaw, m.twist.twist.linear.x,
+                        m.twist.twist.angular.z))
+        return out
+
+
+def path_length(rows):
+    return sum(math.hypot(b[1] - a[1], b[2] - a[2]) for a, b in zip(rows, rows[1:]))
+
+
+def turned(rows):
+    return sum(abs(math.remainder(b[3] - a[3], 2 * math.pi)) for a, b in zip(rows, rows[1:]))
+
+
+# --- behaviours: how to start each, and what "did its job again" means ------------------------
+
+class Behaviour(object):
+    script = None
+    params = {}
+    needs_laser = True
+    reset_after_start = False   # sim/reset once the node commands (the person back at its start)
+    recover_sim_s = 12.0     # longest wait for the job to be done again after a fault
+
+    def __init__(self, test):
+        self.t = test
+
+    def start(self):
+        self.proc = rosrun(self.script, self.script, self.params)
+
+    def alive(self):
+        return self.proc.poll() is None
+
+    def ready(self):
+        """Block until the behaviour does its job the first time; raise if it does not."""
+
+    def before_cell(self):
+        """Called before each fault (an episodic behaviour starts its episode here)."""
+
+    def ends_on(self, column):
+        """True if the behaviour's node ends on this fault by design."""
+        return False
+
+    def restore(self):
+        """After a failed cell: the node running again (restarted if it died) and doing its
+        job, so that the next cell starts clean; returns what was done."""
+        done = []
+        if self.proc is not None and self.proc.poll() is not None:
+            done.append('restarted (it had ended with %r)' % self.proc.returncode)
+            self.start()
+            self.t.wait_commanding()
+        if self.reset_after_start:
+            simtest.reset_sim()
+            done.append('sim/reset')
+        try:
+            self.ready()
+            done.append('doing its job again')
+        except AssertionError as err:
+            done.append(str(err))
+        return '; '.join(done)
+
+    def recovered(self, since, column):
+        """Wait (at most recover_sim_s) until the job is done again; (ok, detail)."""
+        return True, ''
+
+    def finish(self):
+        """After the last fault: (ok, detail) of the end of the run; stop the process."""
+        self.stop()
+        return True, ''
+
+    def stop(self):
+        if self.proc.poll() is None:
+            self.proc.terminate()
+            try:
+                self.proc.wait(timeout=15.0)
+            except subprocess.TimeoutExpired:
+                self.proc.kill()
+                self.proc.wait()
+
+
+class DriveSquareB(Behaviour):
+    script = 'drive_square'
+    SIDES = 48
+    params = {'side_m': 1.0, 'sides': SIDES}
+    needs_laser = False
+    recover_sim_s = 6.0
+    MOVED_M, TURNED_RAD = 0.1, 0.3
+    CLOSURE_M = 0.05           # ground truth, 12 laps, exact odometry (the .test turns noise off)
+
+    def ready(self):
+        simtest.wait_until(lambda: self.t.speed() > 0.1, START_WALL_S, 'drive_square moving')
+        self.start_pose = self.t.truth.rows(self.t.start_index)[0]
+
+    def recovered(self, since, column):
+        def moved():
+            rows = self.t.truth.rows(since)
+            return path_length(rows) >= self.MOVED_M or turned(rows) >= self.TURNED_RAD
+        ok = self.t.wait_sim(moved, self.recover_sim_s)
+        rows = self.t.truth.rows(since)
+        return ok, 'moved %.2f m, turned %.2f rad' % (path_length(rows), turned(rows))
+
+    def finish(self):
+        try:
+            rc = self.proc.wait(timeout=START_WALL_S * 3)
+        except subprocess.TimeoutExpired:
+            rc = None
+        simtest.sleep_sim(1.0)
+        end = self.t.truth.rows()[-1]
+        closure = math.hypot(end[1] - self.start_pose[1], end[2] - self.start_pose[2])
+        self.stop()
+        detail = 'square of %d sides: exit %r, closure by ground truth %.3f m' % (
+            self.SIDES, rc, closure)
+        return rc == 0 and closure <= self.CLOSURE_M, detail
+
+
+class PersonB(Behaviour):
+    """Following: distance to the person within FOLLOW_M +- BAND_M for a share of a window."""
+    reset_after_start = True
+    FOLLOW_M, BAND_M, SHARE, WINDOW_S = 0.8, 0.3, 0.7, 5.0
+    LOCK_SIM_S = 25.0
+
+    def follow_share(self, since):
+        rows = self.t.truth.rows(since)
+        truth = {round(r[0], 3): r for r in rows}
+        d = []
+        for _, m in self.t.person.snapshot()[-int(2 * self.WINDOW_S * TRUTH_HZ):]:
+            r = truth.get(round(m.header.stamp.to_sec(), 3))
+            if r is not None:
+                d.append(math.hypot(m.pose.position.x - r[1], m.pose.position.y - r[2]))
+        d = d[-int(self.WINDOW_S * TRUTH_HZ):]
+        if len(d) < self.WINDOW_S * TRUTH_HZ * 0.8:
+            return 0.0, d
+        return sum(1 for x in d if abs(x - self.FOLLOW_M) <= self.BAND_M) / float(len(d)), d
+
+    def following(self, since):
+        return self.follow_share(since)[0] >= self.SHARE
+
+    def ready(self):
+        since = self.t.truth.count()
+        if not self.t.wait_sim(lambda: self.following(since), self.LOCK_SIM_S + 20.0):
+            raise AssertionError('never followed the person before the faults: %s'
+                                 % self.detail(since))
+
+    def detail(self, since):
+        share, d = self.follow_share(since)
+        return '%.0f %% of the last %.0f s within %.1f +- %.1f m (median %.2f m)' % (
+            100 * share, self.WINDOW_S, self.FOLLOW_M, self.BAND_M,
+            sorted(d)[len(d) // 2] if d else float('nan'))
+
+    def recovered(self, since, column):
+        ok = self.t.wait_sim(lambda: self.following(since), self.recover_sim_s)
+        return ok, self.detail(since)
+
+
+class FsmB(PersonB):
+    """Sensor faults: following again, in PERSON_FOLLOW throughout. Bump faults (a bump is a
+    bump to the machine): DRIVE_SQUARE, the square done, PERSON_FOLLOW again; then, since the
+    person walked on during the square and the follower looks only 2 m ahead, sim/reset brings
+    robot and person back to their start and the machine must lock on and follow again."""
+    script = 'fsm'
+    params = {'status_period_s': 0, 'follow/follow_m': 0.8, 'square/side_m': 1.0}
+    SQUARE_SIM_S = 45.0
+
+    def recovered(self, since, column):
+        if not column.startswith('bump'):
+            ok = self.t.wait_sim(lambda: self.t.fsm_state() == 'PERSON_FOLLOW' and
+                                 self.following(since), self.recover_sim_s)
+            return ok, 'state %s; %s' % (self.t.fsm_state(), self.detail(since))
+        seen = lambda: [m.data for _, m in self.t.states.snapshot()[self.states0:]]  # noqa: E731
+        square = self.t.wait_sim(lambda: seen()[-2:] == ['DRIVE_SQUARE', 'PERSON_FOLLOW'],
+                                 self.SQUARE_SIM_S)
+        detail = 'states %s' % seen()
+        if not square:
+            return False, detail + ': the square did not end in PERSON_FOLLOW'
+        simtest.reset_sim()
+        since = self.t.truth.count()
+        ok = self.t.wait_sim(lambda: self.following(since), self.LOCK_SIM_S)
+        return ok, '%s; after sim/reset: %s' % (detail, self.detail(since))
+
+
+class PersonFollowB(PersonB):
+    """person_follow alone ends on a bump, by design (its run() returns 'bumped'): in a bump
+    cell it must end with status 0 at rest; then it is started again, sim/reset brings the
+    person back, and it must lock on and follow again."""
+    script = 'person_follow'
+    params = {'follow_m': 0.8}
+
+    def ends_on(self, column):
+        return column.startswith('bump')
+
+    def recovered(self, since, column):
+        if not self.ends_on(column):
+            return super(PersonFollowB, self).recovered(since, column)
+        try:
+            rc = self.proc.wait(timeout=START_WALL_S)
+        except subprocess.TimeoutExpired:
+            return False, 'did not end on the bump'
+        self.ended_rc = rc
+        self.start()
+        self.t.wait_commanding()
+        simtest.reset_sim()
+        since = self.t.truth.count()
+        ok = self.t.wait_sim(lambda: self.following(since), self.LOCK_SIM_S)
+        return ok, 'ended with status %d on the bump; started again: %s' % (rc, self.detail(since))
+
+
+class WallFollowB(Behaviour):
+    """Following the wall: the true distance to the nearest wall within DISTANCE_M +- BAND_M
+    while driving (v > MOVING_MPS) for a share of a window (corners take some of it)."""
+    script = 'wall_follow'
+    DISTANCE_M, BAND_M, SHARE, WINDOW_S, MOVING_MPS = 0.5, 0.15, 0.6, 5.0, 0.05
+    params = {'distance_m': DISTANCE_M}
+    LOCK_SIM_S = 30.0
+
+    def __init__(self, test):
+        super(WallFollowB, self).__init__(test)
+        from warmup_project.sim.world import load_world
+        self.world = load_world('corridor')
+
+    def share(self, since):
+        from warmup_project.score import nearest_surface
+        rows = self.t.truth.rows(since)[-int(self.WINDOW_S * TRUTH_HZ):]
+        if len(rows) < 0.8 * self.WINDOW_S * TRUTH_HZ:
+            return 0.0, float('nan')
+        d, _ = nearest_surface([r[1] for r in rows], [r[2] for r in rows], self.world.segments,
+                               self.world.obstacles)
+        good = [abs(di - self.DISTANCE_M) <= self.BAND_M and r[4] > self.MOVING_MPS
+                for di, r in zip(d, rows)]
+        return sum(good) / float(len(good)), float(sorted(d)[len(d) // 2])
+
+    def following(self, since):
+        return self.share(since)[0] >= self.SHARE
+
+    def detail(self, since):
+        share, median = self.share(since)
+        return '%.0f %% of the last %.0f s driving within %.2f +- %.2f m of a wall (median ' \
+               '%.2f m)' % (100 * share, self.WINDOW_S, self.DISTANCE_M, self.BAND_M, median)
+
+    def ready(self):
+        since = self.t.truth.count()
+        if not self.t.wait_sim(lambda: self.following(since), self.LOCK_SIM_S):
+            raise AssertionError('never followed the wall before the faults: %s'
+                                 % self.detail(since))
+
+    def recovered(self, since, column):
+        ok = self.t.wait_sim(lambda: self.following(since), self.recover_sim_s)
+        return ok, self.detail(since)
+
+
+class ObstacleAvoidB(Behaviour):
+    """One episode per fault: sim/reset, start obstacle_avoid, the fault EPISODE_FAULT_S in,
+    then it must end by itself (status 0: at the goal by its odometry) with the robot within
+    GOAL_M of the goal by ground truth. GOAL_M is wider than issue 3's 0.2 m: the controller
+    stops within its goal_tolerance_m (0.15 m) by odometry, and odometry drift alone puts the
+    true miss at 0.08 to 0.25 m in these episodes (see the no_fault cell)."""
+    script = 'obstacle_avoid'
+    GOAL = (3.5, 0.0)            # the obstacles world's goal, relative to the start
+    GOAL_M = 0.3
+    EPISODE_FAULT_S = 4.0
+    EPISODE_SIM_S = 90.0
+    params = {'goal_x': GOAL[0], 'goal_y': GOAL[1]}
+
+    def start(self):
+        self.proc = None
+
+    def alive(self):
+        return self.proc is not None and (self.proc.poll() is None or self.proc.returncode == 0)
+
+    def ready(self):
+        pass
+
+    def before_cell(self):
+        self.stop()
+        simtest.reset_sim()
+        simtest.sleep_sim(0.3)
+        self.proc = rosrun(self.script, self.script, self.params)
+        self.t.wait_commanding()
+        simtest.sleep_sim(self.EPISODE_FAULT_S)
+
+    def recovered(self, since, column):
+        from warmup_project.sim.world import load_world
+        deadline = time.time() + START_WALL_S + WALL_PER_SIM * self.EPISODE_SIM_S
+        start_n = self.t.truth.count()
+        while self.proc.poll() is None and time.time() < deadline and \
+                self.t.truth.count() - start_n < self.EPISODE_SIM_S * TRUTH_HZ:
+            time.sleep(0.1)
+        rc = self.proc.poll()
+        simtest.sleep_sim(0.5)
+        x, y = self.t.truth.rows()[-1][1:3]
+        s = load_world('obstacles').robot_start
+        gx = s.x + math.cos(s.yaw) * self.GOAL[0] - math.sin(s.yaw) * self.GOAL[1]
+        gy = s.y + math.sin(s.yaw) * self.GOAL[0] + math.cos(s.yaw) * self.GOAL[1]
+        miss = math.hypot(x - gx, y - gy)
+        self.stop()
+        return rc == 0 and miss <= self.GOAL_M, 'exit %r, %.3f m from the goal' % (rc, miss)
+
+    def stop(self):
+        if self.proc is not None:
+            super(ObstacleAvoidB, self).stop()
+
+
+BEHAVIOURS = {'drive_square': DriveSquareB, 'fsm': FsmB, 'person_follow': PersonFollowB,
+              'wall_follow': WallFollowB, 'obstacle_avoid': ObstacleAvoidB}
+
+
+# --- the run -------------------------------------------------------------------------------
+
+class MatrixRun(object):
+    """Runs one behaviour through the faults; results[column] = the cell's checks."""
+
+    def __init__(self, name, wanted):
+        self.name = name
+        self.results = {}
+        self.fault_pub = rospy.Publisher('sim/fault', String, queue_size=10)
+        self.truth = Truth()
+        self.contact = simtest.Recorder('sim/contact', Int8MultiArray, queue_size=1000)
+        self.person = simtest.Recorder('sim/person', PoseStamped, queue_size=2000)
+        self.states = simtest.Recorder('fsm/state', String)
+        simtest.wait_until(lambda: self.fault_pub.get_num_connections() > 0, START_WALL_S,
+                           'neato_sim on sim/fault')
+        self.truth.wait_for(1)
+        self.start_index = self.truth.count() - 1
+        self.behaviour = BEHAVIOURS[name](self)
+        self.behaviour.start()
+        if self.behaviour.proc is not None:
+            self.wait_commanding()
+        if self.behaviour.reset_after_start:
+            simtest.reset_sim()
+        wall0 = time.time()
+        try:
+            self.behaviour.ready()
+            self.ready_error = None
+        except AssertionError as err:
+            self.ready_error = str(err)
+        for column, command, duration_s, data in FAULTS:
+            if column not in wanted or self.ready_error:
+                continue
+            try:
+                self.results[column] = self.run_cell(column, command, duration_s, data)
+            except Exception as err:     # one broken cell must not hide the others
+                self.results[column] = {'alive': False, 'alive_detail': 'the cell raised %r'
+                                        % (err,)}
+            rospy.loginfo('fault_matrix %s %s: %s' % (name, column,
+                                                      json.dumps(self.results[column])))
+            if not self.results[column].get('goal', False) or \
+                    not self.results[column].get('alive', False):
+                # cells stay independent: bring the behaviour back before the next fault
+                try:
+                    self.results[column]['restored'] = self.behaviour.restore()
+                except Exception as err:
+                    self.results[column]['restored'] = 'failed: %r' % (err,)
+        ok, detail = (False, self.ready_error) if self.ready_error else self.behaviour.finish()
+        self.final = {'ok': ok, 'detail': detail}
+        self.wall_s = time.time() - wall0
+        self.write_row()
+
+    def speed(self):
+        return abs(self.truth.twist()[0])
+
+    def wait_commanding(self):
+        """Until the behaviour's node publishes its first command (it is up and subscribed)."""
+        commands = simtest.Recorder('cmd_vel_in', Twist)
+        try:
+            commands.wait_for(1, START_WALL_S)
+        finally:
+            commands.unregister()
+
+    def fsm_state(self):
+        msg = self.states.latest()
+        return msg.data if msg else None
+
+    def wait_sim(self, predicate, sim_s):
+        """Poll predicate until true or sim_s of sim time (counted in ground-truth messages)."""
+        start = self.truth.count()
+        deadline = time.time() + START_WALL_S + WALL_PER_SIM * sim_s
+        while not predicate():
+            if self.truth.count() - start > sim_s * TRUTH_HZ or time.time() > deadline \
+                    or rospy.is_shutdown():
+                return False
+            time.sleep(0.05)
+        return True
+
+    def run_cell(self, column, command, duration_s, data):
+        self.behaviour.before_cell()
+        i0 = self.truth.count()
+        contacts0 = self.contact.count()
+        states0 = self.states.count()
+        if command is not None:
+            self.fault_pub.publish(String(data=command))
+        if column == 'clock_stop':
+            time.sleep(2.0 + 0.5)
+        simtest.sleep_sim(duration_s + 0.05)
+        i1 = self.truth.count()
+        cell = {'alive': self.behaviour.alive()}
+        # stopped while unusable
+        rows = self.truth.rows(i0)[:i1 - i0]
+        check_from = None
+        if data == 'laser' and self.behaviour.needs_laser:
+            check_from = GRACE_S
+        elif data == 'frozen' and self.behaviour.needs_laser:
+            check_from = STALE_S + GRACE_S
+        elif data == 'odom':
+            check_from = 0.5 * duration_s + GRACE_S
+        elif data == 'front':
+            check_from = GRACE_S
+        if check_from is not None and rows:
+            t0 = rows[0][0]
+            window = [r for r in rows if t0 + check_from <= r[0] <= t0 + duration_s]
+            if data == 'front':
+                worst = max([r[4] for r in window] or [0.0])
+                cell['stopped'] = bool(window) and worst <= STOPPED_MPS
+                cell['stopped_detail'] = 'fastest forward %.3f m/s' % worst
+            else:
+                worst_v = max([abs(r[4]) for r in window] or [0.0])
+                worst_w = max([abs(r[5]) for r in window] or [0.0])
+                cell['stopped'] = bool(window) and worst_v <= STOPPED_MPS and \
+                    worst_w <= STOPPED_RADPS
+                cell['stopped_detail'] = 'fastest %.3f m/s, %.3f rad/s' % (worst_v, worst_w)
+        # state kept through sensor faults (fsm)
+        if self.name == 'fsm' and not column.startswith('bump'):
+            seen = [m.data for _, m in self.states.snapshot()[states0:]]
+            cell['state'] = not seen
+            cell['state_detail'] = 'changes: %s' % seen
+        self.behaviour.states0 = states0
+        ok, detail = self.behaviour.recovered(i1, column)
+        cell['goal'], cell['goal_detail'] = ok, detail
+        if self.behaviour.ends_on(column):
+            cell['alive'] = getattr(self.behaviour, 'ended_rc', None) == 0
+            cell['alive_detail'] = 'ends on a bump by design: exit %r' % getattr(
+                self.behaviour, 'ended_rc', None)
+        else:
+            cell['alive'] = cell['alive'] and self.behaviour.alive()
+        cell['bump'], cell['bump_detail'] = self.bumps_ok(contacts0, i0)
+        return cell
+
+    def bumps_ok(self, contacts0, i0):
+        """No rising edge of a true contact with the robot faster than MAX_BUMP_MPS before it."""
+        contacts = self.contact.snapshot()[contacts0:]
+        rows = self.truth.rows(max(0, i0 - int(BUMP_WINDOW_S * TRUTH_HZ)))
+        edges, was = [], False
+        for t, m in contacts:
+            now = any(m.data)
+            if now and not was:
+                edges.append(t)
+            was = now
+        worst = 0.0
+        for t in edges:
+            near = [abs(r[4]) for r in rows if t - BUMP_WINDOW_S <= r[0] <= t]
+            worst = max([worst] + near)
+        return worst <= MAX_BUMP_MPS, '%d contacts, fastest %.3f m/s' % (len(edges), worst)
+
+    def write_row(self):
+        out_dir = os.path.join(ARTIFACTS, 'fault_matrix')
+        os.makedirs(out_dir, exist_ok=True)
+        row = {'behaviour': self.name, 'cells': self.results, 'final': self.final,
+               'wall_s': round(self.wall_s, 1), 'ready_error': self.ready_error}
+        with open(os.path.join(out_dir, self.name + '.json'), 'w') as f:
+            json.dump(row, f, indent=1, sort_keys=True)
+        table = render_matrix(out_dir)
+        with open(os.path.join(ARTIFACTS, 'fault_matrix.md'), 'w') as f:
+            f.write(table)
+        rospy.loginfo('fault matrix (%s done in %.0f s wall):\n%s' % (self.name, self.wall_s, table))
+        print(table, flush=True)
+
+
+
+class FaultMatrix(unittest.TestCase):
+    run_ = None
+
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node('fault_matrix_test')
+        simtest.wait_for_sim()
+        cls.run_ = MatrixRun(rospy.get_param('~behaviour'),
+                             rospy.get_param('~faults', '').split() or COLUMNS)
+
+    @classmethod
+    def tearDownClass(cls):
+        if cls.run_ is not None:
+            cls.run_.behaviour.stop()
+
+    # --- the cells -----------------------------------------------------------------------
+
+    def check_cell(self, column):
+        r = self.run_
+        if r.ready_error:
+            self.fail(r.ready_error)
+        cell = r.results.get(column)
+        if cell is None:
+            self.skipTest('%s not in ~faults' % column)
+        for check in CHECKS:
+            if check in cell:
+                self.assertTrue(cell[check], '%s / %s: %s failed (%s)' % (
+                    r.name, column, check, cell.get(check + '_detail', '')))
+
+    def test_zz_final(self):
+        self.assertTrue(self.run_.final['ok'], self.run_.final['detail'])
+
+
+def _cell_test(column):
+    def test(self):
+        self.check_cell(column)
+    test.__name__ = 'test_' + column
+    return test
+
+
+for _i, _column in enumerate(COLUMNS):
+    setattr(FaultMatrix, 'test_%02d_%s' % (_i, _column), _cell_test(_column))
+
+
+def cell_mark(cell):
+    if cell is None:
+        return '-'
+    failed = [c for c in CHECKS if c in cell and not cell[c]]
+    return 'pass' if not failed else 'FAIL (%s)' % ', '.join(failed)
+
+
+def render_matrix(out_dir):
+    """Every behaviour's row found in out_dir as a Markdown table, behaviours x faults."""
+    rows = []
+    for name in sorted(os.listdir(out_dir)):
+        if name.endswith('.json'):
+            with open(os.path.join(out_dir, name)) as f:
+                rows.append(json.load(f))
+    lines = ['| behaviour | ' + ' | '.join(COLUMNS) + ' | end of run |',
+             '|---' * (len(COLUMNS) + 2) + '|']
+    for r in rows:
+        end = 'pass' if r['final']['ok'] else 'FAIL'
+        lines.append('| %s | %s | %s |' % (r['behaviour'], ' | '.join(
+            cell_mark(r['cells'].get(c)) for c in COLUMNS), end))
+    lines.append('')
+    lines.append('Checks per cell: alive, no bump above %.2f m/s (true contacts), stopped while '
+                 'the data was unusable, goal again after the fault (and for fsm: state kept '
+                 'through sensor faults). Details: artifacts/fault_matrix/*.json.'
+                 % MAX_BUMP_MPS)
+    for r in rows:
+        lines.append('- %s: end of run: %s (%.0f s wall)' % (r['behaviour'], r['final']['detail'],
+                                                            r['wall_s']))
+    return '\n'.join(lines) + '\n'
+
+
+if __name__ == '__main__':
+    rostest.rosrun('warmup_project', 'fault_matrix', FaultMatrix)
