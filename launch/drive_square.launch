@@ -9,6 +9,7 @@
   <arg name="speed" default="1" doc="simulator real-time factor"/>
   <arg name="seed" default="1" doc="simulator noise seed"/>
   <arg name="noise" default="true" doc="simulator sensor noise"/>
+  <arg name="guard" default="true" doc="put cmd_guard between the controller and the robot"/>
   <arg name="score" default="false" doc="judge the run by ground truth (sim only): scorer node, figures on score/figures"/>
   <arg name="result" default="" doc="with score: a JSON file for the figures at shutdown"/>
 
@@ -32,7 +33,10 @@
         args="-d $(find warmup_project)/rviz/warmup.rviz"/>
 
   <!-- not required: when the square is done the node ends and the simulator stays up -->
+  <include if="$(arg guard)" file="$(find warmup_project)/launch/guard.launch"/>
+
   <node pkg="warmup_project" type="drive_square" name="drive_square" output="screen">
+    <remap if="$(arg guard)" from="cmd_vel" to="cmd_vel_in"/>
     <param name="side_m" value="$(arg side_m)"/>
     <param name="sides" value="$(arg sides)"/>
     <param name="turn" value="$(arg turn)"/>

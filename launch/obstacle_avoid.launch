@@ -11,6 +11,7 @@
   <arg name="speed" default="1" doc="simulator real-time factor"/>
   <arg name="seed" default="1" doc="simulator noise seed"/>
   <arg name="noise" default="true" doc="simulator sensor noise"/>
+  <arg name="guard" default="true" doc="put cmd_guard between the controller and the robot"/>
   <arg name="score" default="false" doc="judge the run by ground truth (sim only): scorer node, figures on score/figures"/>
   <arg name="result" default="" doc="with score: a JSON file for the figures at shutdown"/>
 
@@ -47,7 +48,10 @@
         args="-d $(find warmup_project)/rviz/warmup.rviz"/>
 
   <!-- not required: at the goal the node ends and the simulator stays up -->
+  <include if="$(arg guard)" file="$(find warmup_project)/launch/guard.launch"/>
+
   <node pkg="warmup_project" type="obstacle_avoid" name="obstacle_avoid" output="screen">
+    <remap if="$(arg guard)" from="cmd_vel" to="cmd_vel_in"/>
     <param unless="$(eval goal_file != '')" name="goal_x" value="$(arg goal_x)"/>
     <param unless="$(eval goal_file != '')" name="goal_y" value="$(arg goal_y)"/>
     <rosparam if="$(eval goal_file != '')" command="load" file="$(arg goal_file)"/>

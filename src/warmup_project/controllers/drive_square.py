@@ -16,19 +16,30 @@ Params (~ private, or under the namespace given to the constructor):
   min_linear_mps (0.03), linear_gain (3.0 1/s), linear_decel_mps2 (0.5)      approach
   min_angular_radps (0.1), angular_gain (4.0 1/s), angular_decel_radps2 (6.0) turn approach
   heading_gain (3.0 1/s), cross_track_gain (3.0 1/m), max_hold_radps (0.6)   heading hold
+  stop_ahead_m (0.32)          pause a side while the laser sees something this near ahead
+                               of the centre, in the strip the body sweeps (0 = never pause)
+  blocked_timeout_s (10.0)     give the square up after a pause this long
+The square runs on odometry alone; the laser, when it is there and fresh, only pauses it:
+the state machine starts a square wherever the bump happened, often with the person or a
+wall just ahead, and the real robot would otherwise drive its first side into them. A pause
+leaves the plan as it is, so the square still closes once the way is clear.
 Markers on drive_square/markers (odom): the current target (sphere), the planned square
 (line strip), the target heading during a turn (arrow).
 """
 import math
 
+import rospy
+
 from warmup_project import markers, neato
 from warmup_project.control import square
-from warmup_project.controllers.base import Controller, DONE, run_node
+from warmup_project.controllers.base import Controller, DONE, WARN_PERIOD_S, run_node
 from warmup_project.params import Param
+from warmup_project.perception.wall import free_ahead_m
 
 _D = square.SquareConfig()
 ARROW_M = 0.3           # length of the target-heading arrow
 TARGET_DIAMETER_M = 0.12
+SWEEP_MARGIN_M = 0.03   # the strip checked ahead is the body's width plus this each side
 
 
 class DriveSquare(Controller):
@@ -62,6 +73,10 @@ class DriveSquare(Controller):
         Param('cross_track_gain', _D.cross_track_gain, 'steering toward the line, 1/m', low=0.0),
         Param('max_hold_radps', _D.max_hold_radps, 'heading hold turn-rate cap, rad/s',
               low=0.0, high=neato.MAX_ANGULAR_RADPS),
+        Param('stop_ahead_m', 0.32, 'pause while something is this near ahead, m (0 = never)',
+              low=0.0, high=3.0),
+        Param('blocked_timeout_s', 10.0, 'give the square up after a pause this long, s',
+              low=0.1, high=600.0),
     )
 
     def __init__(self, param_ns='~', overrides=None, **kwargs):
@@ -70,16 +85,37 @@ class DriveSquare(Controller):
         self.sequencer = square.SquareSequencer(square.SquareConfig(
             **{name: getattr(p, name) for name in square.SquareConfig._fields}))
         self.state = square.CALC_FORWARD
+        self.blocked_since_s = None
 
     def reset(self):
         super(DriveSquare, self).reset()
         self.sequencer.reset()
         self.state = self.sequencer.state
+        self.blocked_since_s = None
+
+    def blocked(self, now_s):
+        """True while a fresh scan shows something in the strip ahead within stop_ahead_m."""
+        p = self.params
+        if p.stop_ahead_m <= 0.0 or self.scan is None or self.scan_time_s is None or \
+                now_s - self.scan_time_s > p.stale_s:
+            return False
+        half_width = neato.ROBOT_RADIUS_M + SWEEP_MARGIN_M
+        return free_ahead_m(self.scan.xy, half_width, p.stop_ahead_m) < p.stop_ahead_m
 
     def step(self, now_s):
         self.state, linear, angular = self.sequencer.step(self.pose)
         if self.sequencer.done:
             return DONE
+        if linear > 0.0 and self.blocked(now_s):
+            if self.blocked_since_s is None:
+                self.blocked_since_s = now_s
+            if now_s - self.blocked_since_s > self.params.blocked_timeout_s:
+                rospy.logwarn('%s: blocked for %.0f s; square given up'
+                              % (self.NAME, now_s - self.blocked_since_s))
+                return DONE
+            rospy.loginfo_throttle(WARN_PERIOD_S, '%s: something ahead; pausing' % self.NAME)
+            return 0.0, 0.0
+        self.blocked_since_s = None
         return linear, angular
 
     def status(self):
@@ -87,6 +123,8 @@ class DriveSquare(Controller):
         seq = self.sequencer
         if seq.done:
             return 'done'
+        if self.blocked_since_s is not None:
+            return 'paused: something ahead'
         return 'side %d of %d, %s' % (min(seq.side + 1, self.params.sides), self.params.sides,
                                       self.state)
 
