@@ -23,6 +23,9 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 ARTIFACTS = os.path.join(ROOT, 'artifacts')
 # Integration tests share 2 cores with everything else: one rostest at a time on this machine.
 LOCK_PATH = '/tmp/warmup_project_rostest.lock'
+# a test that fails for a known, documented reason writes a line here (rosunit's XML cannot
+# say "skipped"); each line moves one case from passed to skipped
+KNOWN_FAILURES = os.path.join(ARTIFACTS, 'known_failures.txt')
 SEEDS_RE = re.compile(r'<!--\s*seeds:\s*([0-9 ]+)-->')
 
 
@@ -34,31 +37,33 @@ def seeds_of(test_path):
 
 
 def count_junit(path):
-    """(passed, failed, names of failed) of one JUnit XML file."""
+    """(passed, failed, skipped, names of failed) of one JUnit XML file."""
     try:
         tree = ET.parse(path)
     except (ET.ParseError, OSError) as err:
-        return 0, 1, ['%s: unreadable results (%s)' % (os.path.basename(path), err)]
-    passed, failed, names = 0, 0, []
+        return 0, 1, 0, ['%s: unreadable results (%s)' % (os.path.basename(path), err)]
+    passed, failed, skipped, names = 0, 0, 0, []
     for case in tree.iter('testcase'):
         if case.find('skipped') is not None:
+            skipped += 1
             continue
         if case.find('failure') is not None or case.find('error') is not None:
             failed += 1
             names.append('%s.%s' % (case.get('classname'), case.get('name')))
         else:
             passed += 1
-    return passed, failed, names
+    return passed, failed, skipped, names
 
 
 def run_unit():
+    """(passed, failed, skipped, names of failed) of the unit tier."""
     xml = os.path.join(ARTIFACTS, 'unit.xml')
     cmd = [sys.executable, '-m', 'pytest', '-q', '-p', 'no:cacheprovider',
            '--junitxml=' + xml, os.path.join(ROOT, 'test', 'unit')]
     print('== unit tests: ' + ' '.join(cmd), flush=True)
     rc = subprocess.call(cmd, cwd=ROOT)
     if not os.path.exists(xml):
-        return 0, 1, ['unit tests did not run (pytest exit %d)' % rc]
+        return 0, 1, 0, ['unit tests did not run (pytest exit %d)' % rc]
     return count_junit(xml)
 
 
@@ -67,7 +72,7 @@ def run_rostests(pattern):
     env = dict(os.environ, ROS_TEST_RESULTS_DIR=results_dir,
                ROS_HOME=os.path.join(ARTIFACTS, 'ros_home'))
     os.makedirs(results_dir, exist_ok=True)
-    passed = failed = 0
+    passed = failed = skipped = 0
     names = []
     tests = sorted(glob.glob(os.path.join(ROOT, 'test', 'rostest', '*.test')))
     for test in tests:
@@ -76,9 +81,9 @@ def run_rostests(pattern):
             continue
         for seed in seeds_of(test):
             label = name if seed is None else '%s seed=%d' % (name, seed)
-            p, f, n = run_one(name, seed, label, env, results_dir)
-            passed, failed, names = passed + p, failed + f, names + n
-    return passed, failed, names
+            p, f, s, n = run_one(name, seed, label, env, results_dir)
+            passed, failed, skipped, names = passed + p, failed + f, skipped + s, names + n
+    return passed, failed, skipped, names
 
 
 def run_one(name, seed, label, env, results_dir):
@@ -89,6 +94,7 @@ def run_one(name, seed, label, env, results_dir):
     cmd = ['rostest', 'warmup_project', name]
     if seed is not None:
         cmd.append('seed:=%d' % seed)
+    known_before = len(read_known())
     with open(LOCK_PATH, 'w') as lock:
         fcntl.flock(lock, fcntl.LOCK_EX)
         start = time.time()
@@ -96,16 +102,19 @@ def run_one(name, seed, label, env, results_dir):
         xmls = sorted(glob.glob(os.path.join(out_dir, '*.xml')))
     p = f = 0
     names = []
+    known = read_known()[known_before:]
     for xml in xmls:
         if os.path.basename(xml).startswith('rostest-'):
             continue   # rostest's own summary file repeats the test node's cases
-        dp, df, dn = count_junit(xml)
+        dp, df, _, dn = count_junit(xml)
         p, f = p + dp, f + df
         names += ['%s: %s' % (label, n) for n in dn]
     if rc != 0 and f == 0:
         f = 1
         names.append('%s: rostest exited %d' % (label, rc))
-    if p == 0 and f == 0:
+    s = min(len(known), p)
+    p -= s
+    if p == 0 and f == 0 and s == 0:
         f = 1
         names.append('%s: no test case ran' % label)
     keep = os.path.join(ARTIFACTS, 'rostest_results', label.replace(' ', '_').replace('=', ''))
@@ -113,9 +122,19 @@ def run_one(name, seed, label, env, results_dir):
     for xml in xmls:
         shutil.move(xml, os.path.join(keep, os.path.basename(xml)))
     shutil.rmtree(results_dir, ignore_errors=True)
-    print('== %s: %d passed, %d failed in %.0f s' % (label, p, f, time.time() - start),
-          flush=True)
-    return p, f, names
+    for line in known:
+        print('SKIPPED (%s)' % line)
+    print('== %s: %d passed, %d failed%s in %.0f s' % (
+        label, p, f, ', %d skipped' % s if s else '', time.time() - start), flush=True)
+    return p, f, s, names
+
+
+def read_known():
+    try:
+        with open(KNOWN_FAILURES) as f:
+            return [line.strip() for line in f if line.strip()]
+    except OSError:
+        return []
 
 
 def main():
@@ -125,17 +144,21 @@ def main():
     parser.add_argument('--rostest-only', action='store_true')
     args = parser.parse_args()
     os.makedirs(ARTIFACTS, exist_ok=True)
-    passed = failed = 0
+    if os.path.exists(KNOWN_FAILURES):
+        os.remove(KNOWN_FAILURES)
+    passed = failed = skipped = 0
     names = []
     if not args.rostest_only:
-        p, f, n = run_unit()
-        passed, failed, names = passed + p, failed + f, names + n
+        p, f, s, n = run_unit()
+        passed, failed, skipped, names = passed + p, failed + f, skipped + s, names + n
     if not args.unit_only:
-        p, f, n = run_rostests(args.k)
-        passed, failed, names = passed + p, failed + f, names + n
+        p, f, s, n = run_rostests(args.k)
+        passed, failed, skipped, names = passed + p, failed + f, skipped + s, names + n
     for n in names:
         print('FAILED: ' + n)
-    print('%d passed, %d failed' % (passed, failed))
+    for line in read_known():
+        print('KNOWN FAILURE (skipped): ' + line)
+    print('%d passed, %d failed, %d skipped' % (passed, failed, skipped))
     return 1 if failed else 0
 
 

@@ -18,7 +18,9 @@ Params (~ private, or under the namespace given to the constructor):
   heading_gain (3.0 1/s), cross_track_gain (3.0 1/m), max_hold_radps (0.6)   heading hold
   stop_ahead_m (0.32)          pause a side while the laser sees something this near ahead
                                of the centre, in the strip the body sweeps (0 = never pause)
-  blocked_timeout_s (10.0)     give the square up after a pause this long
+  blocked_timeout_s (4.0)      give the square up (run() returns 'done', with a warning)
+                               after a pause this long: the way counts as clear again only
+                               after 1 s with nothing ahead, so missing beams do not restart it
 The square runs on odometry alone; the laser, when it is there and fresh, only pauses it:
 the state machine starts a square wherever the bump happened, often with the person or a
 wall just ahead, and the real robot would otherwise drive its first side into them. A pause
@@ -40,6 +42,7 @@ _D = square.SquareConfig()
 ARROW_M = 0.3           # length of the target-heading arrow
 TARGET_DIAMETER_M = 0.12
 SWEEP_MARGIN_M = 0.03   # the strip checked ahead is the body's width plus this each side
+CLEAR_S = 1.0           # the way counts as clear again after this long with nothing ahead
 
 
 class DriveSquare(Controller):
@@ -75,7 +78,7 @@ class DriveSquare(Controller):
               low=0.0, high=neato.MAX_ANGULAR_RADPS),
         Param('stop_ahead_m', 0.32, 'pause while something is this near ahead, m (0 = never)',
               low=0.0, high=3.0),
-        Param('blocked_timeout_s', 10.0, 'give the square up after a pause this long, s',
+        Param('blocked_timeout_s', 4.0, 'give the square up after a pause this long, s',
               low=0.1, high=600.0),
     )
 
@@ -86,12 +89,14 @@ class DriveSquare(Controller):
             **{name: getattr(p, name) for name in square.SquareConfig._fields}))
         self.state = square.CALC_FORWARD
         self.blocked_since_s = None
+        self.clear_since_s = None
 
     def reset(self):
         super(DriveSquare, self).reset()
         self.sequencer.reset()
         self.state = self.sequencer.state
         self.blocked_since_s = None
+        self.clear_since_s = None
 
     def blocked(self, now_s):
         """True while a fresh scan shows something in the strip ahead within stop_ahead_m."""
@@ -107,6 +112,7 @@ class DriveSquare(Controller):
         if self.sequencer.done:
             return DONE
         if linear > 0.0 and self.blocked(now_s):
+            self.clear_since_s = None
             if self.blocked_since_s is None:
                 self.blocked_since_s = now_s
             if now_s - self.blocked_since_s > self.params.blocked_timeout_s:
@@ -115,7 +121,11 @@ class DriveSquare(Controller):
                 return DONE
             rospy.loginfo_throttle(WARN_PERIOD_S, '%s: something ahead; pausing' % self.NAME)
             return 0.0, 0.0
-        self.blocked_since_s = None
+        if self.blocked_since_s is not None:
+            if self.clear_since_s is None:
+                self.clear_since_s = now_s
+            if now_s - self.clear_since_s >= CLEAR_S:
+                self.blocked_since_s = self.clear_since_s = None
         return linear, angular
 
     def status(self):
