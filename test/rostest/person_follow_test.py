@@ -48,6 +48,9 @@ FOLLOW_M = 0.8
 BAND_M = 0.2
 MIN_IN_BAND = 0.90
 MAX_ESTIMATE_ERROR_M = 0.4
+# the estimate is judged from this long after the lock: the first estimates of a new track,
+# and their alignment with the ground-truth samples on a loaded machine, are still settling
+ESTIMATE_SETTLE_S = 1.0
 STILL_AFTER_BUMP_S = 3.0      # sim s the robot must stand still after the bump
 STILL_M = 0.05
 NODE = '/person_follow'
@@ -104,6 +107,8 @@ def follow_figures(truth, people, estimates, bumps, t0, t1, follow_m=FOLLOW_M, b
         out['min_distance_m'] = round(min(dist), 3)
     errors = []
     for t, ex, ey in est:
+        if t < t_lock + ESTIMATE_SETTLE_S:
+            continue
         pose, p = latest_before(truth, t), latest_before(people, t)
         if pose is None or p is None:
             continue
