@@ -32,10 +32,12 @@
   <node if="$(eval not sim and rviz)" pkg="rviz" type="rviz" name="rviz"
         args="-d $(find warmup_project)/rviz/warmup.rviz"/>
 
-  <!-- not required: when the square is done the node ends and the simulator stays up -->
+  <!-- When the square is done the node ends; on a robot (sim:=false) the whole launch ends with it (the watchdog
+       sends a last zero Twist); in the simulator, the simulator stays up to be looked at -->
   <include if="$(arg guard)" file="$(find warmup_project)/launch/guard.launch"/>
 
-  <node pkg="warmup_project" type="drive_square" name="drive_square" output="screen">
+  <node pkg="warmup_project" type="drive_square" name="drive_square" output="screen"
+        required="$(eval not sim)">
     <remap if="$(arg guard)" from="cmd_vel" to="cmd_vel_in"/>
     <param name="side_m" value="$(arg side_m)"/>
     <param name="sides" value="$(arg sides)"/>

@@ -47,10 +47,12 @@
   <node if="$(eval not sim and rviz)" pkg="rviz" type="rviz" name="rviz"
         args="-d $(find warmup_project)/rviz/warmup.rviz"/>
 
-  <!-- not required: at the goal the node ends and the simulator stays up -->
+  <!-- At the goal the node ends; on a robot (sim:=false) the whole launch ends with it (the watchdog
+       sends a last zero Twist); in the simulator, the simulator stays up to be looked at -->
   <include if="$(arg guard)" file="$(find warmup_project)/launch/guard.launch"/>
 
-  <node pkg="warmup_project" type="obstacle_avoid" name="obstacle_avoid" output="screen">
+  <node pkg="warmup_project" type="obstacle_avoid" name="obstacle_avoid" output="screen"
+        required="$(eval not sim)">
     <remap if="$(arg guard)" from="cmd_vel" to="cmd_vel_in"/>
     <param unless="$(eval goal_file != '')" name="goal_x" value="$(arg goal_x)"/>
     <param unless="$(eval goal_file != '')" name="goal_y" value="$(arg goal_y)"/>

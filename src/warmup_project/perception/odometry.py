@@ -12,7 +12,9 @@ OdomContinuity takes raw poses and gives a continuous pose:
     and is dropped;
   - a jump confirmed by `confirm` consecutive messages that agree with each other is a
     *reset*: it is accepted, and an offset is kept so that the pose handed out carries on
-    from where it was. The controllers never see the discontinuity.
+    from where it was, moved on by the robot's last velocity over the gap (the motion between
+    the last good message and the first jumped one is not measured, only predicted). The
+    controllers never see the discontinuity.
 
     odom = OdomContinuity()
     pose = odom.update(t_s, raw_pose)   # Pose2D, or None while a jump is being judged
@@ -40,7 +42,8 @@ class OdomContinuity(object):
         self.offset = Pose2D(0.0, 0.0, 0.0)   # continuous = offset o raw
         self.last_raw = None
         self.last_t = None
-        self.pending = []                     # raw poses of an unconfirmed jump
+        self.pending = []                     # (t, raw pose) of an unconfirmed jump
+        self.rate = Pose2D(0.0, 0.0, 0.0)     # last motion per second, in the robot's frame
         self.spikes = 0
         self.resets = 0
 
@@ -57,25 +60,38 @@ class OdomContinuity(object):
         if self.last_raw is None or (self.last_t is not None and t_s < self.last_t):
             # the first pose, or time went backwards (a replay restarted): start afresh
             self.last_raw, self.last_t, self.pending = raw, t_s, []
+            self.rate = Pose2D(0.0, 0.0, 0.0)
             return compose(self.offset, raw)
         if self._plausible(self.last_raw, raw, t_s - self.last_t):
             if self.pending:
                 self.spikes += 1      # the pose came back: what jumped was a spike
             self.pending = []
-            self.last_raw, self.last_t = raw, t_s
+            self._remember(t_s, raw)
             return compose(self.offset, raw)
         # a jump: hold it until it is confirmed or denied
-        if self.pending and not self._plausible(self.pending[-1], raw, t_s - self.last_t) and \
-                math.hypot(raw[0] - self.pending[-1][0], raw[1] - self.pending[-1][1]) > AGREE_M:
+        if self.pending and \
+                math.hypot(raw[0] - self.pending[-1][1][0], raw[1] - self.pending[-1][1][1]) > AGREE_M:
             self.pending = []         # jumping about: start judging again from this one
-        self.pending.append(raw)
+        self.pending.append((t_s, raw))
         if len(self.pending) < self.confirm:
             return None
-        # confirmed: the odometry frame moved. Keep the continuous pose where it was.
-        continuous_before = compose(self.offset, self.last_raw)
-        first = self.pending[0]
-        self.offset = compose(continuous_before, inverse(first))
+        # confirmed: the odometry frame moved. The continuous pose carries on from where it
+        # was, moved by the last velocity over the unmeasured gap to the first jumped pose.
+        first_t, first = self.pending[0]
+        gap_s = max(first_t - self.last_t, 0.0)
+        predicted = compose(compose(self.offset, self.last_raw),
+                            Pose2D(self.rate.x * gap_s, self.rate.y * gap_s,
+                                   self.rate.yaw * gap_s))
+        self.offset = compose(predicted, inverse(first))
         self.resets += 1
         self.pending = []
         self.last_raw, self.last_t = raw, t_s
         return compose(self.offset, raw)
+
+    def _remember(self, t_s, raw):
+        """Accept raw as the latest good pose, and the motion per second that led to it."""
+        dt_s = t_s - self.last_t
+        if dt_s > 0.0:
+            step = compose(inverse(self.last_raw), raw)
+            self.rate = Pose2D(step.x / dt_s, step.y / dt_s, step.yaw / dt_s)
+        self.last_raw, self.last_t = raw, t_s
