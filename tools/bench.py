@@ -4,6 +4,7 @@
     make bench                         (or: source ws/devel/setup.bash; tools/bench.py)
     tools/bench.py --only perception   one part: perception, latency, behaviours, speed
 
+0. sim: the simulator alone (tools/bench_sim.py): real-time factor, cost of a scan, memory.
 1. perception: compute time of each perception step per scan, on every scan of the real
    recordings (pure code, no ROS): median and 99th percentile, ms.
 2. latency: scan-to-cmd_vel latency of each controller in the simulator at speed 1: from a
@@ -254,15 +255,22 @@ def bench_speed():
             'change with the speed:\n\n' + '\n'.join(lines))
 
 
+def bench_sim():
+    out = subprocess.run([sys.executable, os.path.join(ROOT, 'tools', 'bench_sim.py')],
+                         stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                         universal_newlines=True)
+    return out.stdout.strip()
+
+
 def main():
     if '--client' in sys.argv:
         return client(sys.argv[1:])
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument('--only', choices=('perception', 'latency', 'behaviours', 'speed'))
+    p.add_argument('--only', choices=('sim', 'perception', 'latency', 'behaviours', 'speed'))
     p.add_argument('--speed', type=float, default=10.0, help='speed factor of the behaviour runs')
     a = p.parse_args()
     random.seed(0)
-    parts = [('perception', bench_perception), ('latency', bench_latency),
+    parts = [('sim', bench_sim), ('perception', bench_perception), ('latency', bench_latency),
              ('behaviours', lambda: bench_behaviours(a.speed)), ('speed', bench_speed)]
     print('# warmup_project benchmark (%s, %d cores)\n' % (os.uname().nodename, os.cpu_count()))
     for name, fn in parts:

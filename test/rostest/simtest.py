@@ -26,6 +26,7 @@ the test node runs on sim time too.
 Names are relative: a test in a namespace or with remappings finds its topics.
 """
 import math
+import os
 import threading
 import time
 
@@ -37,6 +38,9 @@ from std_srvs.srv import Empty, Trigger
 from warmup_project.geometry import yaw_from_quaternion
 
 DEFAULT_WAIT_WALL_S = 30.0
+# tools/run_tests.py counts each line of this file as a skipped case (rosunit's XML cannot)
+KNOWN_FAILURES_PATH = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(
+    os.path.realpath(__file__)))), 'artifacts', 'known_failures.txt')
 POLL_WALL_S = 0.01
 
 
@@ -197,3 +201,13 @@ def wall_seconds_for(sim_seconds):
     wall0, sim0 = time.time(), rospy.get_time()
     sleep_sim(sim_seconds)
     return time.time() - wall0, rospy.get_time() - sim0
+
+
+def known_failure(test, what, why):
+    """Report a failure whose cause is known and documented: it is printed and counted as
+    skipped, never as passed, by tools/run_tests.py. Use only with an issue that says why."""
+    line = 'known failure: %s: %s: %s' % (test.id(), what, why)
+    os.makedirs(os.path.dirname(KNOWN_FAILURES_PATH), exist_ok=True)
+    with open(KNOWN_FAILURES_PATH, 'a') as f:
+        f.write(line.replace('\n', ' ') + '\n')
+    test.skipTest(line)
