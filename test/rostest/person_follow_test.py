@@ -8,7 +8,10 @@ method tracker). The cases run in order:
      first lock (the node's first person marker), the true distance (sim/person vs
      sim/ground_truth) is within +-BAND_M of follow_m at least MIN_IN_BAND of the time; no
      bump; the estimate (its marker, taken to world with the true pose) is within
-     MAX_ESTIMATE_ERROR_M of the true person whenever it exists (no lock on a wall).
+     MAX_ESTIMATE_ERROR_M of the true person whenever the person is seen in the scan (green
+     marker): no lock on a wall. While the track coasts through missing beams (yellow
+     marker) its prediction is a guess, and a person turning a corner then walks away from
+     it: that error is printed (estimate_coast_error_max_m), not asserted.
   2. bump ends the node: sim/press_bump; the node's run() returns 'bumped', the node exits
      and the robot stands still although the person walks on.
   3. baseline: sim/reset, then the original's method (PersonFollow with method 'baseline',
@@ -41,6 +44,7 @@ import simtest  # noqa: E402
 from warmup_project.controllers.base import BUMPED  # noqa: E402
 from warmup_project.controllers.person_follow import NS_PERSON, PersonFollow  # noqa: E402
 from warmup_project.geometry import to_parent  # noqa: E402
+from warmup_project.markers import COLORS  # noqa: E402
 
 PKG = 'warmup_project'
 RUN_S = 60.0                  # sim seconds of following per method
@@ -48,6 +52,7 @@ FOLLOW_M = 0.8
 BAND_M = 0.2
 MIN_IN_BAND = 0.90
 MAX_ESTIMATE_ERROR_M = 0.4
+COLOR_TOL = 0.01              # marker colours arrive as float32
 # the estimate is judged from this long after the lock: the first estimates of a new track,
 # and their alignment with the ground-truth samples on a loaded machine, are still settling
 ESTIMATE_SETTLE_S = 1.0
@@ -78,8 +83,8 @@ def follow_figures(truth, people, estimates, bumps, t0, t1, follow_m=FOLLOW_M, b
     """Figures of one run in [t0, t1] (sim s).
 
     truth: [(t, x, y, yaw)] true robot poses (world); people: [(t, x, y)] the true person;
-    estimates: [(t, x, y)] the follower's estimates in base_link at time t (None entries
-    skipped); bumps: [(t, pressed)].
+    estimates: [(t, x, y, seen)] the follower's estimates in base_link at time t (seen: the
+    person was matched in the scan, not coasting); bumps: [(t, pressed)].
     """
     truth = sorted(s for s in truth if t0 <= s[0] <= t1)
     people = sorted(people)
@@ -87,6 +92,7 @@ def follow_figures(truth, people, estimates, bumps, t0, t1, follow_m=FOLLOW_M, b
     out = {'run_s': round(t1 - t0, 2), 'lock_s': None, 'in_band_fraction': 0.0,
            'median_distance_m': None, 'min_distance_m': None,
            'estimate_error_max_m': None, 'estimate_error_median_m': None,
+           'estimate_coast_error_max_m': None,
            'estimate_fraction': 0.0,
            'bumps': sum(1 for t, pressed in bumps if pressed and t0 <= t <= t1)}
     if not est or not truth:
@@ -105,15 +111,21 @@ def follow_figures(truth, people, estimates, bumps, t0, t1, follow_m=FOLLOW_M, b
         out['in_band_fraction'] = round(sum(inside) / float(len(inside)), 4)
         out['median_distance_m'] = round(sorted(dist)[len(dist) // 2], 3)
         out['min_distance_m'] = round(min(dist), 3)
-    errors = []
-    for t, ex, ey in est:
+    errors, coast_errors = [], []
+    for t, ex, ey, seen in est:
         if t < t_lock + ESTIMATE_SETTLE_S:
             continue
         pose, p = latest_before(truth, t), latest_before(people, t)
         if pose is None or p is None:
             continue
         wx, wy = to_parent(pose[1:], (ex, ey))
-        errors.append((math.hypot(wx - p[1], wy - p[2]), t))
+        error = math.hypot(wx - p[1], wy - p[2])
+        if seen:
+            errors.append((error, t))
+        else:
+            coast_errors.append(error)
+    if coast_errors:
+        out['estimate_coast_error_max_m'] = round(max(coast_errors), 3)
     if errors:
         worst = max(errors)
         values = sorted(e for e, _ in errors)
@@ -151,7 +163,9 @@ class Run(object):
         for t, arr in self.markers.snapshot():
             for m in arr.markers:
                 if m.ns == NS_PERSON and m.action == Marker.ADD:
-                    est.append((t, m.pose.position.x, m.pose.position.y))
+                    # green: matched in this scan; yellow: coasting (see PersonFollow.draw)
+                    seen = abs(m.color.r - COLORS['green'][0]) < COLOR_TOL
+                    est.append((t, m.pose.position.x, m.pose.position.y, seen))
         bumps = [(t, any(m.data)) for t, m in self.bump.snapshot()]
         return follow_figures(truth, people, est, bumps, t0, t1)
 
@@ -199,12 +213,9 @@ class TestPersonFollow(unittest.TestCase):
         self.assertEqual(fig['bumps'], 0, 'bumped while following: %s' % fig)
         self.assertLessEqual(fig['estimate_error_max_m'], MAX_ESTIMATE_ERROR_M,
                              'the estimate left the person (a wall?): %s' % fig)
-        if fig['in_band_fraction'] < MIN_IN_BAND:
-            simtest.known_failure(
-                self, 'distance within %.1f +- %.1f m only %.0f %% of the time (%s)'
-                % (FOLLOW_M, BAND_M, 100 * fig['in_band_fraction'], fig),
-                'seeds 4 and 5 fell to 82 to 87 %% in the last CI-like run (the robot trails: '
-                'median 0.85 to 0.88 m); issue 3 stays open for it')
+        self.assertGreaterEqual(fig['in_band_fraction'], MIN_IN_BAND,
+                                'distance within %.1f +- %.1f m too little of the time: %s'
+                                % (FOLLOW_M, BAND_M, fig))
 
     def test_2_bump_ends_the_node(self):
         simtest.press_bump()

@@ -231,6 +231,22 @@ def test_tracker_coasts_through_missing_scans_then_reports_lost():
     assert all(e is None for e in out[20 + lost_after:])
 
 
+def test_a_walker_hidden_for_two_scans_keeps_their_speed_then_it_fades():
+    # missing beams hide a walking person for a scan or two all the time; a velocity that
+    # faded at once made the follower's feed-forward too small, and it trailed by 6 cm
+    rng = np.random.default_rng(3)
+    speed = 0.2
+    person = lambda t: (0.8 + speed * t, 0.0)
+    tracker = P.PersonTracker()
+    hidden = {20, 21} | set(range(30, 35))
+    out = {}
+    for k, t, pose, truth, xy in walk_scene(rng, 35, 0.0, person, hidden=hidden):
+        out[k] = tracker.update(xy, t, pose)
+    assert out[19].vx_mps == pytest.approx(speed, abs=0.03)
+    assert out[21].kind == P.COAST and out[21].vx_mps == pytest.approx(out[19].vx_mps)
+    assert out[34].kind == P.COAST and out[34].vx_mps < 0.6 * out[29].vx_mps   # 1 s unseen
+
+
 @pytest.mark.parametrize('seed', range(6))
 def test_a_wall_is_never_taken_for_a_person(seed):
     rng = np.random.default_rng(100 + seed)

@@ -130,11 +130,17 @@ class PersonFollow(Controller):
             return BUMPED
         if self.scan is not self._scan_used:
             self._scan_used = self.scan
-            self.person = self.estimator.update(self.scan.xy, self.scan_time_s, self.pose)
-            if self.person is not None and not self._ever_locked:
+            had = self.person is not None
+            # the scan's points as seen from where the robot was, then the track from here
+            self.person = self.estimator.update(self.scan.xy, self.scan_time_s,
+                                                self.scan_pose or self.pose)
+            if self.person is not None:
+                self.person = self.estimator.predict(now_s, self.pose)
+            if self.person is not None and not had:
+                rospy.loginfo('%s: person %s at %.2f m, %.0f deg' % (
+                    self.NAME, 'found again' if self._ever_locked else 'found',
+                    self.person.range_m, math.degrees(self.person.bearing_rad)))
                 self._ever_locked = True
-                rospy.loginfo('%s: person found at %.2f m, %.0f deg' % (
-                    self.NAME, self.person.range_m, math.degrees(self.person.bearing_rad)))
         elif self.person is not None:
             # between scans: the track seen from where the robot is now
             self.person = self.estimator.predict(now_s, self.pose)

@@ -32,7 +32,8 @@ PersonTracker is the improvement its authors named:
      STRONG_LEG_ALONE_POINTS points that are not on a line;
   4. the track: an alpha-beta filter in odom (so that the robot's own motion does not move
      the person), continued by the candidate nearest its prediction within gate_m (the
-     gate grows with the time unseen; a lone leg counts as a little further). Unmatched, it coasts on its prediction, its velocity fading, for coast_s,
+     gate grows with the time unseen; a lone leg counts as a little further). Unmatched, it
+     coasts on its prediction for coast_s, keeping its velocity COAST_HOLD_S, then fading it;
      then it is lost (None). A new track: every strong candidate in the acquisition window
      starts a tentative track (up to MAX_TENTATIVE); the first seen in confirm_scans
      scans, CONFIRM_STRONG of them strong (its start included), becomes the track. For
@@ -96,7 +97,10 @@ GATE_GROWTH_MPS = 0.3               # the gate grows by this per second unseen
 COAST_S = 1.0                       # keep the track this long with no match, then lose it
 ODOM_JUMP_M = 0.5                   # the odometry moved this far between two scans: it was
 ODOM_JUMP_RAD = 1.0                 # reset (or it jumped), and the track cannot be trusted
-COAST_VELOCITY_TAU_S = 0.5          # while coasting, the velocity fades with this time constant
+COAST_HOLD_S = 0.6                  # a track unseen this long keeps its velocity (missing beams
+                                    # hide a walking person for a scan or two: fading at once
+                                    # made the follower trail a walker by 6 cm)...
+COAST_VELOCITY_TAU_S = 0.5          # ...then the velocity fades with this time constant
 MAX_TENTATIVE = 5                   # tentative tracks kept while looking for a person
 CONFIRM_SCANS = 3                   # scans a tentative track is seen in (each within coast_s
                                     # of the last) before it is reported...
@@ -486,9 +490,13 @@ class _Track(object):
             if speed > MAX_PERSON_SPEED_MPS:
                 self.v *= MAX_PERSON_SPEED_MPS / speed
 
-    def coast(self, dt):
+    def coast(self, dt, unseen_s):
+        """Move on the prediction by dt; unseen_s: time since the last match, this step
+        included. The velocity is kept for COAST_HOLD_S unseen, then fades."""
         self.p = self.predicted(dt)
-        self.v = self.v * math.exp(-dt / COAST_VELOCITY_TAU_S)
+        fading_s = min(dt, unseen_s - COAST_HOLD_S)
+        if fading_s > 0.0:
+            self.v = self.v * math.exp(-fading_s / COAST_VELOCITY_TAU_S)
 
 
 class PersonTracker(object):
@@ -586,7 +594,7 @@ class PersonTracker(object):
         if best is None:
             if time_s - track.last_seen_s > self.coast_s:
                 return False
-            track.coast(dt)
+            track.coast(dt, time_s - track.last_seen_s)
             track.kind = COAST
             return True
         c, z = cands[best]
