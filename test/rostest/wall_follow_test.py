@@ -29,7 +29,7 @@ import simtest  # noqa: E402
 from warmup_project.score import heading_error_to_line  # noqa: E402
 from warmup_project.sim.world import load_world  # noqa: E402
 
-RUN_SIM_S = 110.0            # enough for 4 corners on either side of the corridor at 0.2 m/s
+RUN_SIM_S = 130.0            # 5 corners or more on either side of the corridor at 0.2 m/s
 MIN_CORNERS = 4
 BAND_M = 0.05
 HEADING_DEG = 5.0
@@ -133,22 +133,12 @@ class TestWallFollow(unittest.TestCase):
         f = self.figures
         self.assertIsNotNone(f['settled_at_s'], 'never settled within %.2f m' % BAND_M)
         self.assertGreater(f['samples'], 100, f)
-        if f['max_distance_error_m'] > BAND_M:
-            simtest.known_failure(
-                self, 'distance error %.3f m over %.2f (%s)' % (f['max_distance_error_m'],
-                                                              BAND_M, f),
-                'an occasional excursion after a corner (seed 3 once left the band by 0.37 m '
-                'in the last runs, 95th percentile 1.3 cm); issue 3 stays open for it')
+        self.assertLessEqual(f['max_distance_error_m'], BAND_M, f)
 
     def test_heading_on_straights(self):
         f = self.figures
         self.assertGreater(f['samples'], 100, f)
-        if f['max_heading_error_deg'] > HEADING_DEG:
-            simtest.known_failure(
-                self, 'heading error %.2f deg over %.1f (%s)' % (f['max_heading_error_deg'],
-                                                               HEADING_DEG, f),
-                'the worst samples come about 1 m after inside corners; seed 2 reached 7.25 deg '
-                'in the last CI-like run (95th percentile 1.7 deg); issue 3 stays open for it')
+        self.assertLessEqual(f['max_heading_error_deg'], HEADING_DEG, f)
 
 
 if __name__ == '__main__':

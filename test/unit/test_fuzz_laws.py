@@ -174,7 +174,7 @@ def test_wall_perception_and_machine_on_any_scans(steps, side):
         crossing = wall.line_crossing_ahead_m(estimate, neato.ROBOT_RADIUS_M, 0.5)
         assert crossing > 0.0
         v, w = machine.step(Pose2D(*pose), estimate, ahead,
-                            crossing if math.isfinite(crossing) else None)
+                            estimate if math.isfinite(crossing) else None)
         # finite, the speed within the law's; the turn rate is not capped by the machine
         # (4.1 rad/s seen for a wall a few mm away): WallFollow's publish() clamps it
         assert math.isfinite(v) and math.isfinite(w), (v, w)

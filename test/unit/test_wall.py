@@ -280,7 +280,8 @@ def drive(segments, start, side_sign, seconds, dt=0.1, missing=False, seed=0):
         w = FINDER.compute(xy, sector_rad=wallp.SIDE_SECTORS[side])
         if w is not None and w.side not in (side, 'front'):
             w = None
-        v, om = neato.clamp_twist(*m.step(pose, w, ahead))
+        across = front if front is not None and front.side == wallp.FRONT else None
+        v, om = neato.clamp_twist(*m.step(pose, w, ahead, across))
         th = pose.yaw + 0.5 * om * dt
         pose = Pose2D(pose.x + v * math.cos(th) * dt, pose.y + v * math.sin(th) * dt,
                       wrap_angle(pose.yaw + om * dt))
@@ -308,6 +309,26 @@ def test_machine_inside_corner():
     assert abs(wrap_angle(end.yaw + math.pi / 2)) < 2.0 * DEG
     assert min(nearest_distance(segs, (p.x, p.y)) for p, _ in path) > neato.ROBOT_RADIUS_M + 0.1
     assert m.corners == 1 and m.state == law.FOLLOW
+    # the corner's arc ends at the distance, parallel: 1 m after it the robot is settled
+    after = [p for p, _ in path if p.y < -1.0]
+    assert max(abs(p.x - 2.5) for p in after) < 0.02
+    assert max(abs(wrap_angle(p.yaw + math.pi / 2)) for p in after) < 2.0 * DEG
+
+
+def test_corner_arc_ends_parallel_at_the_distance():
+    m = law.WallFollowMachine(1, law.WallLaw(distance_m=0.5))
+    v, w = m._corner_arc(0.15, math.pi / 2)          # wall across 0.65 m ahead
+    assert v == pytest.approx(m.corner_linear_mps) and w == pytest.approx(-v / 0.15)
+    assert m._corner_arc(0.0, math.pi / 2) == (0.0, -m.corner_turn_radps)   # on the spot
+    v, w = m._corner_arc(1.0, math.pi / 2)           # far: mostly straight on
+    assert v == pytest.approx(m.corner_linear_mps) and abs(w) < 0.2
+
+
+def test_line_seen_from():
+    d, a = law.line_seen_from(Pose2D(0.0, 0.0, 0.0), (1.0, -1.0), (1.0, 1.0))
+    assert d == pytest.approx(1.0) and abs(a) == pytest.approx(math.pi / 2)
+    d, a = law.line_seen_from(Pose2D(0.0, 0.0, math.pi / 4), (1.0, -1.0), (1.0, 1.0))
+    assert d == pytest.approx(1.0) and a == pytest.approx(math.pi / 4)
 
 
 def test_machine_outside_corner():

@@ -20,10 +20,12 @@ Corners (WallFollowMachine):
            lost to missing beams is still followed). A wall ahead within look_ahead_m ->
            INSIDE. Once the robot has driven past the farthest end seen on the wall by
            pass_m -> OUTSIDE.
-  INSIDE   an inside corner: turn away from the wall, creeping forward only while the
-           wall ahead is farther than distance_m, until the way has been clear for
+  INSIDE   an inside corner: turn away from the wall on the arc that ends parallel to the
+           wall ahead at distance_m (on the spot once that wall is at distance_m; the wall
+           ahead is kept in odom as it turns out of view), until the way has been clear for
            clear_steps steps and a wall on the side runs parallel (or, after 45 degrees of
-           turn, up to OVERSHOOT_RAD past parallel) -> FOLLOW.
+           turn, up to OVERSHOOT_RAD past parallel) and agrees with the wall that was ahead
+           -> FOLLOW.
   OUTSIDE  an outside corner: circle the remembered wall end at radius distance_m, the
            same law with the corner point as the wall (plus the circle's feed-forward
            turn rate), until a wall on the side that runs ahead is parallel again -> FOLLOW.
@@ -62,6 +64,11 @@ OVERSHOOT_RAD = math.radians(30.0)   # a corner's turn may carry the robot past 
                                      # missing beams hide the wall: a wall found up to this far
                                      # past parallel (on the side the turn carries it to) also
                                      # ends the corner; the law straightens the rest
+ARC_MIN_DROP = 0.02               # an inside corner's arc is planned only while the turn left
+                                  # still brings the robot this fraction of its radius nearer
+MIN_CORNER_TURN_RADPS = 0.15     # the slowest turn rate at the end of an inside corner
+CORNER_AGREE_RAD = math.radians(12.0)   # a fit within this angle of the wall that was ahead
+CORNER_SAME_M = 0.15                    # ...(and this offset, for a new fit of it) is that wall
 MIN_INSIDE_TURN_RAD = math.radians(45.0)  # ...at an inside corner only after this much turn (so
                                           # the wall followed into the corner never qualifies)
 SWITCH_MAX_ANGLE_RAD = math.radians(35.0)   # ...and only if it runs roughly along the heading
@@ -176,6 +183,23 @@ class WallLaw(object):
         return self.linear_mps * fraction, w
 
 
+def line_seen_from(pose, a_xy, b_xy):
+    """(perpendicular distance, direction relative to the heading in [-pi/2, pi/2), as a
+    WallEstimate's angle_rad) of the line through a_xy and b_xy (odom) seen from pose."""
+    dx, dy = b_xy[0] - a_xy[0], b_xy[1] - a_xy[1]
+    length = math.hypot(dx, dy)
+    if length < 1e-9:
+        return math.hypot(pose.x - a_xy[0], pose.y - a_xy[1]), -math.pi / 2.0
+    distance = abs(dx * (pose.y - a_xy[1]) - dy * (pose.x - a_xy[0])) / length
+    angle = (math.atan2(dy, dx) - pose.yaw + math.pi / 2.0) % math.pi - math.pi / 2.0
+    return distance, angle
+
+
+def half_turn_diff(a_rad, b_rad):
+    """a - b for line directions (defined up to a half turn), in [-pi/2, pi/2)."""
+    return (a_rad - b_rad + math.pi / 2.0) % math.pi - math.pi / 2.0
+
+
 def point_as_wall(side_sign, point_xy):
     """A point (base_link) taken as a wall on side s: (distance_m, angle_rad) for the law.
 
@@ -189,11 +213,11 @@ def point_as_wall(side_sign, point_xy):
 class WallFollowMachine(object):
     """The corner state machine around WallLaw. step() is pure given its inputs.
 
-    step(pose, wall, ahead_m, front_m=None):
+    step(pose, wall, ahead_m, front_wall=None):
       pose     geometry.Pose2D of base_link in odom (now)
       wall     WallEstimate of the wall on the followed side, in base_link, or None
       ahead_m  free distance straight ahead (perception.wall.free_ahead_m etc.)
-      front_m  perpendicular distance to the wall ahead, if one is fitted (inside corners)
+      front_wall  WallEstimate of a wall across the way, if one is fitted (inside corners)
     returns (linear_mps, angular_radps). Attributes for drawing and tests: state,
     tracked (TrackedWall in FOLLOW, else None), corner_xy (odom, the outside corner being
     circled, or None), corners (corners completed), transitions (list of (from, to)).
@@ -245,17 +269,36 @@ class WallFollowMachine(object):
             self.corner_xy = None
         self._clear_count = self._other_count = 0
         self._entry_yaw = None
+        self._corner_line = None
 
     def _aligned(self, wall, turn_sign, need_ahead, allow_overshoot=True):
         """A corner's end: the wall on the side runs parallel (or just past it, the way the
-        turn of sign turn_sign carries it) and, if need_ahead, runs on ahead of the robot."""
-        if wall is None:
+        turn of sign turn_sign carries it), about distance_m away (within max_dist_error_m:
+        not the far side of a room, seen slanted through the corner) and, if need_ahead,
+        runs on ahead of the robot."""
+        if wall is None or abs(wall.distance_m - self.law.distance_m) > \
+                self.law.max_dist_error_m:
             return False
         past = -turn_sign * wall.angle_rad       # > 0: the turn has gone past parallel
         if abs(wall.angle_rad) > self.exit_angle_rad and not (
                 allow_overshoot and 0.0 < past <= OVERSHOOT_RAD):
             return False
         return (not need_ahead) or wall.end_xy[0] >= self.exit_ahead_m
+
+    def _same_line(self, pose, line):
+        """Whether a new fit of the wall across the way (odom) is the corner's wall."""
+        d_old, a_old = line_seen_from(pose, *self._corner_line)
+        d_new, a_new = line_seen_from(pose, *line)
+        return abs(half_turn_diff(a_new, a_old)) <= CORNER_AGREE_RAD and \
+            abs(d_new - d_old) <= CORNER_SAME_M
+
+    def _agrees_with_corner(self, pose, wall):
+        """An inside corner ends on the wall that was ahead: a side fit at odds with it (a
+        few points of both walls near the corner make a slanted line) does not end it."""
+        if self._corner_line is None:
+            return True
+        _, angle = line_seen_from(pose, *self._corner_line)
+        return abs(half_turn_diff(wall.angle_rad, angle)) <= CORNER_AGREE_RAD
 
     def _follow(self, pose, wall):
         """Enter or stay in FOLLOW on this fit; returns the command."""
@@ -284,8 +327,31 @@ class WallFollowMachine(object):
         v, _ = self.law.compute(s, d, a)
         return self.law.compute(s, d, a, feedforward_radps=s * v / self.law.distance_m)
 
-    def step(self, pose, wall, ahead_m, front_m=None):
-        """One step; front_m: perpendicular distance to the wall ahead if known (else ahead_m)."""
+    def _corner_arc(self, gap_m, turn_left_rad):
+        """An inside corner's command: the arc that ends parallel to the wall ahead at
+        distance_m. gap_m: how much nearer the wall ahead must come; turn_left_rad: the turn
+        still to make (the wall ahead's angle to the heading). Turning by turn_left_rad on
+        an arc of radius R brings the robot R (1 - cos(turn_left_rad)) nearer that wall, so
+        R = gap_m / (1 - cos(turn_left_rad)). The turn rate is corner_turn_radps, easing off
+        (kp_angle per rad, at least MIN_CORNER_TURN_RADPS) over the last of the turn so as
+        not to overshoot; v = w R within corner_linear_mps (a far wall is first approached
+        at a gentler turn). At distance_m already (gap_m <= 0): turn on the spot."""
+        s = self.side_sign
+        w = min(self.corner_turn_radps,
+                max(MIN_CORNER_TURN_RADPS, self.law.kp_angle * turn_left_rad))
+        drop = 1.0 - math.cos(min(turn_left_rad, math.pi / 2.0))
+        if gap_m <= 0.0 or self.corner_linear_mps <= 0.0:
+            return 0.0, -s * w
+        if drop < ARC_MIN_DROP:     # nearly parallel, still too far: finish the turn gently
+            return self.corner_linear_mps, -s * w
+        radius = gap_m / drop
+        v = min(self.corner_linear_mps, w * radius)
+        return v, -s * v / radius
+
+    def step(self, pose, wall, ahead_m, front_wall=None):
+        """One step; front_wall: the WallEstimate (base_link) of a wall across the way, if
+        one is fitted (an inside corner's arc is planned on it; it is remembered in odom
+        while it turns out of view)."""
         s = self.side_sign
         if self.state == SEARCH:
             if ahead_m < self.look_ahead_m:
@@ -318,14 +384,19 @@ class WallFollowMachine(object):
             turned = abs(angle_diff(pose.yaw, self._entry_yaw))
             clear = ahead_m > self.look_ahead_m + self.clear_margin_m
             self._clear_count = self._clear_count + 1 if clear else 0
+            if front_wall is not None:      # the wall across the way, kept in odom
+                line = (to_parent(pose, front_wall.start_xy), to_parent(pose, front_wall.end_xy))
+                if self._corner_line is None or self._same_line(pose, line):
+                    self._corner_line = line
             if self._clear_count >= self.clear_steps and self._aligned(
-                    wall, -s, need_ahead=False, allow_overshoot=turned >= MIN_INSIDE_TURN_RAD):
+                    wall, -s, need_ahead=False, allow_overshoot=turned >= MIN_INSIDE_TURN_RAD) \
+                    and self._agrees_with_corner(pose, wall):
                 return self._follow(pose, wall)
-            # creep on while the wall ahead is farther than distance_m: the turn then ends
-            # with the new wall at distance_m
-            front = ahead_m if front_m is None else min(front_m, ahead_m)
-            creep = clamp(front - self.law.distance_m, 0.0, self.corner_linear_mps)
-            return creep, -s * self.corner_turn_radps
+            if self._corner_line is not None:
+                front_m, angle = line_seen_from(pose, *self._corner_line)
+                return self._corner_arc(min(front_m, ahead_m) - self.law.distance_m, abs(angle))
+            return self._corner_arc(ahead_m - self.law.distance_m,
+                                    max(0.0, math.pi / 2.0 - turned))
 
         # OUTSIDE: circle the corner
         if ahead_m < self.look_ahead_m:

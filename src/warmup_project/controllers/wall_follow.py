@@ -104,7 +104,6 @@ class WallFollow(Controller):
                                     kp_dist=p.kp_dist, kp_angle=p.kp_angle,
                                     max_dist_error_m=p.max_dist_error_m)
         self.half_width_m = neato.ROBOT_RADIUS_M + p.strip_margin_m
-        self.scan_pose = None       # odom pose of base_link when the latest scan came
         self.machine = None         # built once the side is known
         self.side = None
         self.wall = None            # the followed wall now, base_link (for draw())
@@ -129,10 +128,6 @@ class WallFollow(Controller):
             exit_ahead_m=p.exit_ahead_m, pass_m=p.pass_m)
 
     # --- callbacks ----------------------------------------------------------------------
-
-    def on_scan(self, msg):
-        super(WallFollow, self).on_scan(msg)
-        self.scan_pose = self.pose
 
     def on_bump_pressed(self):
         if self.params.backoff_s > 0.0:
@@ -183,8 +178,8 @@ class WallFollow(Controller):
         self.wall, self.ahead_m = self.perceive(xy)
         before = self.machine.state
         front = self.front_wall
-        front_m = front.distance_m if front is not None and front.side == wallp.FRONT else None
-        cmd = self.machine.step(self.pose, self.wall, self.ahead_m, front_m)
+        across = front if front is not None and front.side == wallp.FRONT else None
+        cmd = self.machine.step(self.pose, self.wall, self.ahead_m, across)
         if self.machine.state != before:
             rospy.loginfo('%s: %s -> %s at (%.2f, %.2f, %.0f deg) odom' % (
                 self.NAME, before, self.machine.state, self.pose.x, self.pose.y,
