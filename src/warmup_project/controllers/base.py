@@ -71,7 +71,8 @@ class Controller(object):
         self.pose = None            # Pose2D in odom, from the latest usable odometry
         self.odom_time_s = None     # ROS time it arrived
         self.scan = None            # neato.Scan, points in base_link
-        self.scan_time_s = None
+        self.scan_time_s = None     # ROS time it arrived
+        self.scan_pose = None       # self.pose when it arrived: where its points were seen from
         self.bump = neato.NO_BUMP
         self.bump_time_s = None
         self._fault = {}            # input -> why it is unusable now
@@ -126,11 +127,10 @@ class Controller(object):
         if len(scan) < self.params.min_valid_beams:
             self._fault['scan'] = ('the laser is blind: %d returns of %d beams (need %d)'
                                    % (len(scan), scan.beams, self.params.min_valid_beams))
-            self.scan, self.scan_time_s = scan, rospy.get_time()
+            self.scan, self.scan_time_s, self.scan_pose = scan, rospy.get_time(), self.pose
             return
         self._fault.pop('scan', None)
-        self.scan = scan
-        self.scan_time_s = rospy.get_time()
+        self.scan, self.scan_time_s, self.scan_pose = scan, rospy.get_time(), self.pose
 
     def on_bump(self, msg):
         """Any bump type: raw bytes (rospy.AnyMsg, decoded by the connection's type) or, when

@@ -17,14 +17,19 @@ Params (~ private, or under the namespace given to the constructor):
   min_angular_radps (0.1), angular_gain (4.0 1/s), angular_decel_radps2 (6.0) turn approach
   heading_gain (3.0 1/s), cross_track_gain (3.0 1/m), max_hold_radps (0.6)   heading hold
   stop_ahead_m (0.32)          pause a side while the laser sees something this near ahead
-                               of the centre, in the strip the body sweeps (0 = never pause)
+                               of the centre, in the strip the body sweeps (0 = never pause,
+                               and never slow down for what the laser sees)
   blocked_timeout_s (4.0)      give the square up (run() returns 'done', with a warning)
                                after a pause this long: the way counts as clear again only
                                after 1 s with nothing ahead, so missing beams do not restart it
-The square runs on odometry alone; the laser, when it is there and fresh, only pauses it:
-the state machine starts a square wherever the bump happened, often with the person or a
-wall just ahead, and the real robot would otherwise drive its first side into them. A pause
-leaves the plan as it is, so the square still closes once the way is clear.
+  memory_s (1.0)               the laser's points are remembered this long (in odom)
+The square runs on odometry alone; the laser, when it is there and fresh, only slows it
+down and pauses it (control/clearance.py: slower as something comes nearer ahead, a crawl
+with something right beside the body, a pause in front of it), judged on the points of the
+last memory_s of scans, since one scan misses half of the beams. The state machine starts a
+square wherever the bump happened, often with the person or a wall just ahead or beside,
+and the real robot would otherwise drive its first side into them. A pause leaves the plan
+as it is, so the square still closes once the way is clear.
 Markers on drive_square/markers (odom): the current target (sphere), the planned square
 (line strip), the target heading during a turn (arrow).
 """
@@ -34,14 +39,14 @@ import rospy
 
 from warmup_project import markers, neato
 from warmup_project.control import square
+from warmup_project.control.clearance import DEFAULT_STOP_AHEAD_M, ClearanceLimit
 from warmup_project.controllers.base import Controller, DONE, WARN_PERIOD_S, run_node
 from warmup_project.params import Param
-from warmup_project.perception.wall import free_ahead_m
+from warmup_project.perception.field import ScanMemory
 
 _D = square.SquareConfig()
 ARROW_M = 0.3           # length of the target-heading arrow
 TARGET_DIAMETER_M = 0.12
-SWEEP_MARGIN_M = 0.03   # the strip checked ahead is the body's width plus this each side
 CLEAR_S = 1.0           # the way counts as clear again after this long with nothing ahead
 
 
@@ -76,10 +81,12 @@ class DriveSquare(Controller):
         Param('cross_track_gain', _D.cross_track_gain, 'steering toward the line, 1/m', low=0.0),
         Param('max_hold_radps', _D.max_hold_radps, 'heading hold turn-rate cap, rad/s',
               low=0.0, high=neato.MAX_ANGULAR_RADPS),
-        Param('stop_ahead_m', 0.32, 'pause while something is this near ahead, m (0 = never)',
-              low=0.0, high=3.0),
+        Param('stop_ahead_m', DEFAULT_STOP_AHEAD_M, 'pause while something is this near ahead, '
+              'm (0 = never)', low=0.0, high=3.0),
         Param('blocked_timeout_s', 4.0, 'give the square up after a pause this long, s',
               low=0.1, high=600.0),
+        Param('memory_s', 1.0, "the laser's points are remembered this long, s",
+              low=0.0, high=10.0),
     )
 
     def __init__(self, param_ns='~', overrides=None, **kwargs):
@@ -88,6 +95,9 @@ class DriveSquare(Controller):
         self.sequencer = square.SquareSequencer(square.SquareConfig(
             **{name: getattr(p, name) for name in square.SquareConfig._fields}))
         self.state = square.CALC_FORWARD
+        self.clearance = ClearanceLimit(neato.ROBOT_RADIUS_M, stop_ahead_m=p.stop_ahead_m)
+        self.memory = ScanMemory(window_s=p.memory_s)
+        self._scan_used = None
         self.blocked_since_s = None
         self.clear_since_s = None
 
@@ -98,20 +108,27 @@ class DriveSquare(Controller):
         self.blocked_since_s = None
         self.clear_since_s = None
 
-    def blocked(self, now_s):
-        """True while a fresh scan shows something in the strip ahead within stop_ahead_m."""
+    def speed_limit(self, now_s, linear_mps):
+        """(forward speed allowed, blocked) from the remembered laser points; no limit
+        without a fresh scan (the square runs on odometry alone) or with stop_ahead_m 0."""
         p = self.params
         if p.stop_ahead_m <= 0.0 or self.scan is None or self.scan_time_s is None or \
                 now_s - self.scan_time_s > p.stale_s:
-            return False
-        half_width = neato.ROBOT_RADIUS_M + SWEEP_MARGIN_M
-        return free_ahead_m(self.scan.xy, half_width, p.stop_ahead_m) < p.stop_ahead_m
+            return linear_mps, False
+        if self.scan is not self._scan_used:
+            self._scan_used = self.scan
+            self.memory.add(self.scan_time_s, self.scan_pose or self.pose, self.scan.xy)
+        return self.clearance.compute(self.memory.points(now_s, self.pose), linear_mps)
 
     def step(self, now_s):
         self.state, linear, angular = self.sequencer.step(self.pose)
         if self.sequencer.done:
             return DONE
-        if linear > 0.0 and self.blocked(now_s):
+        blocked = False
+        if linear > 0.0:
+            limit, blocked = self.speed_limit(now_s, linear)
+            linear = min(linear, limit)
+        if blocked:
             self.clear_since_s = None
             if self.blocked_since_s is None:
                 self.blocked_since_s = now_s

@@ -168,7 +168,7 @@ class ObstacleAvoid(Controller):
         if not self.improved or self.params.memory_s <= 0.0:
             return scan.xy
         if scan is not self._remembered:
-            self.memory.add(now_s, self.pose, scan.xy)
+            self.memory.add(self.scan_time_s, self.scan_pose or self.pose, scan.xy)
             self._remembered = scan
         return self.memory.points(now_s, self.pose)
 

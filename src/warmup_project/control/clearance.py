@@ -1,0 +1,69 @@
+"""How fast a behaviour that drives on odometry alone may go, given what the laser sees.
+
+Pure Python, no rospy. Points in base_link (x forward, y left), metres, m/s.
+
+DriveSquare plans on odometry and does not steer round anything; the state machine starts
+it wherever the bump happened, often with the person or a wall beside or just ahead. The
+laser, when it is there, only limits its forward speed:
+
+  ahead   the nearest point in the strip the body sweeps (the body's half-width plus
+          sweep_margin_m each side): nearer than stop_ahead_m (from the centre) -> blocked,
+          speed 0; beyond it the speed may rise from crawl_mps by slow_gain_per_s per
+          metre, so the robot has slowed down well before it has to stop (and never stalls
+          short of the stop, where a pause's timeout would not see it);
+  beside  the nearest point anywhere in front of the robot's back (x >= -body_radius_m):
+          within side_margin_m of the body the speed is at most crawl_mps (a person
+          walking into the robot's side then meets a robot that is all but standing),
+          rising to the full speed over side_ramp_m more.
+
+Give it the points of a second or so of scans (perception.field.ScanMemory): the Neato
+misses half of its beams or more, in runs, and one scan may not show the leg next to it.
+"""
+import math
+
+import numpy as np
+
+from warmup_project.geometry import clamp
+from warmup_project.perception.wall import free_ahead_m
+
+DEFAULT_STOP_AHEAD_M = 0.32       # from the centre: 0.15 m in front of the bumper
+DEFAULT_SWEEP_MARGIN_M = 0.03
+DEFAULT_SLOW_GAIN_PER_S = 1.0     # m/s of speed allowed per m of room beyond stop_ahead_m
+DEFAULT_SIDE_MARGIN_M = 0.10
+DEFAULT_SIDE_RAMP_M = 0.30
+DEFAULT_CRAWL_MPS = 0.05
+
+
+class ClearanceLimit(object):
+    """compute(points_xy, max_linear_mps) -> (speed limit in m/s, blocked)."""
+
+    def __init__(self, body_radius_m, stop_ahead_m=DEFAULT_STOP_AHEAD_M,
+                 sweep_margin_m=DEFAULT_SWEEP_MARGIN_M, slow_gain_per_s=DEFAULT_SLOW_GAIN_PER_S,
+                 side_margin_m=DEFAULT_SIDE_MARGIN_M, side_ramp_m=DEFAULT_SIDE_RAMP_M,
+                 crawl_mps=DEFAULT_CRAWL_MPS):
+        if side_ramp_m <= 0.0:
+            raise ValueError('side_ramp_m must be > 0, got %r' % side_ramp_m)
+        self.body_radius_m = body_radius_m
+        self.stop_ahead_m = stop_ahead_m
+        self.half_width_m = body_radius_m + sweep_margin_m
+        self.slow_gain_per_s = slow_gain_per_s
+        self.side_margin_m = side_margin_m
+        self.side_ramp_m = side_ramp_m
+        self.crawl_mps = crawl_mps
+
+    def compute(self, points_xy, max_linear_mps):
+        xy = np.asarray(points_xy, dtype=float).reshape(-1, 2)
+        xy = xy[np.all(np.isfinite(xy), axis=1)]
+        ahead = free_ahead_m(xy, self.half_width_m)
+        if ahead < self.stop_ahead_m:
+            return 0.0, True
+        crawl = min(self.crawl_mps, max_linear_mps)
+        limit = max_linear_mps
+        if math.isfinite(ahead):
+            limit = min(limit, crawl + self.slow_gain_per_s * (ahead - self.stop_ahead_m))
+        front = xy[xy[:, 0] >= -self.body_radius_m]
+        if len(front):
+            gap = float(np.min(np.hypot(front[:, 0], front[:, 1]))) - self.body_radius_m
+            share = clamp((gap - self.side_margin_m) / self.side_ramp_m, 0.0, 1.0)
+            limit = min(limit, crawl + (max_linear_mps - crawl) * share)
+        return max(0.0, limit), False
