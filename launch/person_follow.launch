@@ -10,6 +10,8 @@
   <arg name="seed" default="1" doc="simulator noise seed"/>
   <arg name="noise" default="true" doc="simulator sensor noise"/>
   <arg name="guard" default="true" doc="put cmd_guard between the controller and the robot"/>
+  <arg name="score" default="false" doc="judge the run by ground truth (sim only): scorer node, figures on score/figures"/>
+  <arg name="result" default="" doc="with score: a JSON file for the figures at shutdown"/>
 
   <arg name="follow_m" default="0.8" doc="distance kept to the person, m (at least 0.3)"/>
   <arg name="method" default="tracker" doc="'tracker' or 'baseline' (the original's centre of mass)"/>
@@ -46,5 +48,12 @@
     <param name="gate_m" value="$(arg gate_m)"/>
     <param name="coast_s" value="$(arg coast_s)"/>
     <param name="max_reverse_mps" value="$(arg max_reverse_mps)"/>
+  </node>
+
+  <node if="$(arg score)" pkg="warmup_project" type="score" name="score" output="screen">
+    <param name="task" value="person"/>
+    <param name="world" value="$(arg world)"/>
+    <param name="follow_m" value="$(arg follow_m)"/>
+    <param name="result" value="$(arg result)"/>
   </node>
 </launch>

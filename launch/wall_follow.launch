@@ -10,6 +10,8 @@
   <arg name="seed" default="1" doc="simulator noise seed"/>
   <arg name="noise" default="true" doc="simulator sensor noise"/>
   <arg name="guard" default="true" doc="put cmd_guard between the controller and the robot"/>
+  <arg name="score" default="false" doc="judge the run by ground truth (sim only): scorer node, figures on score/figures"/>
+  <arg name="result" default="" doc="with score: a JSON file for the figures at shutdown"/>
 
   <arg name="distance_m" default="0.5" doc="distance to keep from the wall, m"/>
   <arg name="side" default="auto" doc="left, right, or auto (the side of the nearest wall at start)"/>
@@ -42,5 +44,12 @@
     <param name="look_ahead_m" value="$(arg look_ahead_m)"/>
     <param name="corner_turn_radps" value="$(arg corner_turn_radps)"/>
     <param name="rate_hz" value="$(arg rate_hz)"/>
+  </node>
+
+  <node if="$(arg score)" pkg="warmup_project" type="score" name="score" output="screen">
+    <param name="task" value="wall"/>
+    <param name="world" value="$(arg world)"/>
+    <param name="distance_m" value="$(arg distance_m)"/>
+    <param name="result" value="$(arg result)"/>
   </node>
 </launch>

@@ -5,8 +5,9 @@
     tools/bench.py --only perception   one part: perception, latency, behaviours, speed
 
 0. sim: the simulator alone (tools/bench_sim.py): real-time factor, cost of a scan, memory.
-1. perception: compute time of each perception step per scan, on every scan of the real
-   recordings (pure code, no ROS): median and 99th percentile, ms.
+1. perception: compute time of each perception step per scan, and of each behaviour's whole
+   control step, on every scan of the real recordings (pure code, no ROS): median and 99th
+   percentile, ms.
 2. latency: scan-to-cmd_vel latency of each controller in the simulator at speed 1: from a
    scan's arrival to the next command (wall ms), median and 99th percentile.
 3. behaviours: the acceptance figures of ours and of the original's baselines, side by side,
@@ -41,39 +42,86 @@ def percentile(values, q):
 
 # --- 1. perception on the recordings ---------------------------------------------------
 
+def controller_steps():
+    """Each behaviour's per-scan work with its default params, as pure code: name -> a
+    function (scan, t, pose) -> command. The same calls as the controllers' step()."""
+    import math
+    import numpy as np
+    from warmup_project import neato
+    from warmup_project.control.field_law import FieldLaw
+    from warmup_project.control.person_law import PersonLaw, rear_clearance
+    from warmup_project.control.wall_law import WallFollowMachine
+    from warmup_project.perception import field, wall
+    from warmup_project.perception.person import PersonTracker
+    finder, machine = wall.WallFinder(), WallFollowMachine(-1)
+    half = neato.ROBOT_RADIUS_M + 0.05
+    tracker, person_law = PersonTracker(), PersonLaw()
+    memory, law = field.ScanMemory(), FieldLaw()
+    navigator = field.FieldNavigator(field.PotentialField(), field.ProgressMonitor())
+    goal = np.array((3.0, 0.0))
+
+    def wall_step(scan, t, pose):
+        front = finder.compute(scan.xy, sector_rad=(-0.6, 0.6))
+        ahead = min(wall.free_ahead_m(scan.xy, half),
+                    wall.line_crossing_ahead_m(front, half, half))
+        side = finder.compute(scan.xy, sector_rad=wall.SIDE_SECTORS[wall.RIGHT])
+        across = front if front is not None and front.side == wall.FRONT else None
+        return machine.step(pose, side, ahead, across)
+
+    def person_step(scan, t, pose):
+        est = tracker.update(scan.xy, t, pose)
+        if est is None:
+            return 0.0, 0.0
+        return person_law.compute(est.range_m, est.bearing_rad, est.vx_mps,
+                                  rear_clearance(scan.xy, neato.ROBOT_RADIUS_M))
+
+    def obstacle_step(scan, t, pose):
+        memory.add(t, pose, scan.xy)
+        points = memory.points(t, pose)
+        state = navigator.update(t, points, goal)
+        return law.compute(state.forces.total, field.clearance_ahead(points, state.forces.total),
+                           math.hypot(*goal))
+    return {'wall follower step (3 fits + corner machine)': wall_step,
+            'person follower step (tracker + law)': person_step,
+            'obstacle avoider step (memory + field + navigator + law)': obstacle_step}
+
+
 def bench_perception():
     import rosbag
     from warmup_project import neato
+    from warmup_project.geometry import Pose2D
     from warmup_project.perception.field import PotentialField
     from warmup_project.perception.person import CentroidBaseline, PersonTracker
     from warmup_project.perception.wall import WallFinder
-    steps = {'wall fit (WallFinder)': WallFinder().compute,
-             'person tracker (PersonTracker)': None,
-             'person baseline (CentroidBaseline)': None,
-             'obstacle field (PotentialField)': None}
-    times = {k: [] for k in steps}
-    field = PotentialField()
+    finder, field = WallFinder(), PotentialField()
+    names = ['wall fit (WallFinder)', 'person tracker (PersonTracker)',
+             'person baseline (CentroidBaseline)', 'obstacle field (PotentialField)']
+    times = {}
     scans = 0
+    still = Pose2D(0.0, 0.0, 0.0)
     for path in sorted(glob.glob(os.path.join(BAGS, '*.bag'))):
         tracker, baseline = PersonTracker(), CentroidBaseline()
+        steps = controller_steps()       # fresh state per recording
         with rosbag.Bag(path) as bag:
             for _, msg, stamp in bag.read_messages(topics=['/scan']):
                 scan = neato.scan_from_msg(msg)
                 t = stamp.to_sec()
                 scans += 1
-                for name, call in (
-                        ('wall fit (WallFinder)', lambda: steps['wall fit (WallFinder)'](scan.xy)),
-                        ('person tracker (PersonTracker)', lambda: tracker.update(scan.xy, t)),
-                        ('person baseline (CentroidBaseline)', lambda: baseline.update(scan.xy, t)),
-                        ('obstacle field (PotentialField)',
-                         lambda: field.compute(scan.xy, (3.0, 0.0)))):
+                calls = [(names[0], lambda: finder.compute(scan.xy)),
+                         (names[1], lambda: tracker.update(scan.xy, t)),
+                         (names[2], lambda: baseline.update(scan.xy, t)),
+                         (names[3], lambda: field.compute(scan.xy, (3.0, 0.0)))]
+                calls += [(name, (lambda f=f: f(scan, t, still))) for name, f in steps.items()]
+                for name, call in calls:
                     t0 = time.perf_counter()
                     call()
-                    times[name].append(1000.0 * (time.perf_counter() - t0))
-    lines = ['| perception step | median ms | p99 ms |', '|---|---|---|']
+                    times.setdefault(name, []).append(1000.0 * (time.perf_counter() - t0))
+    lines = ['| per scan | median ms | p99 ms |', '|---|---|---|']
     for name, ms in times.items():
         lines.append('| %s | %.2f | %.2f |' % (name, percentile(ms, 50), percentile(ms, 99)))
-    return 'On %d scans of the recordings:\n\n' % scans + '\n'.join(lines)
+    return ('On %d scans of the recordings, this machine, one core; the last three rows are a '
+            "whole control step with the default params (the robot's pose held still):\n\n"
+            % scans + '\n'.join(lines))
 
 
 # --- simulated runs ------------------------------------------------------------------------
