@@ -75,15 +75,11 @@ FAULTS = [
 ]
 COLUMNS = [f[0] for f in FAULTS]
 CHECKS = ('alive', 'bump', 'stopped', 'goal', 'state')
-# Cells that fail for a known reason still being worked on: they are reported as FAIL in the
-# printed matrix and skipped (not passed) in the test count, with the reason.
-KNOWN_FAILURES_FILE = 'known_failures.txt'
-KNOWN_FAILURES = {
-    ('fsm', 'bump_chatter'): 'the square the chattering switches start drives next to the '
-                             'person it was following; DriveSquare pauses for what the laser '
-                             'sees ahead, but a leg hidden by missing beams or walking into '
-                             'its side is still touched at up to 0.3 m/s',
-}
+# Cells that fail for a known reason still being worked on, (behaviour, fault) -> why: they
+# are reported as FAIL in the printed matrix and, through simtest.known_failure, counted as
+# skipped (never passed) with the reason. None now: fsm / bump_chatter, flaky until DriveSquare
+# slowed down for what a second of scans shows beside and ahead of it, was the last.
+KNOWN_FAILURES = {}
 
 
 def rosrun(script, name, params, cmd_topic='cmd_vel_in'):
@@ -259,7 +255,9 @@ class FsmB(PersonB):
     person walked on during the square and the follower looks only 2 m ahead, sim/reset brings
     robot and person back to their start and the machine must lock on and follow again."""
     script = 'fsm'
-    params = {'status_period_s': 0, 'follow/follow_m': 0.8, 'square/side_m': 1.0}
+    # as launch/fsm.launch runs it: a lost person is looked for all round, out to 3.5 m
+    params = {'status_period_s': 0, 'follow/follow_m': 0.8, 'square/side_m': 1.0,
+              'follow/window_bearing_rad': 3.14, 'follow/window_range_m': 3.5}
     SQUARE_SIM_S = 45.0
 
     def recovered(self, since, column):
@@ -592,13 +590,8 @@ class FaultMatrix(unittest.TestCase):
         failed = ['%s failed (%s)' % (check, cell.get(check + '_detail', ''))
                   for check in CHECKS if check in cell and not cell[check]]
         if failed and (r.name, column) in KNOWN_FAILURES:
-            # rosunit's XML has no "skipped": tell tools/run_tests.py, which counts it so
-            why = 'known failure: %s / %s: %s: %s' % (r.name, column, '; '.join(failed),
-                                                     KNOWN_FAILURES[(r.name, column)])
-            os.makedirs(ARTIFACTS, exist_ok=True)
-            with open(os.path.join(ARTIFACTS, KNOWN_FAILURES_FILE), 'a') as f:
-                f.write(why + '\n')
-            self.skipTest(why)
+            simtest.known_failure(self, '%s / %s: %s' % (r.name, column, '; '.join(failed)),
+                                  KNOWN_FAILURES[(r.name, column)])
         self.assertEqual(failed, [], '%s / %s: %s' % (r.name, column, '; '.join(failed)))
 
     def test_zz_final(self):
