@@ -11,6 +11,8 @@
   <arg name="speed" default="1" doc="simulator real-time factor"/>
   <arg name="seed" default="1" doc="simulator noise seed"/>
   <arg name="noise" default="true" doc="simulator sensor noise"/>
+  <arg name="tick_s" default="0.01" doc="simulator step, sim s"/>
+  <arg name="clock_every" default="1" doc="simulator: /clock every this many ticks (5: faster fast runs)"/>
   <arg name="guard" default="true" doc="put cmd_guard between the controller and the robot"/>
   <arg name="score" default="false" doc="judge the run by ground truth (sim only): scorer node, figures on score/figures"/>
   <arg name="result" default="" doc="with score: a JSON file for the figures at shutdown"/>
@@ -42,6 +44,8 @@
     <arg name="speed" value="$(arg speed)"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="noise" value="$(arg noise)"/>
+    <arg name="tick_s" value="$(arg tick_s)"/>
+    <arg name="clock_every" value="$(arg clock_every)"/>
     <arg name="rviz" value="$(arg rviz)"/>
   </include>
   <node if="$(eval not sim and rviz)" pkg="rviz" type="rviz" name="rviz"

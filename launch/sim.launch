@@ -8,6 +8,7 @@
   <arg name="no_return" default="zero" doc="a missing beam reads 0.0 ('zero', the robot) or inf ('inf')"/>
   <arg name="cmd_timeout_s" default="0.0" doc="stop after this long without a command; 0 = never, like the driver"/>
   <arg name="tick_s" default="0.01" doc="simulation step, sim seconds"/>
+  <arg name="clock_every" default="1" doc="publish /clock every this many ticks (5: fast runs go faster)"/>
   <arg name="rviz" default="false" doc="start rviz with rviz/warmup.rviz"/>
 
   <param name="/use_sim_time" value="true"/>
@@ -20,6 +21,7 @@
     <param name="no_return" value="$(arg no_return)"/>
     <param name="cmd_timeout_s" value="$(arg cmd_timeout_s)"/>
     <param name="tick_s" value="$(arg tick_s)"/>
+    <param name="clock_every" value="$(arg clock_every)"/>
   </node>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"

@@ -8,6 +8,8 @@
   <arg name="speed" default="1" doc="simulator real-time factor"/>
   <arg name="seed" default="0" doc="simulator noise seed"/>
   <arg name="noise" default="true" doc="simulator sensor noise"/>
+  <arg name="tick_s" default="0.01" doc="simulator step, sim s"/>
+  <arg name="clock_every" default="1" doc="simulator: /clock every this many ticks (5: faster fast runs)"/>
   <arg name="guard" default="true" doc="put cmd_guard between teleop and the robot"/>
   <arg name="linear_mps" default="0.2" doc="forward speed at start"/>
   <arg name="angular_radps" default="1.0" doc="turn rate at start"/>
@@ -18,6 +20,8 @@
     <arg name="speed" value="$(arg speed)"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="noise" value="$(arg noise)"/>
+    <arg name="tick_s" value="$(arg tick_s)"/>
+    <arg name="clock_every" value="$(arg clock_every)"/>
     <arg name="rviz" value="$(arg rviz)"/>
   </include>
   <!-- teleop sends its command at ~rate_hz whether or not a key comes, so the guard's

@@ -210,9 +210,15 @@ def client(argv):
         except rosgraph.MasterError:
             return False
     wall0, sim0 = time.time(), rospy.get_time()
+    seen = False        # the node may register after this client starts: wait for it first
     while rospy.get_time() - sim0 < a.sim_s:
-        if a.until_node_exits and not node_alive(a.until_node_exits):
-            break
+        if a.until_node_exits:
+            alive = node_alive(a.until_node_exits)
+            if seen and not alive:
+                break
+            seen = seen or alive
+            if not seen and time.time() - wall0 > START_WALL_S:
+                raise SystemExit('%s never started' % a.until_node_exits)
         time.sleep(0.05)
     wall, sim = time.time() - wall0, rospy.get_time() - sim0
     figures = json.loads(rospy.ServiceProxy('score/report', Trigger)().message)
@@ -285,22 +291,26 @@ def bench_behaviours(speed):
 
 
 def bench_speed():
-    lines = ['| ~speed asked | real-time factor achieved (wall follower + scorer + sim) | '
-             'wall distance m, in band | square closure m | square corners deg |',
-             '|---|---|---|---|---|']
-    for speed in (1, 10, 20, 0):
-        wall = run_sim('wall_follow.launch', dict(sim='true', score='true', speed=speed, seed=1),
-                       ['--sim-s', '60'], 90)
-        square = run_sim('drive_square.launch', dict(sim='true', score='true', speed=speed,
-                                                     seed=1),
+    lines = ['| ~speed asked | ~tick_s, ~clock_every | real-time factor achieved (wall '
+             'follower + scorer + sim) | wall distance m, in band | square closure m | '
+             'square corners deg |', '|---|---|---|---|---|---|']
+    for speed, tick, every in ((1, 0.01, 1), (10, 0.01, 1), (20, 0.01, 1), (0, 0.01, 1),
+                               (20, 0.01, 5), (0, 0.01, 5), (0, 0.025, 2)):
+        common = dict(sim='true', score='true', speed=speed, seed=1, tick_s=tick,
+                      clock_every=every)
+        wall = run_sim('wall_follow.launch', common, ['--sim-s', '60'], 90)
+        square = run_sim('drive_square.launch', common,
                          ['--sim-s', '40', '--until-node-exits', 'drive_square'], 60)
         wf, sf = wall.get('figures', {}), square.get('figures', {})
-        lines.append('| %s | %s | %s, %s | %s | %s |' % (
-            speed or 'as fast as possible', fmt(wall.get('rtf')), fmt(wf.get('wall_distance_m')),
-            fmt(wf.get('wall_within_band_fraction')), fmt(sf.get('closure_error_m')),
-            fmt(sf.get('corners_deg'))))
+        lines.append('| %s | %s, %d | %s | %s, %s | %s | %s |' % (
+            speed or 'as fast as possible', tick, every, fmt(wall.get('rtf')),
+            fmt(wf.get('wall_distance_m')), fmt(wf.get('wall_within_band_fraction')),
+            fmt(sf.get('closure_error_m')), fmt(sf.get('corners_deg'))))
     return ('Seed 1, one controller and the scorer with the simulator; the figures should not '
-            'change with the speed:\n\n' + '\n'.join(lines))
+            'change with the speed. Every node that uses sim time takes each /clock message '
+            '(about 3,500 a second in all on this machine), so fewer /clock messages (a '
+            'longer step, or a /clock every few steps) go faster:\n\n'
+            + '\n'.join(lines))
 
 
 def bench_sim():

@@ -11,6 +11,11 @@ Parameters (private, read once at start; a bad one is fatal, named in the log):
   ~no_return      'zero'   what a missing beam reads: 'zero' (0.0, the robot) or 'inf' (Gazebo)
   ~cmd_timeout_s  0.0      stop when no command came for this long (sim s); 0 = never (the driver)
   ~tick_s         0.01     simulation step, sim s, in (0, 0.05]
+  ~clock_every    1        publish /clock every this many ticks (it must divide the ticks
+                           between odometry messages, so that every message goes out with
+                           a clock that covers its stamp). Every node on sim time takes
+                           each /clock message, and rospy carries only a few thousand a
+                           second: fewer of them let fast runs go faster
   ~faults         []       faults on a schedule: a list of {at_s, fault, duration_s, arg}
                            (sim/faults.py lists the faults, their defaults and what each does)
 
@@ -24,7 +29,8 @@ Subscribed (relative names, so remappable):
                                          "clear" (grammar and faults: sim/faults.py); a command
                                          that cannot be read is logged and ignored
 Published:
-  /clock                 rosgraph_msgs/Clock  every tick (launch files set /use_sim_time)
+  /clock                 rosgraph_msgs/Clock  every ~clock_every ticks (launch files set
+                                              /use_sim_time)
   odom                   nav_msgs/Odometry    ~20 Hz, odom -> base_link, pose covariance 0.1 x,y,z
   tf                     odom -> base_link with each odom; tf_static base_link -> base_laser_link
                          and world -> odom (the robot's start; re-sent on a reset)
@@ -130,7 +136,7 @@ def _to_int(raw):
 
 def read_params():
     """Every private parameter, checked; raises ParamError naming the bad one."""
-    return dict(
+    p = dict(
         world=_param('world', 'room', str, lambda v: bool(v), 'a world name or a YAML path'),
         speed=_param('speed', 1.0, float, lambda v: math.isfinite(v) and v <= MAX_SPEED,
                      'a finite real-time factor <= %g; <= 0 = as fast as possible' % MAX_SPEED),
@@ -142,8 +148,19 @@ def read_params():
                              'seconds >= 0, 0 = no timeout'),
         tick_s=_param('tick_s', 0.01, float, lambda v: 0.0 < v <= MAX_TICK_S,
                       'seconds in (0, %g]' % MAX_TICK_S),
+        clock_every=_param('clock_every', 1, _to_int, lambda v: v >= 1, 'an integer >= 1'),
         faults=_faults_param(),
     )
+    odom_every = _every(ODOM_PERIOD_S, p['tick_s'])
+    if odom_every % p['clock_every']:
+        raise ParamError('~clock_every = %d: must divide the %d ticks between odometry messages'
+                         % (p['clock_every'], odom_every))
+    return p
+
+
+def _every(period_s, tick_s):
+    """Ticks between two messages of period_s (at least 1)."""
+    return max(1, int(period_s / tick_s + 1e-9))
 
 
 def _faults_param():
@@ -171,8 +188,9 @@ class NeatoSim(object):
         self.person = Person(world.person) if world.person is not None else None
         self.lock = threading.Lock()
         self.ticks = 0
-        self.odom_every = max(1, int(ODOM_PERIOD_S / self.tick_s + 1e-9))
-        self.scan_every = max(1, int(SCAN_PERIOD_S / self.tick_s + 1e-9))
+        self.odom_every = _every(ODOM_PERIOD_S, self.tick_s)
+        self.scan_every = _every(SCAN_PERIOD_S, self.tick_s)
+        self.clock_every = params.get('clock_every', 1)
         self.wheels_cmd = (0.0, 0.0)
         self.last_cmd_s = 0.0
         self.world_to_odom = world.robot_start
@@ -337,8 +355,9 @@ class NeatoSim(object):
                 self.faults_pub.publish(String(data=self.faults.describe()))
         if restatic:
             self.publish_static()
-        self.clock_msg.clock = stamp
-        self.clock_pub.publish(self.clock_msg)
+        if self.ticks % self.clock_every == 0:
+            self.clock_msg.clock = stamp
+            self.clock_pub.publish(self.clock_msg)
 
     def apply_fault_events(self, started):
         """The one-shot faults that started this tick; True if world -> odom changed."""
@@ -506,7 +525,8 @@ def main():
         rospy.logfatal('neato_sim: ~world = %r is not usable: %s' % (params['world'], err))
         sys.exit(2)
     sim = NeatoSim(params, world)
-    rospy.loginfo('neato_sim: world %s (%s), speed %g, seed %d, noise %s, no_return %s, tick %g s'
-                  % (world.name, world.source, params['speed'], params['seed'], params['noise'],
-                     params['no_return'], params['tick_s']))
+    rospy.loginfo('neato_sim: world %s (%s), speed %g, seed %d, noise %s, no_return %s, '
+                  'tick %g s, /clock every %d' % (
+                      world.name, world.source, params['speed'], params['seed'], params['noise'],
+                      params['no_return'], params['tick_s'], params['clock_every']))
     sim.run()
