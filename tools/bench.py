@@ -61,12 +61,8 @@ def controller_steps():
     goal = np.array((3.0, 0.0))
 
     def wall_step(scan, t, pose):
-        front = finder.compute(scan.xy, sector_rad=(-0.6, 0.6))
-        ahead = min(wall.free_ahead_m(scan.xy, half),
-                    wall.line_crossing_ahead_m(front, half, half))
-        side = finder.compute(scan.xy, sector_rad=wall.SIDE_SECTORS[wall.RIGHT])
-        across = front if front is not None and front.side == wall.FRONT else None
-        return machine.step(pose, side, ahead, across)
+        view = wall.look(finder, scan.xy, wall.RIGHT, half)
+        return machine.step(pose, view.side_wall, view.ahead_m, view.across)
 
     def person_step(scan, t, pose):
         est = tracker.update(scan.xy, t, pose)

@@ -19,6 +19,11 @@ def angle_diff(a_rad, b_rad):
     return wrap_angle(a_rad - b_rad)
 
 
+def wrap_half_turn(angle_rad):
+    """A line's direction (defined modulo pi) wrapped to [-pi/2, pi/2)."""
+    return (angle_rad + math.pi / 2.0) % math.pi - math.pi / 2.0
+
+
 def yaw_from_quaternion(x, y, z, w):
     """Yaw (rotation about z) of a quaternion; the quaternion need not be unit.
 

@@ -20,7 +20,6 @@ import unittest
 import rospkg
 import rospy
 import rostest
-from std_srvs.srv import Trigger
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import simtest  # noqa: E402
@@ -43,11 +42,6 @@ SQUARE_WALL_TIMEOUT_S = 40.0     # the whole square, wall time, with the simulat
 SETTLE_SIM_S = 1.0               # let the scorer see the robot at rest after the end
 REENTRANT = {'side_m': 0.3, 'sides': 2}
 MOVED_M = 0.4                    # two 0.3 m sides: the true path is at least this long
-
-
-def report():
-    rospy.wait_for_service('score/report', timeout=simtest.DEFAULT_WAIT_WALL_S)
-    return json.loads(rospy.ServiceProxy('score/report', Trigger)().message)
 
 
 class TestDriveSquare(unittest.TestCase):
@@ -78,7 +72,7 @@ class TestDriveSquare(unittest.TestCase):
             cls.rc = None
         cls.wall_s = time.time() - start
         simtest.sleep_sim(SETTLE_SIM_S)
-        cls.fig = report()
+        cls.fig = simtest.score_report()
         path = [simtest.pose_of(m) for _, m in cls.odom.snapshot()]
         cls.odom.unregister()
         # what the robot itself believes: its closure and heading by odometry

@@ -21,7 +21,6 @@ import unittest
 
 import rospy
 import rostest
-from std_srvs.srv import Trigger
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import simtest  # noqa: E402
@@ -96,11 +95,6 @@ def run_controller(method, goal_rel, limit_sim_s=RUN_LIMIT_SIM_S, **overrides):
         ctl.close()
 
 
-def score_report():
-    rospy.wait_for_service('score/report', timeout=simtest.DEFAULT_WAIT_WALL_S)
-    return json.loads(rospy.ServiceProxy('score/report', Trigger)().message)
-
-
 class TestObstacleAvoid(unittest.TestCase):
 
     @classmethod
@@ -116,7 +110,7 @@ class TestObstacleAvoid(unittest.TestCase):
         outcome, sim_s = run_controller('improved', cls.goal)
         simtest.sleep_sim(SETTLE_SIM_S)
         cls.ours = cls.judge.figures(outcome, sim_s)
-        cls.scored = score_report()
+        cls.scored = simtest.score_report()
         cls.wall_s = time.time() - wall0
         # the original's plain field from the same start, for comparison only
         simtest.reset_sim()

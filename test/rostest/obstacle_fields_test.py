@@ -21,7 +21,7 @@ import rostest
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import simtest  # noqa: E402
-from obstacle_avoid_test import GOAL_M, Judge, score_report  # noqa: E402
+from obstacle_avoid_test import GOAL_M, Judge  # noqa: E402
 
 RUN_WALL_TIMEOUT_S = 40.0     # 3 to 4 m at 0.25 m/s (15 to 30 s of sim time) at ~8x, with slack
 SETTLE_SIM_S = 0.5
@@ -58,7 +58,7 @@ class TestObstacleField(unittest.TestCase):
         simtest.sleep_sim(SETTLE_SIM_S)
         cls.ours = cls.judge.figures('ended' if cls.rc == 0 else 'rc %r' % cls.rc,
                                      rospy.get_time() - start)
-        cls.scored = score_report()
+        cls.scored = simtest.score_report()
         cls.judge.close()
         line = ('OBSTACLE_FIELD %s seed=%s wall=%.1fs ours=%s scorer=%s'
                 % (cls.field, rospy.get_param('~seed', '?'), time.time() - wall0,

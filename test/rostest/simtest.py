@@ -25,6 +25,7 @@ the test node runs on sim time too.
 
 Names are relative: a test in a namespace or with remappings finds its topics.
 """
+import json
 import math
 import os
 import threading
@@ -97,6 +98,12 @@ def press_bump():
     """Call sim/press_bump: both front switches close for 0.2 s of sim time."""
     rospy.wait_for_service('sim/press_bump', timeout=DEFAULT_WAIT_WALL_S)
     return rospy.ServiceProxy('sim/press_bump', Trigger)()
+
+
+def score_report():
+    """The scorer's figures now (score/report, a JSON object in the Trigger's message)."""
+    rospy.wait_for_service('score/report', timeout=DEFAULT_WAIT_WALL_S)
+    return json.loads(rospy.ServiceProxy('score/report', Trigger)().message)
 
 
 class Recorder(object):

@@ -21,7 +21,6 @@ import numpy as np
 import rospy
 import rostest
 from std_msgs.msg import Int8MultiArray
-from std_srvs.srv import Trigger
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import simtest  # noqa: E402
@@ -84,8 +83,7 @@ class TestWallFollow(unittest.TestCase):
         simtest.wait_until(lambda: rospy.get_time() >= end_sim, RUN_WALL_TIMEOUT_S,
                            '%.0f s of sim time' % RUN_SIM_S)
         cls.wall_s = time.time() - start_wall
-        rospy.wait_for_service('score/report', timeout=simtest.DEFAULT_WAIT_WALL_S)
-        cls.report = json.loads(rospy.ServiceProxy('score/report', Trigger)().message)
+        cls.report = simtest.score_report()
         cls.figures = cls.judge()
         summary = dict(seed=rospy.get_param('~seed', None), wall_s=round(cls.wall_s, 1),
                        **cls.figures)

@@ -8,7 +8,7 @@ import pytest
 
 from warmup_project import neato
 from warmup_project.control import wall_law as law
-from warmup_project.geometry import Pose2D, compose, to_local, wrap_angle
+from warmup_project.geometry import Pose2D, compose, to_local, wrap_angle, wrap_half_turn
 from warmup_project.perception import wall as wallp
 
 DEG = math.pi / 180.0
@@ -117,7 +117,7 @@ def test_angle_sign_convention():
 
 def test_angle_range_is_half_open():
     for a in (-math.pi / 2, math.pi / 2, math.pi, -math.pi, 0.0, 3.0):
-        assert -math.pi / 2 <= wallp.wrap_half_turn(a) < math.pi / 2
+        assert -math.pi / 2 <= wrap_half_turn(a) < math.pi / 2
 
 
 def test_front_and_back_walls():
@@ -275,13 +275,8 @@ def drive(segments, start, side_sign, seconds, dt=0.1, missing=False, seed=0):
     path = []
     for _ in range(int(seconds / dt)):
         xy = points(segments, pose, noise_m=0.003 if missing else 0.0, missing=missing, rng=rng)
-        front = FINDER.compute(xy, sector_rad=(-0.6, 0.6))
-        ahead = min(wallp.free_ahead_m(xy, half), wallp.line_crossing_ahead_m(front, half, half))
-        w = FINDER.compute(xy, sector_rad=wallp.SIDE_SECTORS[side])
-        if w is not None and w.side not in (side, 'front'):
-            w = None
-        across = front if front is not None and front.side == wallp.FRONT else None
-        v, om = neato.clamp_twist(*m.step(pose, w, ahead, across))
+        view = wallp.look(FINDER, xy, side, half)
+        v, om = neato.clamp_twist(*m.step(pose, view.side_wall, view.ahead_m, view.across))
         th = pose.yaw + 0.5 * om * dt
         pose = Pose2D(pose.x + v * math.cos(th) * dt, pose.y + v * math.sin(th) * dt,
                       wrap_angle(pose.yaw + om * dt))

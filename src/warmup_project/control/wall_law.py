@@ -32,7 +32,7 @@ Corners (WallFollowMachine):
 """
 import math
 
-from warmup_project.geometry import angle_diff, clamp, to_local, to_parent
+from warmup_project.geometry import angle_diff, clamp, to_local, to_parent, wrap_half_turn
 
 SEARCH, FOLLOW, INSIDE, OUTSIDE = 'search', 'follow', 'inside', 'outside'
 STATES = (SEARCH, FOLLOW, INSIDE, OUTSIDE)
@@ -151,7 +151,7 @@ class TrackedWall(object):
         """(distance_m, angle_rad) of the tracked line from pose, as a WallEstimate gives them."""
         distance = abs(self._offset((pose.x, pose.y)))
         heading = math.atan2(self.direction[1], self.direction[0])
-        angle = (heading - pose.yaw + math.pi / 2.0) % math.pi - math.pi / 2.0
+        angle = wrap_half_turn(heading - pose.yaw)
         return distance, angle
 
     def passed_end_m(self, pose):
@@ -191,13 +191,7 @@ def line_seen_from(pose, a_xy, b_xy):
     if length < 1e-9:
         return math.hypot(pose.x - a_xy[0], pose.y - a_xy[1]), -math.pi / 2.0
     distance = abs(dx * (pose.y - a_xy[1]) - dy * (pose.x - a_xy[0])) / length
-    angle = (math.atan2(dy, dx) - pose.yaw + math.pi / 2.0) % math.pi - math.pi / 2.0
-    return distance, angle
-
-
-def half_turn_diff(a_rad, b_rad):
-    """a - b for line directions (defined up to a half turn), in [-pi/2, pi/2)."""
-    return (a_rad - b_rad + math.pi / 2.0) % math.pi - math.pi / 2.0
+    return distance, wrap_half_turn(math.atan2(dy, dx) - pose.yaw)
 
 
 def point_as_wall(side_sign, point_xy):
@@ -289,7 +283,7 @@ class WallFollowMachine(object):
         """Whether a new fit of the wall across the way (odom) is the corner's wall."""
         d_old, a_old = line_seen_from(pose, *self._corner_line)
         d_new, a_new = line_seen_from(pose, *line)
-        return abs(half_turn_diff(a_new, a_old)) <= CORNER_AGREE_RAD and \
+        return abs(wrap_half_turn(a_new - a_old)) <= CORNER_AGREE_RAD and \
             abs(d_new - d_old) <= CORNER_SAME_M
 
     def _agrees_with_corner(self, pose, wall):
@@ -298,7 +292,7 @@ class WallFollowMachine(object):
         if self._corner_line is None:
             return True
         _, angle = line_seen_from(pose, *self._corner_line)
-        return abs(half_turn_diff(wall.angle_rad, angle)) <= CORNER_AGREE_RAD
+        return abs(wrap_half_turn(wall.angle_rad - angle)) <= CORNER_AGREE_RAD
 
     def _follow(self, pose, wall):
         """Enter or stay in FOLLOW on this fit; returns the command."""

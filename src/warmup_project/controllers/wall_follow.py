@@ -88,7 +88,7 @@ class WallFollow(Controller):
               low=0.5, high=neato.SCAN_RANGE_MAX_M),
         Param('strip_margin_m', 0.05, "the strip ahead: robot radius plus this each side, m",
               low=0.0, high=0.5),
-        Param('front_half_angle_rad', 0.6,
+        Param('front_half_angle_rad', wallp.DEFAULT_AHEAD_SECTOR_RAD,
               'half-width of the sector where a wall across the heading is sought, rad',
               low=0.1, high=1.5),
         Param('backoff_s', 0.5, 'on a bump, back off this long, s', low=0.0, high=5.0),
@@ -141,18 +141,6 @@ class WallFollow(Controller):
             return self.scan.xy
         return wallp.reframe_points(self.scan.xy, self.scan_pose, self.pose)
 
-    def perceive(self, xy):
-        """(wall on the followed side or None, free distance ahead) from points in base_link."""
-        hw = self.params.front_half_angle_rad
-        self.front_wall = self.finder.compute(xy, sector_rad=(-hw, hw))
-        ahead = min(wallp.free_ahead_m(xy, self.half_width_m),
-                    wallp.line_crossing_ahead_m(self.front_wall, self.half_width_m,
-                                                self.half_width_m))
-        side_wall = self.finder.compute(xy, sector_rad=wallp.SIDE_SECTORS[self.side])
-        if side_wall is not None and side_wall.side not in (self.side, wallp.FRONT):
-            side_wall = None        # a wall behind, or across on the other side: not this one
-        return side_wall, ahead
-
     def choose_side(self, xy):
         """The side of the nearest wall, or None when no wall is seen."""
         nearest = self.finder.compute(xy)
@@ -175,11 +163,11 @@ class WallFollow(Controller):
                 return self.params.linear_mps, 0.0
             rospy.loginfo('%s: following the wall on the %s' % (self.NAME, self.side))
             self.machine = self._machine(self.side)
-        self.wall, self.ahead_m = self.perceive(xy)
+        view = wallp.look(self.finder, xy, self.side, self.half_width_m,
+                          self.params.front_half_angle_rad)
+        self.wall, self.ahead_m, self.front_wall = view.side_wall, view.ahead_m, view.front_wall
         before = self.machine.state
-        front = self.front_wall
-        across = front if front is not None and front.side == wallp.FRONT else None
-        cmd = self.machine.step(self.pose, self.wall, self.ahead_m, across)
+        cmd = self.machine.step(self.pose, self.wall, self.ahead_m, view.across)
         if self.machine.state != before:
             rospy.loginfo('%s: %s -> %s at (%.2f, %.2f, %.0f deg) odom' % (
                 self.NAME, before, self.machine.state, self.pose.x, self.pose.y,

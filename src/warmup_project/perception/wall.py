@@ -33,6 +33,8 @@ from collections import namedtuple
 
 import numpy as np
 
+from warmup_project.geometry import wrap_half_turn
+
 WallEstimate = namedtuple('WallEstimate', 'side distance_m angle_rad start_xy end_xy nearest_xy '
                                           'foot_xy inliers')
 
@@ -54,11 +56,6 @@ DEFAULT_MAX_RANGE_M = 3.0       # returns farther than this are ignored
 DEFAULT_FRONT_HALF_ANGLE_RAD = math.radians(45.0)
 DEFAULT_SEED = 7                # RANSAC's random stream: fixed, so a scan gives one answer
 PARALLEL_EPS = 1e-9
-
-
-def wrap_half_turn(angle_rad):
-    """A line's direction (defined modulo pi) wrapped to [-pi/2, pi/2)."""
-    return (angle_rad + math.pi / 2.0) % math.pi - math.pi / 2.0
 
 
 def in_sector(xy, sector_rad):
@@ -226,6 +223,29 @@ def line_crossing_ahead_m(wall, half_width_m, reach_m):
     if x <= 0.0 or t < -stretch or t > 1.0 + stretch:
         return float('inf')
     return x
+
+
+# wall following looks for a wall across its heading within this half-angle of the heading
+DEFAULT_AHEAD_SECTOR_RAD = 0.6
+
+WallView = namedtuple('WallView', 'side_wall ahead_m front_wall across')
+WallView.__doc__ = """What wall following sees in one scan: side_wall (the fit on the followed
+side, or None), ahead_m (free distance along the heading), front_wall (the fit in the sector
+ahead, or None) and across (front_wall if it lies across the way, else None)."""
+
+
+def look(finder, xy, side, half_width_m, ahead_sector_rad=DEFAULT_AHEAD_SECTOR_RAD):
+    """The walls around a robot following the wall on `side` (LEFT or RIGHT), from points in
+    base_link: a WallView. The free distance ahead is the nearer of the nearest return in
+    the strip |y| <= half_width_m and where a fitted wall crosses the heading."""
+    front_wall = finder.compute(xy, sector_rad=(-ahead_sector_rad, ahead_sector_rad))
+    ahead = min(free_ahead_m(xy, half_width_m),
+                line_crossing_ahead_m(front_wall, half_width_m, half_width_m))
+    side_wall = finder.compute(xy, sector_rad=SIDE_SECTORS[side])
+    if side_wall is not None and side_wall.side not in (side, FRONT):
+        side_wall = None        # a wall behind, or across on the other side: not this one
+    across = front_wall if front_wall is not None and front_wall.side == FRONT else None
+    return WallView(side_wall, ahead, front_wall, across)
 
 
 def reframe_points(xy, seen_from, now_at):
