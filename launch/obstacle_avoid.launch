@@ -20,7 +20,7 @@
   <arg name="goal_file" default="" doc="a YAML file with goal_x and goal_y (worlds/fields/goals/); overrides goal_x, goal_y"/>
   <arg name="goal_x" default="3.5" doc="goal ahead of the start pose, m (the obstacles world's goal)"/>
   <arg name="goal_y" default="0.0" doc="goal left of the start pose, m"/>
-  <arg name="goal_tolerance_m" default="0.15" doc="done within this of the goal (by odometry), m"/>
+  <arg name="goal_tolerance_m" default="0.1" doc="done within this of the goal (by odometry), m"/>
   <arg name="method" default="improved" doc="improved, or baseline (the original's plain field)"/>
   <arg name="attract_gain" default="1.0" doc="attraction far from the goal"/>
   <arg name="attract_scale_m" default="0.5" doc="attraction = gain * tanh(distance / scale), m"/>
@@ -37,6 +37,7 @@
   <arg name="turn_gain" default="2.0" doc="turn rate per rad of bearing to the force"/>
   <arg name="backoff_s" default="0.6" doc="improved: on a bump, back off this long, s"/>
   <arg name="bump_turn_s" default="0.8" doc="improved: then turn away this long, s"/>
+  <arg name="bump_stuck_s" default="3.0" doc="improved: switches pressed this long are stuck: hold still until they release, s"/>
   <arg name="rate_hz" default="10.0" doc="control loop rate, Hz"/>
 
   <include if="$(arg sim)" file="$(find warmup_project)/launch/sim.launch">
@@ -78,6 +79,7 @@
     <param name="turn_gain" value="$(arg turn_gain)"/>
     <param name="backoff_s" value="$(arg backoff_s)"/>
     <param name="bump_turn_s" value="$(arg bump_turn_s)"/>
+    <param name="bump_stuck_s" value="$(arg bump_stuck_s)"/>
     <param name="rate_hz" value="$(arg rate_hz)"/>
   </node>
 

@@ -53,10 +53,11 @@ def controller_steps():
     from warmup_project.control.wall_law import WallFollowMachine
     from warmup_project.perception import field, wall
     from warmup_project.perception.person import PersonTracker
+    from warmup_project.perception.scan_memory import ScanMemory
     finder, machine = wall.WallFinder(), WallFollowMachine(-1)
     half = neato.ROBOT_RADIUS_M + 0.05
     tracker, person_law = PersonTracker(), PersonLaw()
-    memory, law = field.ScanMemory(), FieldLaw()
+    memory, law = ScanMemory(), FieldLaw()
     navigator = field.FieldNavigator(field.PotentialField(), field.ProgressMonitor())
     goal = np.array((3.0, 0.0))
 

@@ -5,7 +5,9 @@ Tier 1: the unit tests of the pure code (pytest, no ROS master).
 Tier 2: every rostest in test/rostest/ against the simulator, one at a time.
 Run it through `make test`, which installs, builds and sources the workspace first.
 Options: -k PATTERN runs only the rostests whose file name contains PATTERN;
---unit-only / --rostest-only pick a tier.
+--unit-only / --rostest-only pick a tier; --seeds 2 3 replaces each file's own seeds,
+--repeat N runs each rostest N times, and --arg name:=value passes a launch arg to rostest
+(for chasing an intermittent failure: `-k wall_follow.test --seeds 2 --repeat 10`).
 """
 import argparse
 import fcntl
@@ -67,7 +69,7 @@ def run_unit():
     return count_junit(xml)
 
 
-def run_rostests(pattern):
+def run_rostests(pattern, seeds=None, repeat=1, launch_args=()):
     results_dir = os.path.join(ARTIFACTS, 'test_results')
     env = dict(os.environ, ROS_TEST_RESULTS_DIR=results_dir,
                ROS_HOME=os.path.join(ARTIFACTS, 'ros_home'))
@@ -77,16 +79,20 @@ def run_rostests(pattern):
     tests = sorted(glob.glob(os.path.join(ROOT, 'test', 'rostest', '*.test')))
     for test in tests:
         name = os.path.basename(test)
-        if pattern and pattern not in name:
+        if pattern and (pattern != name if pattern.endswith(".test") else pattern not in name):
             continue
-        for seed in seeds_of(test):
-            label = name if seed is None else '%s seed=%d' % (name, seed)
-            p, f, s, n = run_one(name, seed, label, env, results_dir)
-            passed, failed, skipped, names = passed + p, failed + f, skipped + s, names + n
+        own = seeds_of(test)
+        for seed in (seeds if seeds and own != [None] else own):
+            for run in range(repeat):
+                label = name if seed is None else '%s seed=%d' % (name, seed)
+                if repeat > 1:
+                    label += ' run=%d' % (run + 1)
+                p, f, s, n = run_one(name, seed, label, env, results_dir, launch_args)
+                passed, failed, skipped, names = passed + p, failed + f, skipped + s, names + n
     return passed, failed, skipped, names
 
 
-def run_one(name, seed, label, env, results_dir):
+def run_one(name, seed, label, env, results_dir, launch_args=()):
     print('== rostest %s' % label, flush=True)
     results_dir = tempfile.mkdtemp(prefix='rostest-', dir=results_dir)
     env = dict(env, ROS_TEST_RESULTS_DIR=results_dir)
@@ -94,6 +100,7 @@ def run_one(name, seed, label, env, results_dir):
     cmd = ['rostest', 'warmup_project', name]
     if seed is not None:
         cmd.append('seed:=%d' % seed)
+    cmd += list(launch_args)
     known_before = len(read_known())
     with open(LOCK_PATH, 'w') as lock:
         fcntl.flock(lock, fcntl.LOCK_EX)
@@ -142,6 +149,10 @@ def main():
     parser.add_argument('-k', default='', help='only rostests whose file name contains this')
     parser.add_argument('--unit-only', action='store_true')
     parser.add_argument('--rostest-only', action='store_true')
+    parser.add_argument('--seeds', type=int, nargs='+', help="instead of each file's seeds")
+    parser.add_argument('--repeat', type=int, default=1, help='run each rostest this often')
+    parser.add_argument('--arg', action='append', default=[], metavar='NAME:=VALUE',
+                        help='a launch arg for every rostest (repeatable)')
     args = parser.parse_args()
     os.makedirs(ARTIFACTS, exist_ok=True)
     if os.path.exists(KNOWN_FAILURES):
@@ -152,7 +163,7 @@ def main():
         p, f, s, n = run_unit()
         passed, failed, skipped, names = passed + p, failed + f, skipped + s, names + n
     if not args.unit_only:
-        p, f, s, n = run_rostests(args.k)
+        p, f, s, n = run_rostests(args.k, args.seeds, max(1, args.repeat), args.arg)
         passed, failed, skipped, names = passed + p, failed + f, skipped + s, names + n
     for n in names:
         print('FAILED: ' + n)

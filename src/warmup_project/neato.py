@@ -160,6 +160,11 @@ def any_pressed(bump):
     return any(bump)
 
 
+def pressed_names(bump):
+    """The pressed switches' names, e.g. 'left_front, right_front', or 'none'."""
+    return ', '.join(name for name, on in zip(Bump._fields, bump) if on) or 'none'
+
+
 def front_pressed(bump):
     return bool(bump.left_front or bump.right_front)
 

@@ -350,8 +350,8 @@ class ObstacleAvoidB(Behaviour):
     """One episode per fault: sim/reset, start obstacle_avoid, the fault EPISODE_FAULT_S in,
     then it must end by itself (status 0: at the goal by its odometry) with the robot within
     GOAL_M of the goal by ground truth. GOAL_M is wider than issue 3's 0.2 m: the controller
-    stops within its goal_tolerance_m (0.15 m) by odometry, and odometry drift alone puts the
-    true miss at 0.08 to 0.25 m in these episodes (see the no_fault cell)."""
+    stops within its goal_tolerance_m (0.1 m) by odometry, and odometry drift alone puts the
+    true miss at 0.09 to 0.23 m in these episodes (see the no_fault cell)."""
     script = 'obstacle_avoid'
     GOAL = (3.5, 0.0)            # the obstacles world's goal, relative to the start
     GOAL_M = 0.3

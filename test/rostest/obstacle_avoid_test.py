@@ -33,9 +33,7 @@ GOAL_M = 0.2                  # acceptance: the true final position this near th
 RUN_LIMIT_SIM_S = 60.0        # a 3.5 m goal at 0.25 m/s with detours: well inside this
 SETTLE_SIM_S = 0.5
 DEFAULT_GOAL = (3.5, 0.0)     # worlds/obstacles.yaml
-# tighter than the default 0.15: odometry drifts up to ~0.1 m over the run, and the acceptance
-# is 0.2 m by ground truth
-GOAL_TOLERANCE_M = 0.1
+GOAL_TOLERANCE_M = 0.1        # the controller's default (odometry drifts up to ~0.1 m)
 PRESS_AFTER_SIM_S = 1.5       # bump reflex check: press the bumper this long after the start
 REFLEX_WATCH_SIM_S = 1.5      # and watch the true speed this long after
 BACKING_MPS = -0.05           # a true speed below this is backing off

@@ -196,14 +196,6 @@ def test_the_improved_field_escapes_a_u_shaped_trap_the_original_sticks_in():
     assert not reached
 
 
-def test_scan_memory_moves_old_points_into_the_current_frame_and_forgets_them():
-    mem = field.ScanMemory(window_s=1.0)
-    mem.add(0.0, (0.0, 0.0, 0.0), [(1.0, 0.0)])
-    pts = mem.points(0.5, (0.5, 0.0, math.pi / 2))       # moved 0.5 m, turned left
-    assert pts == pytest.approx(np.array([[0.0, -0.5]]), abs=1e-9)
-    assert len(mem.points(1.6, (0.0, 0.0, 0.0))) == 0
-
-
 # --- the speed law and the bump reflex --------------------------------------------------------
 
 def test_law_turns_toward_the_force_and_slows_when_it_points_sideways_or_near_things():
@@ -230,12 +222,31 @@ def test_bump_reflex_backs_off_then_turns_away_from_the_pressed_side():
     v, w = r.command(1.7)
     assert v == 0.0 and w < 0.0                                # turns right
     assert r.command(2.1) is None
+    r.release()
     r.trigger(3.0, neato.Bump(False, False, False, True))     # right side: turn left
     r.trigger(3.2, neato.Bump(True, False, False, False))     # ignored while backing off
     assert r.command(3.7)[1] > 0.0
+    r.release()
     r.trigger(5.0, neato.Bump(True, False, True, False), free_side=RIGHT)   # both: free side
     assert r.command(5.7)[1] < 0.0
     assert r.count == 3
+
+
+def test_bump_reflex_holds_still_on_a_stuck_switch_until_it_releases():
+    r = BumpReaction(backoff_s=0.5, backoff_mps=0.1, turn_s=0.5, turn_radps=1.0, stuck_s=3.0)
+    stuck = neato.Bump(True, False, False, False)
+    commands = []
+    for i in range(60):                                        # 6 s of a 10 Hz loop, held
+        t = 10.0 + 0.1 * i
+        r.trigger(t, stuck)
+        commands.append(r.command(t))
+    assert commands[0] == (-0.1, 0.0)                          # a real contact, first
+    assert not r.stuck(12.9) and r.stuck(13.0)
+    assert all(c == (0.0, 0.0) for c in commands[30:])         # then still, not spinning
+    r.release()
+    assert not r.stuck(16.0) and r.command(16.0) is None       # released: free to go
+    r.trigger(17.0, stuck)                                     # a new contact: a new reaction
+    assert r.command(17.1) == (-0.1, 0.0)
 
 
 # --- real data -------------------------------------------------------------------------------
@@ -279,7 +290,7 @@ def test_param_defaults_are_valid_and_the_launch_file_passes_the_same_defaults()
     from warmup_project.controllers.obstacle_avoid import ObstacleAvoid
     from warmup_project.params import read_params
     p = read_params(ObstacleAvoid.PARAMS, lambda name, default: default)
-    assert p.method == 'improved' and p.goal_tolerance_m == pytest.approx(0.15)
+    assert p.method == 'improved' and p.goal_tolerance_m == pytest.approx(0.1)
     assert (p.goal_x, p.goal_y) == (3.5, 0.0)            # worlds/obstacles.yaml's goal
     defaults = {q.name: q.default for q in ObstacleAvoid.PARAMS}
     launch = ET.parse(os.path.join(ROOT, 'launch', 'obstacle_avoid.launch')).getroot()

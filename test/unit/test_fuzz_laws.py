@@ -25,7 +25,7 @@ from hypothesis import HealthCheck, assume, given, settings, strategies as st
 from warmup_project import neato
 from warmup_project.control import field_law, person_law, square, wall_law
 from warmup_project.geometry import Pose2D
-from warmup_project.perception import field, person, wall
+from warmup_project.perception import field, person, scan_memory, wall
 
 EXAMPLES = 150
 SETTINGS = settings(max_examples=EXAMPLES, deadline=None,
@@ -197,7 +197,7 @@ def test_wall_finder_on_any_points(xy, extra, sector):
 @SETTINGS
 @given(points, poses, poses)
 def test_reframe_points_is_finite(xy, seen_from, now_at):
-    out = wall.reframe_points(np.array(xy, dtype=float).reshape(-1, 2), seen_from, now_at)
+    out = scan_memory.reframe_points(np.array(xy, dtype=float).reshape(-1, 2), seen_from, now_at)
     assert out.shape == (len(xy), 2)
     assert np.all(np.isfinite(out))
 
@@ -333,7 +333,7 @@ def test_field_helpers_on_any_points(xy, direction):
 @given(st.lists(st.tuples(st.floats(-1.0, 5.0), poses, points), min_size=1, max_size=8),
        st.floats(0.0, 10.0), poses)
 def test_scan_memory_points_are_finite(adds, now_s, pose):
-    mem = field.ScanMemory()
+    mem = scan_memory.ScanMemory()
     for stamp, at, xy in adds:
         mem.add(stamp, Pose2D(*at), np.array(xy, dtype=float).reshape(-1, 2))
     out = mem.points(now_s, Pose2D(*pose))

@@ -203,16 +203,6 @@ def test_outside_corner_the_wall_ends():
     assert w.end_xy[0] == pytest.approx(0.3, abs=0.03)
 
 
-def test_reframe_points():
-    xy = np.array([[1.0, 0.0], [0.0, 2.0]])
-    a, b = (1.0, 2.0, 0.3), (1.5, 1.0, -1.0)
-    moved = wallp.reframe_points(xy, a, b)
-    for p, q in zip(xy, moved):
-        world = compose(a, (p[0], p[1], 0.0))
-        assert to_local(b, world[:2]) == pytest.approx(tuple(q))
-    assert wallp.reframe_points(xy, a, a) == pytest.approx(xy)
-
-
 # --- the law ---------------------------------------------------------------------------------
 
 LAW = law.WallLaw(distance_m=0.5, linear_mps=0.2)

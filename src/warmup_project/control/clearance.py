@@ -16,7 +16,7 @@ laser, when it is there, only limits its forward speed:
           walking into the robot's side then meets a robot that is all but standing),
           rising to the full speed over side_ramp_m more.
 
-Give it the points of a second or so of scans (perception.field.ScanMemory): the Neato
+Give it the points of a second or so of scans (perception.scan_memory.ScanMemory): the Neato
 misses half of its beams or more, in runs, and one scan may not show the leg next to it.
 """
 import math

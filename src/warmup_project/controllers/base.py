@@ -9,8 +9,9 @@ A behaviour subclasses Controller and writes:
   reset()   forget the behaviour's progress (call super().reset())
 
 The base turns messages into plain data: `self.pose` (x, y, yaw in odom), `self.scan`
-(neato.Scan, points in base_link), `self.bump` (neato.Bump). run() loops at ~rate_hz,
-stops the robot (zero Twist) whenever a needed input is stale or unusable, and
+(neato.Scan, points in base_link), `self.bump` (neato.Bump); `points_now()` gives the
+latest scan's points (or a ScanMemory's) as seen from where the robot is now.
+run() loops at ~rate_hz, stops the robot (zero Twist) whenever a needed input is stale or unusable, and
 always sends a zero Twist when it ends, however it ends.
 
 What counts as unusable: no message yet or none for ~stale_s; a scan that cannot be read,
@@ -40,6 +41,7 @@ from warmup_project import neato
 from warmup_project.geometry import Pose2D, yaw_from_quaternion, all_finite
 from warmup_project.params import Param, read_params
 from warmup_project.perception.odometry import OdomContinuity
+from warmup_project.perception.scan_memory import reframe_points
 
 COMMON_PARAMS = (
     Param('rate_hz', 10.0, 'control loop rate, Hz', low=1.0, high=100.0),
@@ -174,6 +176,20 @@ class Controller(object):
         if pose is not None:
             self._laser_poses[frame_id] = pose
         return pose
+
+    # --- what a behaviour reads ----------------------------------------------------------
+
+    def seen_from(self):
+        """The odom pose the latest scan was seen from (the pose now until one is known)."""
+        return self.scan_pose or self.pose
+
+    def points_now(self, now_s, memory=None):
+        """The latest scan's returns in base_link as the robot stands now (the loop runs
+        faster than the laser); given a ScanMemory, the returns of its last window_s of scans."""
+        if memory is None or memory.window_s <= 0.0:
+            return reframe_points(self.scan.xy, self.seen_from(), self.pose)
+        memory.add(self.scan_time_s, self.seen_from(), self.scan.xy)
+        return memory.points(now_s, self.pose)
 
     # --- what a behaviour writes ---------------------------------------------------------
 

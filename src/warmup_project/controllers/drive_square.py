@@ -42,7 +42,7 @@ from warmup_project.control import square
 from warmup_project.control.clearance import DEFAULT_STOP_AHEAD_M, ClearanceLimit
 from warmup_project.controllers.base import Controller, DONE, WARN_PERIOD_S, run_node
 from warmup_project.params import Param
-from warmup_project.perception.field import ScanMemory
+from warmup_project.perception.scan_memory import ScanMemory
 
 _D = square.SquareConfig()
 ARROW_M = 0.3           # length of the target-heading arrow
@@ -97,7 +97,6 @@ class DriveSquare(Controller):
         self.state = square.CALC_FORWARD
         self.clearance = ClearanceLimit(neato.ROBOT_RADIUS_M, stop_ahead_m=p.stop_ahead_m)
         self.memory = ScanMemory(window_s=p.memory_s)
-        self._scan_used = None
         self.blocked_since_s = None
         self.clear_since_s = None
 
@@ -115,10 +114,7 @@ class DriveSquare(Controller):
         if p.stop_ahead_m <= 0.0 or self.scan is None or self.scan_time_s is None or \
                 now_s - self.scan_time_s > p.stale_s:
             return linear_mps, False
-        if self.scan is not self._scan_used:
-            self._scan_used = self.scan
-            self.memory.add(self.scan_time_s, self.scan_pose or self.pose, self.scan.xy)
-        return self.clearance.compute(self.memory.points(now_s, self.pose), linear_mps)
+        return self.clearance.compute(self.points_now(now_s, self.memory), linear_mps)
 
     def step(self, now_s):
         self.state, linear, angular = self.sequencer.step(self.pose)

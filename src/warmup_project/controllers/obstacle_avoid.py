@@ -15,20 +15,25 @@ repulsive (red) and summed (blue) forces as arrows from the robot (base_link).
 """
 
 import numpy as np
+import rospy
 
 from warmup_project import markers, neato
 from warmup_project.control.field_law import (
-    APPROACH_M, BACKOFF_MPS, BACKOFF_S, BUMP_TURN_RADPS, BUMP_TURN_S, CRUISE_MPS, MAX_TURN_RADPS,
-    SLOW_CLEARANCE_M, STOP_CLEARANCE_M, TURN_GAIN, BumpReaction, FieldLaw)
-from warmup_project.controllers.base import DONE, Controller
+    APPROACH_M, BACKOFF_MPS, BACKOFF_S, BUMP_STUCK_S, BUMP_TURN_RADPS, BUMP_TURN_S, CRUISE_MPS,
+    MAX_TURN_RADPS, SLOW_CLEARANCE_M, STOP_CLEARANCE_M, TURN_GAIN, BumpReaction, FieldLaw)
+from warmup_project.controllers.base import DONE, WARN_PERIOD_S, Controller
 from warmup_project.geometry import distance, to_local, to_parent
 from warmup_project.params import Param
 from warmup_project.perception import field
+from warmup_project.perception.scan_memory import MEMORY_S, ScanMemory
 
 IMPROVED, BASELINE = 'improved', 'baseline'
 # The obstacles world's goal, relative to the robot's start (worlds/obstacles.yaml)
 DEFAULT_GOAL_X_M = 3.5
 DEFAULT_GOAL_Y_M = 0.0
+# done this near the goal by odometry: odometry drifts up to ~0.1 m over the obstacles world,
+# so the true miss stays within 0.2 m
+GOAL_TOLERANCE_M = 0.1
 ARROW_M_PER_FORCE = 0.5        # marker arrows: metres of arrow per unit of force
 GOAL_MARKER_M = 0.2
 
@@ -39,7 +44,8 @@ class ObstacleAvoid(Controller):
     PARAMS = (
         Param('goal_x', DEFAULT_GOAL_X_M, 'goal ahead of the start pose, m', low=-50.0, high=50.0),
         Param('goal_y', DEFAULT_GOAL_Y_M, 'goal left of the start pose, m', low=-50.0, high=50.0),
-        Param('goal_tolerance_m', 0.15, 'done within this of the goal, m', low=0.02, high=2.0),
+        Param('goal_tolerance_m', GOAL_TOLERANCE_M, 'done within this of the goal, m',
+              low=0.02, high=2.0),
         Param('method', IMPROVED, "'improved' (symmetry break, escape, bump reflex) or "
               "'baseline' (the original's plain field)", choices=(IMPROVED, BASELINE)),
         Param('attract_gain', field.ATTRACT_GAIN, 'attraction far from the goal',
@@ -54,7 +60,7 @@ class ObstacleAvoid(Controller):
               'goal is the body plus this each side, m', low=0.0, high=1.0),
         Param('ahead_m', field.AHEAD_M, 'improved: how far ahead the corridor is checked, m',
               low=0.2, high=5.0),
-        Param('memory_s', field.MEMORY_S, 'improved: obstacle points are remembered this long '
+        Param('memory_s', MEMORY_S, 'improved: obstacle points are remembered this long '
               '(fills the missing beams), s', low=0.0, high=5.0),
         Param('stuck_window_s', field.WINDOW_S, 'improved: progress is judged over this, s',
               low=0.5, high=60.0),
@@ -84,6 +90,9 @@ class ObstacleAvoid(Controller):
               low=0.0, high=5.0),
         Param('bump_turn_radps', BUMP_TURN_RADPS, 'improved: ... at this rate, rad/s',
               low=0.0, high=neato.MAX_ANGULAR_RADPS),
+        Param('bump_stuck_s', BUMP_STUCK_S, 'improved: switches pressed this long through the '
+              'reflex are stuck: hold still until they release (0: never), s',
+              low=0.0, high=60.0),
     )
 
     def __init__(self, param_ns='~', overrides=None, **kwargs):
@@ -102,9 +111,9 @@ class ObstacleAvoid(Controller):
                             max_turn_radps=p.max_turn_radps, slow_clearance_m=p.slow_clearance_m,
                             stop_clearance_m=min(p.stop_clearance_m, 0.5 * p.slow_clearance_m),
                             approach_m=p.approach_m)
-        self.reflex = BumpReaction(p.backoff_s, p.backoff_mps, p.bump_turn_s, p.bump_turn_radps)
-        self.memory = field.ScanMemory(p.memory_s)
-        self._remembered = None      # the last scan put into memory
+        self.reflex = BumpReaction(p.backoff_s, p.backoff_mps, p.bump_turn_s, p.bump_turn_radps,
+                                   p.bump_stuck_s)
+        self.memory = ScanMemory(p.memory_s)
         self.goal_odom = None
         self._bump_latched = None
         self.reset()
@@ -115,7 +124,6 @@ class ObstacleAvoid(Controller):
         self.navigator.reset()
         self.reflex.reset()
         self.memory.reset()
-        self._remembered = None
         self._bump_latched = None
         self.forces = None
         self.mode = field.FIELD
@@ -152,6 +160,14 @@ class ObstacleAvoid(Controller):
                 bump = self.bump
             if bump is not None:
                 self.reflex.trigger(now_s, bump, field.free_side(points, (1.0, 0.0)))
+            if not neato.any_pressed(self.bump):
+                self.reflex.release()
+            elif self.reflex.stuck(now_s):
+                rospy.logwarn_throttle(WARN_PERIOD_S, '%s: the bump switches %s have read pressed '
+                                       'for %.1f s, through backing off and turning: taken as '
+                                       'stuck; holding still until they release' % (
+                                           self.NAME, neato.pressed_names(self.bump),
+                                           now_s - self.reflex.pressed_since_s))
             cmd = self.reflex.command(now_s)
             if cmd is not None:
                 self.mode = 'bump'
@@ -164,13 +180,9 @@ class ObstacleAvoid(Controller):
 
     def obstacle_points(self, now_s):
         """The obstacle points in base_link: the latest scan (baseline) or the memory (improved)."""
-        scan = self.scan
-        if not self.improved or self.params.memory_s <= 0.0:
-            return scan.xy
-        if scan is not self._remembered:
-            self.memory.add(self.scan_time_s, self.scan_pose or self.pose, scan.xy)
-            self._remembered = scan
-        return self.memory.points(now_s, self.pose)
+        if not self.improved:
+            return self.scan.xy
+        return self.points_now(now_s, self.memory)
 
     def draw(self):
         out = []

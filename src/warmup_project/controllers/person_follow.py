@@ -133,7 +133,7 @@ class PersonFollow(Controller):
             had = self.person is not None
             # the scan's points as seen from where the robot was, then the track from here
             self.person = self.estimator.update(self.scan.xy, self.scan_time_s,
-                                                self.scan_pose or self.pose)
+                                                self.seen_from())
             if self.person is not None:
                 self.person = self.estimator.predict(now_s, self.pose)
             if self.person is not None and not had:

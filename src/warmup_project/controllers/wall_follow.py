@@ -1,9 +1,11 @@
 """WallFollow: drive along the nearest wall at ~distance_m, round inside and outside corners.
 
-Perception (perception/wall.py): the latest scan, moved to where the robot is now (it
-runs at ~rate_hz, the laser at 5 Hz), gives the wall on the followed side (RANSAC and
-total least squares on the nearest returns of that side) and the free distance ahead
-(the robot-wide strip, or a fitted wall across the heading). Control
+Perception (perception/wall.py): the returns of the last ~memory_s of scans, moved by
+odometry to where the robot is now (perception/scan_memory.py), give the wall on the
+followed side (RANSAC and total least squares on the nearest returns of that side) and the
+free distance ahead (the robot-wide strip, or a fitted wall across the heading). One scan
+holds a fifth to a half of the beams, in runs: a wall fitted to one scan's few returns
+beside a corner can come out several degrees off, and the robot would steer by it. Control
 (control/wall_law.py): the PD-style law and the corner state machine.
 
 Params (private, with defaults; the Controller base adds rate_hz, stale_s and the limits):
@@ -24,6 +26,8 @@ Params (private, with defaults; the Controller base adds rate_hz, stale_s and th
   inlier_m (0.03)             a return this close to the line is on it, m
   min_inliers (6)             fewer returns on a line: no wall
   max_range_m (3.0)           returns farther than this are ignored, m
+  memory_s (0.5)              the wall is fitted to the returns of this long of scans, s
+                              (0: the latest scan only)
   strip_margin_m (0.05)       the strip ahead is the robot's radius plus this on each side, m
   front_half_angle_rad (0.6)  the sector where a wall across the heading is looked for, rad
   backoff_s (0.5)             on a bump, back off this long, s
@@ -41,8 +45,10 @@ from warmup_project.control import wall_law
 from warmup_project.controllers.base import Controller, run_node
 from warmup_project.params import Param
 from warmup_project.perception import wall as wallp
+from warmup_project.perception.scan_memory import ScanMemory
 
 SIDES = ('auto', wallp.LEFT, wallp.RIGHT)
+DEFAULT_MEMORY_S = 0.5      # 2 to 3 Neato scans: enough returns, little odometry drift
 MARKER_NS = 'wall_follow'
 STATE_TEXT_XY = (0.0, 0.0)
 
@@ -86,6 +92,8 @@ class WallFollow(Controller):
               low=2, high=100),
         Param('max_range_m', wallp.DEFAULT_MAX_RANGE_M, 'returns farther are ignored, m',
               low=0.5, high=neato.SCAN_RANGE_MAX_M),
+        Param('memory_s', DEFAULT_MEMORY_S, 'the wall is fitted to this long of scans, s',
+              low=0.0, high=2.0),
         Param('strip_margin_m', 0.05, "the strip ahead: robot radius plus this each side, m",
               low=0.0, high=0.5),
         Param('front_half_angle_rad', wallp.DEFAULT_AHEAD_SECTOR_RAD,
@@ -104,6 +112,7 @@ class WallFollow(Controller):
                                     kp_dist=p.kp_dist, kp_angle=p.kp_angle,
                                     max_dist_error_m=p.max_dist_error_m)
         self.half_width_m = neato.ROBOT_RADIUS_M + p.strip_margin_m
+        self.memory = ScanMemory(window_s=p.memory_s)
         self.machine = None         # built once the side is known
         self.side = None
         self.wall = None            # the followed wall now, base_link (for draw())
@@ -118,6 +127,7 @@ class WallFollow(Controller):
         self.machine = self._machine(self.side) if self.side else None
         self.wall = self.front_wall = None
         self._backoff_until_s = None
+        self.memory.reset()
 
     def _machine(self, side):
         p = self.params
@@ -135,12 +145,6 @@ class WallFollow(Controller):
 
     # --- the behaviour --------------------------------------------------------------------
 
-    def points_now(self):
-        """The latest scan's returns in base_link as the robot stands now."""
-        if self.scan_pose is None or self.pose is None:
-            return self.scan.xy
-        return wallp.reframe_points(self.scan.xy, self.scan_pose, self.pose)
-
     def choose_side(self, xy):
         """The side of the nearest wall, or None when no wall is seen."""
         nearest = self.finder.compute(xy)
@@ -149,7 +153,7 @@ class WallFollow(Controller):
         return wallp.LEFT if nearest.foot_xy[1] > 0.0 else wallp.RIGHT
 
     def step(self, now_s):
-        xy = self.points_now()
+        xy = self.points_now(now_s, self.memory)
         if self._backoff_until_s is not None:
             if now_s < self._backoff_until_s:
                 return -self.params.backoff_mps, 0.0

@@ -25,8 +25,8 @@ deterministically: the side the caller pinned (side_hint, so that the choice doe
 one noisy scan to the next), else the side with more free space (less obstacle "mass" within
 lookahead), else left. Within ahead_m of the goal, with the corridor to it free, the force
 points straight at the goal (there tanh leaves the attraction too weak to beat the repulsion of
-a neighbouring obstacle). `ScanMemory` keeps a second of scans so that the Neato's missing beams
-do not open false gaps. `clearance_ahead` (the free length of the body's swept strip) is what
+a neighbouring obstacle). The controller feeds it a second of scans (perception/scan_memory.py)
+so that the Neato's missing beams do not open false gaps. `clearance_ahead` (the free length of the body's swept strip) is what
 the speed law slows down for.
 
 Improvement 2, local minima (`FieldNavigator`): a `ProgressMonitor` watches the distance to the
@@ -73,8 +73,6 @@ SIDE_SCORE_TIE = 0.2           # escape ways whose heading to the goal differ le
 MIN_ESCAPE_FORCE = 0.5         # an escape drives at least at this fraction of full attraction
 AHEAD_SIDE_MARGIN_M = 0.05     # clearance_ahead: the swept strip is the body plus this each side
 AHEAD_REACH_M = 3.0            # clearance_ahead looks this far
-MEMORY_S = 1.0                 # scans remembered for this long (about 5 Neato scans)
-MEMORY_SCANS = 8               # and at most this many
 EPS = 1e-9
 
 
@@ -156,45 +154,6 @@ def clearance_ahead(points_xy, direction_xy, side_margin_m=AHEAD_SIDE_MARGIN_M,
     if not len(along):
         return math.inf
     return max(float(along.min()) - body_radius_m, 0.0)
-
-
-class ScanMemory(object):
-    """The obstacle points of the last window_s of scans, kept in odom, seen from the robot now.
-
-    The Neato returns only a fifth to a half of its beams, in runs, so one scan may miss an
-    obstacle next to the robot that the scan before saw. Keeping a second of scans, moved by
-    odometry into the current base_link, fills those holes; the field then changes smoothly
-    from one scan to the next instead of jumping. Pure: the caller passes the poses.
-    """
-
-    def __init__(self, window_s=MEMORY_S, max_scans=MEMORY_SCANS):
-        self.window_s = window_s
-        self.max_scans = max_scans
-        self.reset()
-
-    def reset(self):
-        self.scans = []          # (stamp_s, (N, 2) points in odom), oldest first
-
-    def add(self, stamp_s, pose, points_xy):
-        """Remember one scan's points (base_link at pose = (x, y, yaw) in odom)."""
-        if self.scans and stamp_s < self.scans[-1][0]:
-            self.scans = []                      # time went backwards (a sim reset)
-        pts = _as_points(points_xy)
-        c, s = math.cos(pose[2]), math.sin(pose[2])
-        odom = np.column_stack((pose[0] + c * pts[:, 0] - s * pts[:, 1],
-                                pose[1] + s * pts[:, 0] + c * pts[:, 1]))
-        self.scans.append((stamp_s, odom))
-        self.scans = self.scans[-self.max_scans:]
-
-    def points(self, now_s, pose):
-        """All remembered points no older than window_s, in the frame of pose; (N, 2)."""
-        self.scans = [(t, p) for t, p in self.scans if now_s - t <= self.window_s]
-        if not self.scans:
-            return np.zeros((0, 2))
-        pts = np.vstack([p for _, p in self.scans])
-        dx, dy = pts[:, 0] - pose[0], pts[:, 1] - pose[1]
-        c, s = math.cos(pose[2]), math.sin(pose[2])
-        return np.column_stack((c * dx + s * dy, -s * dx + c * dy))
 
 
 class PotentialField(object):

@@ -246,18 +246,3 @@ def look(finder, xy, side, half_width_m, ahead_sector_rad=DEFAULT_AHEAD_SECTOR_R
         side_wall = None        # a wall behind, or across on the other side: not this one
     across = front_wall if front_wall is not None and front_wall.side == FRONT else None
     return WallView(side_wall, ahead, front_wall, across)
-
-
-def reframe_points(xy, seen_from, now_at):
-    """Points seen in base_link at pose seen_from (x, y, yaw in odom), as seen from pose now_at.
-
-    Lets a controller running faster than the scan use the latest scan from where the
-    robot is now.
-    """
-    xy = np.asarray(xy, dtype=float).reshape(-1, 2)
-    c0, s0 = math.cos(seen_from[2]), math.sin(seen_from[2])
-    ox = seen_from[0] + c0 * xy[:, 0] - s0 * xy[:, 1]
-    oy = seen_from[1] + s0 * xy[:, 0] + c0 * xy[:, 1]
-    dx, dy = ox - now_at[0], oy - now_at[1]
-    c1, s1 = math.cos(now_at[2]), math.sin(now_at[2])
-    return np.column_stack((c1 * dx + s1 * dy, -s1 * dx + c1 * dy))

@@ -1,0 +1,78 @@
+"""Scan points seen from an earlier pose, as the robot sees them now; a memory of recent scans.
+
+Pure numpy, no rospy. Poses are (x, y, yaw) in odom; points are (N, 2) in base_link.
+
+    now_xy = reframe_points(scan_xy, seen_from, now_at)   # one scan, from where it was taken
+    memory = ScanMemory(window_s=1.0)
+    memory.add(scan_stamp_s, seen_from, scan_xy)           # once per scan; a repeat is ignored
+    xy = memory.points(now_s, now_at)                      # the last second of scans, from now
+
+Why: the controllers run at 10 Hz and the Neato's laser at 5 Hz, so each scan is used
+twice, the second time from a pose 0.02 m and a few degrees on; and one scan returns only
+a fifth to a half of the beams, in runs, so it may miss a wall or an obstacle beside the
+robot that the scan before saw. Odometry is good to a few millimetres over a second, so a
+second of scans moved by odometry into the current base_link fills those holes, and the
+wall fit or the potential field changes smoothly from one scan to the next.
+"""
+import math
+
+import numpy as np
+
+MEMORY_S = 1.0                 # scans remembered for this long (about 5 Neato scans)
+MEMORY_SCANS = 8               # and at most this many
+
+
+def _as_points(points_xy):
+    pts = np.asarray(points_xy, dtype=float).reshape(-1, 2)
+    return pts[np.isfinite(pts).all(axis=1)]
+
+
+def to_odom(points_xy, pose):
+    """Points in base_link at pose, in odom."""
+    pts = _as_points(points_xy)
+    c, s = math.cos(pose[2]), math.sin(pose[2])
+    return np.column_stack((pose[0] + c * pts[:, 0] - s * pts[:, 1],
+                            pose[1] + s * pts[:, 0] + c * pts[:, 1]))
+
+
+def from_odom(points_xy, pose):
+    """Points in odom, in base_link at pose."""
+    pts = np.asarray(points_xy, dtype=float).reshape(-1, 2)
+    dx, dy = pts[:, 0] - pose[0], pts[:, 1] - pose[1]
+    c, s = math.cos(pose[2]), math.sin(pose[2])
+    return np.column_stack((c * dx + s * dy, -s * dx + c * dy))
+
+
+def reframe_points(xy, seen_from, now_at):
+    """Points seen in base_link at pose seen_from, as seen from pose now_at."""
+    return from_odom(to_odom(xy, seen_from), now_at)
+
+
+class ScanMemory(object):
+    """The points of the last window_s of scans, kept in odom, seen from the robot now."""
+
+    def __init__(self, window_s=MEMORY_S, max_scans=MEMORY_SCANS):
+        self.window_s = window_s
+        self.max_scans = max_scans
+        self.reset()
+
+    def reset(self):
+        self.scans = []          # (stamp_s, (N, 2) points in odom), oldest first
+
+    def add(self, stamp_s, pose, points_xy):
+        """Remember one scan's points (base_link at pose = (x, y, yaw) in odom). The same scan
+        (the stamp of the last one added) again is ignored, so a controller may call this on
+        every step with its latest scan."""
+        if self.scans and stamp_s == self.scans[-1][0]:
+            return
+        if self.scans and stamp_s < self.scans[-1][0]:
+            self.scans = []                      # time went backwards (a sim reset)
+        self.scans.append((stamp_s, to_odom(points_xy, pose)))
+        self.scans = self.scans[-self.max_scans:]
+
+    def points(self, now_s, pose):
+        """All remembered points no older than window_s, in the frame of pose; (N, 2)."""
+        self.scans = [(t, p) for t, p in self.scans if now_s - t <= self.window_s]
+        if not self.scans:
+            return np.zeros((0, 2))
+        return from_odom(np.vstack([p for _, p in self.scans]), pose)
