@@ -1,10 +1,11 @@
-"""OdomContinuity: spikes dropped, resets absorbed, ordinary motion passed through."""
+"""OdomContinuity: spikes dropped, resets absorbed, ordinary motion passed through; PoseHistory."""
 import math
 
+import pytest
 from hypothesis import given, strategies as st
 
 from warmup_project.geometry import Pose2D
-from warmup_project.perception.odometry import OdomContinuity
+from warmup_project.perception.odometry import OdomContinuity, PoseHistory
 
 DT = 0.05
 
@@ -62,3 +63,47 @@ def test_any_pose_stream_gives_finite_poses_or_none(raw):
     for i, p in enumerate(raw):
         out = odom.update(DT * i, p)
         assert out is None or all(math.isfinite(v) for v in out)
+
+
+# --- PoseHistory: the pose at a scan's stamp -------------------------------------------------
+
+def test_history_interpolates_between_the_poses_around_a_stamp():
+    h = PoseHistory()
+    assert h.at(1.0) is None
+    h.add(1.00, Pose2D(0.00, 0.0, 0.0))
+    h.add(1.05, Pose2D(0.01, 0.0, 0.1))
+    h.add(1.10, Pose2D(0.02, 0.0, 0.2))
+    p = h.at(1.075)
+    assert abs(p.x - 0.015) < 1e-9 and abs(p.yaw - 0.15) < 1e-9
+    assert tuple(h.at(1.05)) == pytest.approx((0.01, 0.0, 0.1))
+    assert h.at(2.0) == Pose2D(0.02, 0.0, 0.2)        # after the newest: the newest
+    assert h.at(0.0) == Pose2D(0.02, 0.0, 0.2)        # no stamp: the newest
+    assert h.at(0.5) == Pose2D(0.02, 0.0, 0.2)        # before the history: another timeline
+
+
+def test_history_turns_the_short_way_across_pi_and_forgets_old_poses():
+    h = PoseHistory(keep_s=1.0)
+    h.add(0.0, Pose2D(0.0, 0.0, math.pi - 0.1))
+    h.add(0.1, Pose2D(0.0, 0.0, -math.pi + 0.1))
+    assert abs(abs(h.at(0.05).yaw) - math.pi) < 1e-9
+    for i in range(2, 40):
+        h.add(0.1 * i, Pose2D(0.0, 0.0, 0.0))
+    assert h.poses[0][0] >= 3.9 - 1.0 - 1e-9
+    h.add(0.5, Pose2D(1.0, 0.0, 0.0))                 # time went backwards
+    assert h.poses == [(0.5, Pose2D(1.0, 0.0, 0.0))]
+
+
+@given(st.lists(st.tuples(st.floats(0.0, 100.0), st.floats(-10, 10), st.floats(-10, 10),
+                          st.floats(-math.pi, math.pi)), max_size=20),
+       st.floats(-1.0, 120.0))
+def test_history_gives_a_finite_pose_from_its_own(poses, stamp_s):
+    h = PoseHistory()
+    for t, x, y, yaw in sorted(poses):
+        h.add(t, Pose2D(x, y, yaw))
+    p = h.at(stamp_s)
+    if not poses:
+        assert p is None
+        return
+    assert all(math.isfinite(v) for v in p) and -math.pi <= p.yaw <= math.pi
+    xs = [x for _, x, _, _ in poses]
+    assert min(xs) - 1e-9 <= p.x <= max(xs) + 1e-9

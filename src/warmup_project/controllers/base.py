@@ -40,7 +40,7 @@ from visualization_msgs.msg import MarkerArray
 from warmup_project import neato
 from warmup_project.geometry import Pose2D, yaw_from_quaternion, all_finite
 from warmup_project.params import Param, read_params
-from warmup_project.perception.odometry import OdomContinuity
+from warmup_project.perception.odometry import OdomContinuity, PoseHistory
 from warmup_project.perception.scan_memory import reframe_points
 
 COMMON_PARAMS = (
@@ -74,12 +74,13 @@ class Controller(object):
         self.odom_time_s = None     # ROS time it arrived
         self.scan = None            # neato.Scan, points in base_link
         self.scan_time_s = None     # ROS time it arrived
-        self.scan_pose = None       # self.pose when it arrived: where its points were seen from
+        self.scan_pose = None       # the pose at its stamp: where its points were seen from
         self.bump = neato.NO_BUMP
         self.bump_time_s = None
         self._fault = {}            # input -> why it is unusable now
         self._laser_poses = {}      # frame_id -> (x, y, yaw) in base_link
         self._odom = OdomContinuity()
+        self._history = PoseHistory()
         self._tf_buffer = None
         self.cmd_pub = rospy.Publisher(cmd_topic, Twist, queue_size=1)
         self.marker_pub = rospy.Publisher(marker_topic or (self.NAME + '/markers'),
@@ -112,6 +113,7 @@ class Controller(object):
                                    'back until it is confirmed' % (self.NAME, p.x, p.y))
             return
         self._fault.pop('odom', None)
+        self._history.add(stamp_s, pose)
         self.pose = pose
         self.odom_time_s = now_s
 
@@ -129,10 +131,12 @@ class Controller(object):
         if len(scan) < self.params.min_valid_beams:
             self._fault['scan'] = ('the laser is blind: %d returns of %d beams (need %d)'
                                    % (len(scan), scan.beams, self.params.min_valid_beams))
-            self.scan, self.scan_time_s, self.scan_pose = scan, rospy.get_time(), self.pose
-            return
-        self._fault.pop('scan', None)
-        self.scan, self.scan_time_s, self.scan_pose = scan, rospy.get_time(), self.pose
+        else:
+            self._fault.pop('scan', None)
+        # the pose at the scan's stamp, not the latest one: when the machine is busy the two
+        # callbacks run late and in either order
+        seen_from = self._history.at(msg.header.stamp.to_sec()) or self.pose
+        self.scan, self.scan_time_s, self.scan_pose = scan, rospy.get_time(), seen_from
 
     def on_bump(self, msg):
         """Any bump type: raw bytes (rospy.AnyMsg, decoded by the connection's type) or, when

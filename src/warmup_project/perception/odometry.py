@@ -1,4 +1,4 @@
-"""Odometry the controllers can trust: spikes dropped, resets absorbed. Pure, no rospy.
+"""Odometry the controllers can trust: spikes dropped, resets absorbed; poses by stamp. Pure.
 
 The real Neato's odometry pose is good but not clean: the recordings hold jumps of more
 than 5 cm between two 20 Hz messages, and `reset_odom` (or a driver restart) moves the
@@ -21,7 +21,7 @@ OdomContinuity takes raw poses and gives a continuous pose:
 """
 import math
 
-from warmup_project.geometry import Pose2D, angle_diff, compose, inverse
+from warmup_project.geometry import Pose2D, angle_diff, compose, inverse, wrap_angle
 
 MAX_SPEED_MPS = 1.0        # the robot does 0.3 m/s; anything past this is not motion
 MAX_TURN_RADPS = 6.0       # the robot turns at 2.4 rad/s at most
@@ -95,3 +95,54 @@ class OdomContinuity(object):
             step = compose(inverse(self.last_raw), raw)
             self.rate = Pose2D(step.x / dt_s, step.y / dt_s, step.yaw / dt_s)
         self.last_raw, self.last_t = raw, t_s
+
+
+HISTORY_S = 2.0            # PoseHistory keeps this much of the past
+
+
+class PoseHistory(object):
+    """The robot's recent poses by their stamps: where was it when a scan was taken?
+
+    A controller's callbacks run on one thread per topic, so when the machine is busy a scan
+    can be handled before the odometry message of the same instant, or well after it. Pairing
+    the scan with the pose at its own stamp (interpolated between the two odometry messages
+    around it) keeps its points where they were seen, however late the callbacks run.
+
+        history = PoseHistory()
+        history.add(odom_stamp_s, pose)      # every accepted odometry pose
+        seen_from = history.at(scan_stamp_s) # Pose2D, or None with no history
+    """
+
+    def __init__(self, keep_s=HISTORY_S):
+        self.keep_s = keep_s
+        self.reset()
+
+    def reset(self):
+        self.poses = []            # (stamp_s, Pose2D), oldest first
+
+    def add(self, stamp_s, pose):
+        if self.poses and stamp_s < self.poses[-1][0]:
+            self.poses = []        # time went backwards (a sim reset): the past is gone
+        self.poses.append((stamp_s, pose))
+        while len(self.poses) > 2 and stamp_s - self.poses[0][0] > self.keep_s:
+            self.poses.pop(0)
+
+    def at(self, stamp_s):
+        """The pose at stamp_s, interpolated between the poses around it; the newest pose for
+        a stamp after the newest, an unknown stamp (0), or one older than the whole history
+        (the clock went back: the stamp belongs to another timeline)."""
+        if not self.poses:
+            return None
+        if not stamp_s or stamp_s >= self.poses[-1][0] or stamp_s < self.poses[0][0]:
+            return self.poses[-1][1]
+        lo, hi = 0, len(self.poses) - 1
+        while hi - lo > 1:                    # the last pose at or before stamp_s
+            mid = (lo + hi) // 2
+            if self.poses[mid][0] <= stamp_s:
+                lo = mid
+            else:
+                hi = mid
+        (t0, a), (t1, b) = self.poses[lo], self.poses[hi]
+        u = (stamp_s - t0) / (t1 - t0) if t1 > t0 else 1.0
+        return Pose2D(a.x + u * (b.x - a.x), a.y + u * (b.y - a.y),
+                      wrap_angle(a.yaw + u * angle_diff(b.yaw, a.yaw)))
