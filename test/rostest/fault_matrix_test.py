@@ -215,6 +215,12 @@ class PersonB(Behaviour):
     reset_after_start = True
     FOLLOW_M, BAND_M, SHARE, WINDOW_S = 0.8, 0.3, 0.7, 5.0
     LOCK_SIM_S = 25.0
+    # While the laser is unusable the robot stands and the person walks on at 0.2 m/s: 3 s of
+    # fault, the stale-data and coasting delays, and the scans it takes to lock on again leave
+    # the person up to 2.4 m away. The robot closes at 0.3 - 0.2 = 0.1 m/s at most, so getting
+    # back within the band's 1.1 m takes up to 13 s, and the band must then hold for most of a
+    # WINDOW_S: 20 s, not the 12 s that do for the other behaviours.
+    recover_sim_s = 20.0
 
     def follow_share(self, since):
         rows = self.t.truth.rows(since)
@@ -246,7 +252,7 @@ class PersonB(Behaviour):
 
     def recovered(self, since, column):
         ok = self.t.wait_sim(lambda: self.following(since), self.recover_sim_s)
-        return ok, self.detail(since)
+        return ok, '%s, after %.1f s' % (self.detail(since), self.t.waited_sim_s)
 
 
 class FsmB(PersonB):
@@ -264,7 +270,8 @@ class FsmB(PersonB):
         if not column.startswith('bump'):
             ok = self.t.wait_sim(lambda: self.t.fsm_state() == 'PERSON_FOLLOW' and
                                  self.following(since), self.recover_sim_s)
-            return ok, 'state %s; %s' % (self.t.fsm_state(), self.detail(since))
+            return ok, 'state %s; %s, after %.1f s' % (self.t.fsm_state(), self.detail(since),
+                                                       self.t.waited_sim_s)
         seen = lambda: [m.data for _, m in self.t.states.snapshot()[self.states0:]]  # noqa: E731
         square = self.t.wait_sim(lambda: seen()[-2:] == ['DRIVE_SQUARE', 'PERSON_FOLLOW'],
                                  self.SQUARE_SIM_S)
@@ -343,7 +350,7 @@ class WallFollowB(Behaviour):
 
     def recovered(self, since, column):
         ok = self.t.wait_sim(lambda: self.following(since), self.recover_sim_s)
-        return ok, self.detail(since)
+        return ok, '%s, after %.1f s' % (self.detail(since), self.t.waited_sim_s)
 
 
 class ObstacleAvoidB(Behaviour):
@@ -472,12 +479,15 @@ class MatrixRun(object):
         """Poll predicate until true or sim_s of sim time (counted in ground-truth messages)."""
         start = self.truth.count()
         deadline = time.time() + START_WALL_S + WALL_PER_SIM * sim_s
-        while not predicate():
-            if self.truth.count() - start > sim_s * TRUTH_HZ or time.time() > deadline \
-                    or rospy.is_shutdown():
-                return False
-            time.sleep(0.05)
-        return True
+        try:
+            while not predicate():
+                if self.truth.count() - start > sim_s * TRUTH_HZ or time.time() > deadline \
+                        or rospy.is_shutdown():
+                    return False
+                time.sleep(0.05)
+            return True
+        finally:
+            self.waited_sim_s = (self.truth.count() - start) / TRUTH_HZ
 
     def run_cell(self, column, command, duration_s, data):
         self.behaviour.before_cell()

@@ -247,6 +247,28 @@ def test_a_walker_hidden_for_two_scans_keeps_their_speed_then_it_fades():
     assert out[34].kind == P.COAST and out[34].vx_mps < 0.6 * out[29].vx_mps   # 1 s unseen
 
 
+def test_a_laser_outage_does_not_lose_the_walker():
+    # a blind, frozen or refused laser: the controller stands, no scan reaches the tracker for
+    # 3 s, and the person walks on; then missing beams hide them in the first two scans back.
+    # The 3 s were not spent looking for them: the track comes back coasting and is matched
+    # again, and the robot follows at once instead of waiting for a new track to be confirmed
+    # from further away (until the outage counted as unseen, the track was lost at once).
+    rng = np.random.default_rng(5)
+    speed = 0.2
+    person = lambda t: (0.8 + speed * t, 0.0)
+    tracker = P.PersonTracker()
+    out = {}
+    for k, t, pose, truth, xy in walk_scene(rng, 60, 0.0, person, hidden={35, 36}):
+        if 20 <= k < 35:                                    # 3 s without a scan
+            continue
+        out[k] = (tracker.update(xy, t, pose), truth)
+    assert [out[k][0].kind for k in (35, 36)] == [P.COAST] * 2
+    back, truth = out[37]
+    assert back is not None and back.kind != P.COAST       # matched on the first scan seen
+    assert math.hypot(back.x_m - truth[0], back.y_m - truth[1]) < 0.15
+    assert all(e is not None for e, _ in list(out.values())[5:])
+
+
 @pytest.mark.parametrize('seed', range(6))
 def test_a_wall_is_never_taken_for_a_person(seed):
     rng = np.random.default_rng(100 + seed)

@@ -34,7 +34,10 @@ PersonTracker is the improvement its authors named:
      the person), continued by the candidate nearest its prediction within gate_m (the
      gate grows with the time unseen; a lone leg counts as a little further). Unmatched, it
      coasts on its prediction for coast_s, keeping its velocity COAST_HOLD_S, then fading it;
-     then it is lost (None). A new track: every strong candidate in the acquisition window
+     then it is lost (None). Time with no scan at all (a blind, frozen or refused laser: the
+     scans come more than OUTAGE_GAP_S apart) is not counted in coast_s: the person was not
+     looked for then, so the track comes back from an outage still coasting, its gate grown
+     with the whole time unseen. A new track: every strong candidate in the acquisition window
      starts a tentative track (up to MAX_TENTATIVE); the first seen in confirm_scans
      scans, CONFIRM_STRONG of them strong (its start included), becomes the track. For
      REACQUIRE_S after a loss, candidates within REACQUIRE_M of where the person was lost
@@ -101,6 +104,9 @@ COAST_HOLD_S = 0.6                  # a track unseen this long keeps its velocit
                                     # hide a walking person for a scan or two: fading at once
                                     # made the follower trail a walker by 6 cm)...
 COAST_VELOCITY_TAU_S = 0.5          # ...then the velocity fades with this time constant
+OUTAGE_GAP_S = 0.5                  # scans further apart than this: the laser was out (blind,
+                                    # frozen, refused) for the rest of the gap, and time with no
+                                    # scan at all does not count against a track: it coasts on
 MAX_TENTATIVE = 5                   # tentative tracks kept while looking for a person
 CONFIRM_SCANS = 3                   # scans a tentative track is seen in (each within coast_s
                                     # of the last) before it is reported...
@@ -473,6 +479,7 @@ class _Track(object):
         self.p = np.array(z, dtype=float)
         self.v = np.zeros(2)
         self.last_seen_s = time_s
+        self.outage_s = 0.0         # of the time since last_seen_s, how long there was no scan
         self.matches = 1
         self.strong_matches = 1 if strong else 0
         self.kind = kind
@@ -490,9 +497,13 @@ class _Track(object):
             if speed > MAX_PERSON_SPEED_MPS:
                 self.v *= MAX_PERSON_SPEED_MPS / speed
 
+    def looked_for_s(self, time_s):
+        """How long the track has been looked for in scans and not found."""
+        return time_s - self.last_seen_s - self.outage_s
+
     def coast(self, dt, unseen_s):
-        """Move on the prediction by dt; unseen_s: time since the last match, this step
-        included. The velocity is kept for COAST_HOLD_S unseen, then fades."""
+        """Move on the prediction by dt; unseen_s: time looked for and not found, this step
+        included. The velocity is kept for COAST_HOLD_S of that, then fades."""
         self.p = self.predicted(dt)
         fading_s = min(dt, unseen_s - COAST_HOLD_S)
         if fading_s > 0.0:
@@ -552,6 +563,9 @@ class PersonTracker(object):
         self.last_pose = tuple(pose)
         dt = 0.0 if self.last_time_s is None else time_s - self.last_time_s
         self.last_time_s = time_s
+        outage_s = max(0.0, dt - OUTAGE_GAP_S)
+        for t in ([self.track] if self.track is not None else []) + self.tentative:
+            t.outage_s += outage_s
         self.candidates, self.walls, _, _ = detect(scan_xy, self.cluster_gap_m)
         cands = [(c, np.array(to_parent(pose, (c.x_m, c.y_m)))) for c in self.candidates
                  if math.hypot(c.x_m, c.y_m) >= self.min_range_m]
@@ -592,14 +606,15 @@ class PersonTracker(object):
             if best_cost is None or cost < best_cost:
                 best, best_cost = i, cost
         if best is None:
-            if time_s - track.last_seen_s > self.coast_s:
+            if track.looked_for_s(time_s) > self.coast_s:
                 return False
-            track.coast(dt, time_s - track.last_seen_s)
+            track.coast(dt, track.looked_for_s(time_s))
             track.kind = COAST
             return True
         c, z = cands[best]
         track.correct(z, dt, self.alpha, self.beta)
         track.last_seen_s = time_s
+        track.outage_s = 0.0
         track.kind = c.kind
         track.matches += 1
         track.strong_matches += 1 if c.strong else 0
