@@ -40,8 +40,9 @@ PersonTracker is the improvement its authors named:
      with the whole time unseen. A new track: every strong candidate in the acquisition window
      starts a tentative track (up to MAX_TENTATIVE); the first seen in confirm_scans
      scans, CONFIRM_STRONG of them strong (its start included), becomes the track. For
-     REACQUIRE_S after a loss, candidates within REACQUIRE_M of where the person was lost
-     may start one outside the window too. An odometry jump or time going backwards drops
+     REACQUIRE_S after a loss, candidates within REACQUIRE_M of where the person was last seen,
+     plus the REACQUIRE_WALK_MPS walk since then (at most REACQUIRE_MAX_M), may start one
+     outside the window too. An odometry jump or time going backwards drops
      the track.
 
 Known limit: a round obstacle (a drum, a bin) as near as the person when a track starts can
@@ -114,8 +115,11 @@ CONFIRM_STRONG = 2                  # ...of which this many with a person-like (
 ALPHA = 0.6                         # position gain of the alpha-beta filter
 BETA = 0.15                         # velocity gain
 LEG_ONLY_PENALTY_M = 0.10           # a lone leg counts as this much further than a person
-REACQUIRE_M = 1.0                   # a lost person is looked for this near where they were...
-REACQUIRE_S = 5.0                   # ...for this long, also outside the acquisition window
+REACQUIRE_M = 1.0                   # a lost person is looked for this near where last seen,
+REACQUIRE_WALK_MPS = 0.3            # ...plus as far as they can have walked since (a walk),
+REACQUIRE_MAX_M = 2.5               # ...at most this far...
+REACQUIRE_S = 5.0                   # ...for this long after the loss, also outside the
+                                    # acquisition window
 ACQUIRE_BEARING_RAD = math.radians(60.0)   # a new track starts within this of the front...
 ACQUIRE_RANGE_M = 2.5               # ...and this near
 MIN_RANGE_M = MIN_VISIBLE_RANGE_M   # the laser sees nothing nearer
@@ -478,6 +482,7 @@ class _Track(object):
     def __init__(self, z, time_s, kind, strong):
         self.p = np.array(z, dtype=float)
         self.v = np.zeros(2)
+        self.seen_p = self.p.copy()  # where it was last matched
         self.last_seen_s = time_s
         self.outage_s = 0.0         # of the time since last_seen_s, how long there was no scan
         self.matches = 1
@@ -535,7 +540,8 @@ class PersonTracker(object):
         """Forget the track and the tentative ones."""
         self.track = None           # the confirmed _Track
         self.tentative = []         # _Tracks not confirmed yet
-        self.lost = None            # (odom xy, time) where the last track was lost
+        self.lost = None            # (odom xy, time) where the lost track was last seen, and
+                                    # the time it was lost
         self.last_time_s = None
         self.last_pose = None
         self.candidates = []
@@ -571,7 +577,7 @@ class PersonTracker(object):
                  if math.hypot(c.x_m, c.y_m) >= self.min_range_m]
         if self.track is not None:
             if not self._step(self.track, cands, time_s, dt):
-                self.lost = (self.track.p.copy(), time_s)
+                self.lost = (self.track.seen_p.copy(), self.track.last_seen_s, time_s)
                 self.track = None
         if self.track is None:
             self._acquire(cands, pose, time_s, dt)
@@ -614,6 +620,7 @@ class PersonTracker(object):
         c, z = cands[best]
         track.correct(z, dt, self.alpha, self.beta)
         track.last_seen_s = time_s
+        track.seen_p = track.p.copy()
         track.outage_s = 0.0
         track.kind = c.kind
         track.matches += 1
@@ -631,8 +638,9 @@ class PersonTracker(object):
             if i in used or not c.strong or len(self.tentative) >= MAX_TENTATIVE:
                 continue
             r, b = math.hypot(c.x_m, c.y_m), math.atan2(c.y_m, c.x_m)
-            near_lost = self.lost is not None and time_s - self.lost[1] <= REACQUIRE_S and \
-                float(np.hypot(*(z - self.lost[0]))) <= REACQUIRE_M
+            near_lost = self.lost is not None and time_s - self.lost[2] <= REACQUIRE_S and \
+                float(np.hypot(*(z - self.lost[0]))) <= min(
+                    REACQUIRE_MAX_M, REACQUIRE_M + REACQUIRE_WALK_MPS * (time_s - self.lost[1]))
             if not near_lost and (abs(wrap_angle(b)) > self.acquire_bearing_rad
                                   or r > self.acquire_range_m):
                 continue
