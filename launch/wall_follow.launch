@@ -22,6 +22,7 @@
   <arg name="kp_angle" default="2.0" doc="turn rate per rad of angle error"/>
   <arg name="look_ahead_m" default="0.65" doc="a wall ahead nearer than this is an inside corner, m"/>
   <arg name="corner_turn_radps" default="1.0" doc="turn rate at an inside corner, rad/s"/>
+  <arg name="memory_s" default="0.5" doc="the wall is fitted to this long of scans, s (0: the latest only)"/>
   <arg name="rate_hz" default="10.0" doc="control loop rate, Hz"/>
 
   <include if="$(arg sim)" file="$(find warmup_project)/launch/sim.launch">
@@ -47,6 +48,7 @@
     <param name="kp_angle" value="$(arg kp_angle)"/>
     <param name="look_ahead_m" value="$(arg look_ahead_m)"/>
     <param name="corner_turn_radps" value="$(arg corner_turn_radps)"/>
+    <param name="memory_s" value="$(arg memory_s)"/>
     <param name="rate_hz" value="$(arg rate_hz)"/>
   </node>
 

@@ -58,11 +58,13 @@ def controller_steps():
     half = neato.ROBOT_RADIUS_M + 0.05
     tracker, person_law = PersonTracker(), PersonLaw()
     memory, law = ScanMemory(), FieldLaw()
+    wall_memory = ScanMemory(window_s=wall.DEFAULT_MEMORY_S)
     navigator = field.FieldNavigator(field.PotentialField(), field.ProgressMonitor())
     goal = np.array((3.0, 0.0))
 
     def wall_step(scan, t, pose):
-        view = wall.look(finder, scan.xy, wall.RIGHT, half)
+        wall_memory.add(t, pose, scan.xy)
+        view = wall.look(finder, wall_memory.points(t, pose), wall.RIGHT, half)
         return machine.step(pose, view.side_wall, view.ahead_m, view.across)
 
     def person_step(scan, t, pose):
@@ -78,7 +80,7 @@ def controller_steps():
         state = navigator.update(t, points, goal)
         return law.compute(state.forces.total, field.clearance_ahead(points, state.forces.total),
                            math.hypot(*goal))
-    return {'wall follower step (3 fits + corner machine)': wall_step,
+    return {'wall follower step (memory + 3 fits + corner machine)': wall_step,
             'person follower step (tracker + law)': person_step,
             'obstacle avoider step (memory + field + navigator + law)': obstacle_step}
 

@@ -48,7 +48,6 @@ from warmup_project.perception import wall as wallp
 from warmup_project.perception.scan_memory import ScanMemory
 
 SIDES = ('auto', wallp.LEFT, wallp.RIGHT)
-DEFAULT_MEMORY_S = 0.5      # 2 to 3 Neato scans: enough returns, little odometry drift
 MARKER_NS = 'wall_follow'
 STATE_TEXT_XY = (0.0, 0.0)
 
@@ -92,7 +91,7 @@ class WallFollow(Controller):
               low=2, high=100),
         Param('max_range_m', wallp.DEFAULT_MAX_RANGE_M, 'returns farther are ignored, m',
               low=0.5, high=neato.SCAN_RANGE_MAX_M),
-        Param('memory_s', DEFAULT_MEMORY_S, 'the wall is fitted to this long of scans, s',
+        Param('memory_s', wallp.DEFAULT_MEMORY_S, 'the wall is fitted to this long of scans, s',
               low=0.0, high=2.0),
         Param('strip_margin_m', 0.05, "the strip ahead: robot radius plus this each side, m",
               low=0.0, high=0.5),

@@ -54,6 +54,9 @@ DEFAULT_HYPOTHESES = 60         # RANSAC line hypotheses per seed
 DEFAULT_MAX_SEEDS = 6           # nearest returns tried as seeds before giving up
 DEFAULT_MAX_RANGE_M = 3.0       # returns farther than this are ignored
 DEFAULT_FRONT_HALF_ANGLE_RAD = math.radians(45.0)
+DEFAULT_MEMORY_S = 0.5          # a follower fits the returns of this long of scans (2 to 3
+                                # Neato scans: several times the returns of one, and little
+                                # odometry drift); see perception/scan_memory.py
 DEFAULT_SEED = 7                # RANSAC's random stream: fixed, so a scan gives one answer
 PARALLEL_EPS = 1e-9
 
