@@ -107,3 +107,15 @@ def test_history_gives_a_finite_pose_from_its_own(poses, stamp_s):
     assert all(math.isfinite(v) for v in p) and -math.pi <= p.yaw <= math.pi
     xs = [x for _, x, _, _ in poses]
     assert min(xs) - 1e-9 <= p.x <= max(xs) + 1e-9
+
+
+def test_history_never_changes_a_list_a_reader_holds():
+    # add() runs on the odometry callback's thread, at() on the scan callback's
+    h = PoseHistory(keep_s=0.1)
+    for i in range(5):
+        h.add(0.05 * i, Pose2D(0.01 * i, 0.0, 0.0))
+    held = h.poses
+    before = list(held)
+    h.add(10.0, Pose2D(1.0, 0.0, 0.0))                # trims everything older
+    h.add(5.0, Pose2D(0.0, 0.0, 0.0))                 # time went backwards
+    assert held == before

@@ -451,3 +451,17 @@ def test_static_robot_recording_track_follows_the_walking_person():
         near += 1
     assert near >= 0.15 * in_walk
     assert sum(1 for t, e in track if 11.0 <= t - t0 <= 25.0 and e is not None) >= 0.4 * in_walk
+
+
+def test_a_long_outage_is_forgiven_only_up_to_outage_max_s():
+    # after a long outage the person may be anywhere: the track is not carried on blindly
+    rng = np.random.default_rng(5)
+    tracker = P.PersonTracker()
+    out = {}
+    for k, t, pose, truth, xy in walk_scene(rng, 80, 0.0, lambda t: (1.0, 0.0),
+                                            hidden=set(range(75, 80))):
+        if 20 <= k < 75:                                    # 11 s without a scan
+            continue
+        out[k] = tracker.update(xy, t, pose)
+    assert out[19] is not None
+    assert out[75] is None                                  # lost on the first scan back

@@ -23,7 +23,16 @@ def test_memory_moves_old_points_into_the_current_frame_and_forgets_them():
     mem.add(0.0, (0.0, 0.0, 0.0), [(1.0, 0.0)])
     pts = mem.points(0.5, (0.5, 0.0, math.pi / 2))       # moved 0.5 m, turned left
     assert pts == pytest.approx(np.array([[0.0, -0.5]]), abs=1e-9)
-    assert len(mem.points(1.6, (0.0, 0.0, 0.0))) == 0
+    mem.add(0.8, (0.0, 0.0, 0.0), [(2.0, 0.0)])
+    assert mem.points(1.6, (0.0, 0.0, 0.0)) == pytest.approx(np.array([[2.0, 0.0]]))
+
+
+def test_memory_always_keeps_the_newest_scan():
+    # a late scan is the controller's stale_s to judge: an empty memory would read as
+    # "nothing anywhere" and let a follower drive on blind
+    mem = ScanMemory(window_s=0.5)
+    mem.add(10.0, (0.0, 0.0, 0.0), [(1.0, 0.0)])
+    assert len(mem.points(10.8, (0.0, 0.0, 0.0))) == 1
 
 
 def test_memory_takes_each_scan_once_and_keeps_several():

@@ -6,7 +6,9 @@ reset(). Each step: the obstacle points and the goal, in base_link, go through
 perception.field (attraction + repulsion; with method 'improved' the points of the last
 ~memory_s of scans, the dead-ahead steering onto a free corridor and the local-minimum
 escape), and control.field_law turns the force into (v, w). A pressed bump switch starts
-the reflex of control.field_law.BumpReaction (back off, turn away); with method 'baseline'
+the reflex of control.field_law.BumpReaction (back off, turn away; switches that stay pressed
+~bump_stuck_s through it are stuck, and the robot holds still until they release, with a
+warning); with method 'baseline'
 (the original's plain field, on the latest scan alone) there is no reflex. step() returns 'done'
 within ~goal_tolerance_m of the goal.
 

@@ -121,28 +121,33 @@ class PoseHistory(object):
         self.poses = []            # (stamp_s, Pose2D), oldest first
 
     def add(self, stamp_s, pose):
-        if self.poses and stamp_s < self.poses[-1][0]:
-            self.poses = []        # time went backwards (a sim reset): the past is gone
-        self.poses.append((stamp_s, pose))
-        while len(self.poses) > 2 and stamp_s - self.poses[0][0] > self.keep_s:
-            self.poses.pop(0)
+        # a new list each time, never changed in place: at() runs on another thread (the
+        # scan callback's) and reads the list it took once
+        poses = self.poses
+        if poses and stamp_s < poses[-1][0]:
+            poses = []             # time went backwards (a sim reset): the past is gone
+        first = 0
+        while len(poses) - first > 1 and stamp_s - poses[first][0] > self.keep_s:
+            first += 1
+        self.poses = poses[first:] + [(stamp_s, pose)]
 
     def at(self, stamp_s):
         """The pose at stamp_s, interpolated between the poses around it; the newest pose for
         a stamp after the newest, an unknown stamp (0), or one older than the whole history
         (the clock went back: the stamp belongs to another timeline)."""
-        if not self.poses:
+        poses = self.poses         # once: add() may replace it meanwhile
+        if not poses:
             return None
-        if not stamp_s or stamp_s >= self.poses[-1][0] or stamp_s < self.poses[0][0]:
-            return self.poses[-1][1]
-        lo, hi = 0, len(self.poses) - 1
+        if not stamp_s or stamp_s >= poses[-1][0] or stamp_s < poses[0][0]:
+            return poses[-1][1]
+        lo, hi = 0, len(poses) - 1
         while hi - lo > 1:                    # the last pose at or before stamp_s
             mid = (lo + hi) // 2
-            if self.poses[mid][0] <= stamp_s:
+            if poses[mid][0] <= stamp_s:
                 lo = mid
             else:
                 hi = mid
-        (t0, a), (t1, b) = self.poses[lo], self.poses[hi]
+        (t0, a), (t1, b) = poses[lo], poses[hi]
         u = (stamp_s - t0) / (t1 - t0) if t1 > t0 else 1.0
         return Pose2D(a.x + u * (b.x - a.x), a.y + u * (b.y - a.y),
                       wrap_angle(a.yaw + u * angle_diff(b.yaw, a.yaw)))

@@ -35,9 +35,9 @@ PersonTracker is the improvement its authors named:
      gate grows with the time unseen; a lone leg counts as a little further). Unmatched, it
      coasts on its prediction for coast_s, keeping its velocity COAST_HOLD_S, then fading it;
      then it is lost (None). Time with no scan at all (a blind, frozen or refused laser: the
-     scans come more than OUTAGE_GAP_S apart) is not counted in coast_s: the person was not
-     looked for then, so the track comes back from an outage still coasting, its gate grown
-     with the whole time unseen. A new track: every strong candidate in the acquisition window
+     scans come more than OUTAGE_GAP_S apart) is not counted in coast_s, up to OUTAGE_MAX_S
+     of it: the person was not looked for then, so the track comes back from an outage still
+     coasting, its gate grown with the whole time unseen. A new track: every strong candidate in the acquisition window
      starts a tentative track (up to MAX_TENTATIVE); the first seen in confirm_scans
      scans, CONFIRM_STRONG of them strong (its start included), becomes the track. For
      REACQUIRE_S after a loss, candidates within REACQUIRE_M of where the person was last seen,
@@ -107,7 +107,10 @@ COAST_HOLD_S = 0.6                  # a track unseen this long keeps its velocit
 COAST_VELOCITY_TAU_S = 0.5          # ...then the velocity fades with this time constant
 OUTAGE_GAP_S = 0.5                  # scans further apart than this: the laser was out (blind,
                                     # frozen, refused) for the rest of the gap, and time with no
-                                    # scan at all does not count against a track: it coasts on
+                                    # scan at all does not count against a track: it coasts on...
+OUTAGE_MAX_S = 4.0                  # ...but for this much outage at most: after a longer one
+                                    # the person may be anywhere, and a new track must be
+                                    # confirmed (near where they were last seen, or in front)
 MAX_TENTATIVE = 5                   # tentative tracks kept while looking for a person
 CONFIRM_SCANS = 3                   # scans a tentative track is seen in (each within coast_s
                                     # of the last) before it is reported...
@@ -571,7 +574,7 @@ class PersonTracker(object):
         self.last_time_s = time_s
         outage_s = max(0.0, dt - OUTAGE_GAP_S)
         for t in ([self.track] if self.track is not None else []) + self.tentative:
-            t.outage_s += outage_s
+            t.outage_s += min(outage_s, max(0.0, OUTAGE_MAX_S - t.outage_s))
         self.candidates, self.walls, _, _ = detect(scan_xy, self.cluster_gap_m)
         cands = [(c, np.array(to_parent(pose, (c.x_m, c.y_m)))) for c in self.candidates
                  if math.hypot(c.x_m, c.y_m) >= self.min_range_m]

@@ -4,8 +4,12 @@ Pure numpy, no rospy. Poses are (x, y, yaw) in odom; points are (N, 2) in base_l
 
     now_xy = reframe_points(scan_xy, seen_from, now_at)   # one scan, from where it was taken
     memory = ScanMemory(window_s=1.0)
-    memory.add(scan_stamp_s, seen_from, scan_xy)           # once per scan; a repeat is ignored
+    memory.add(scan_time_s, seen_from, scan_xy)            # once per scan; a repeat is ignored
     xy = memory.points(now_s, now_at)                      # the last second of scans, from now
+
+scan_time_s and now_s are on one clock (the controllers pass a scan's arrival time and the
+time now). The newest scan is always kept, however old: whether it is too old to drive on
+is the controller's stale_s to judge, not the memory's.
 
 Why: the controllers run at 10 Hz and the Neato's laser at 5 Hz, so each scan is used
 twice, the second time from a pose 0.02 m and a few degrees on; and one scan returns only
@@ -71,8 +75,10 @@ class ScanMemory(object):
         self.scans = self.scans[-self.max_scans:]
 
     def points(self, now_s, pose):
-        """All remembered points no older than window_s, in the frame of pose; (N, 2)."""
-        self.scans = [(t, p) for t, p in self.scans if now_s - t <= self.window_s]
+        """The points of the scans no older than window_s, and always of the newest one, in
+        the frame of pose; (N, 2)."""
+        self.scans = [(t, p) for t, p in self.scans if now_s - t <= self.window_s] or \
+            self.scans[-1:]
         if not self.scans:
             return np.zeros((0, 2))
         return from_odom(np.vstack([p for _, p in self.scans]), pose)
