@@ -37,7 +37,7 @@
   <arg name="turn_gain" default="2.0" doc="turn rate per rad of bearing to the force"/>
   <arg name="backoff_s" default="0.6" doc="improved: on a bump, back off this long, s"/>
   <arg name="bump_turn_s" default="0.8" doc="improved: then turn away this long, s"/>
-  <arg name="bump_stuck_s" default="3.0" doc="improved: switches pressed this long are stuck: hold still until they release, s"/>
+  <arg name="bump_stuck_s" default="3.0" doc="improved: switches pressed this long are stuck: ignored until they release, s"/>
   <arg name="rate_hz" default="10.0" doc="control loop rate, Hz"/>
 
   <include if="$(arg sim)" file="$(find warmup_project)/launch/sim.launch">

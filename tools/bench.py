@@ -49,7 +49,8 @@ def controller_steps():
     import numpy as np
     from warmup_project import neato
     from warmup_project.control.field_law import FieldLaw
-    from warmup_project.control.person_law import PersonLaw, rear_clearance
+    from warmup_project.control.clearance import rear_clearance
+    from warmup_project.control.person_law import PersonLaw
     from warmup_project.control.wall_law import WallFollowMachine
     from warmup_project.perception import field, wall
     from warmup_project.perception.person import PersonTracker

@@ -232,7 +232,7 @@ def test_bump_reflex_backs_off_then_turns_away_from_the_pressed_side():
     assert r.count == 3
 
 
-def test_bump_reflex_holds_still_on_a_stuck_switch_until_it_releases():
+def test_bump_reflex_ignores_a_stuck_switch_until_it_releases():
     r = BumpReaction(backoff_s=0.5, backoff_mps=0.1, turn_s=0.5, turn_radps=1.0, stuck_s=3.0)
     stuck = neato.Bump(True, False, False, False)
     commands = []
@@ -242,9 +242,9 @@ def test_bump_reflex_holds_still_on_a_stuck_switch_until_it_releases():
         commands.append(r.command(t))
     assert commands[0] == (-0.1, 0.0)                          # a real contact, first
     assert not r.stuck(12.9) and r.stuck(13.0)
-    assert all(c == (0.0, 0.0) for c in commands[30:])         # then still, not spinning
+    assert all(c is None for c in commands[30:])               # then ignored, not spinning
     r.release()
-    assert not r.stuck(16.0) and r.command(16.0) is None       # released: free to go
+    assert not r.stuck(16.0) and r.command(16.0) is None
     r.trigger(17.0, stuck)                                     # a new contact: a new reaction
     assert r.command(17.1) == (-0.1, 0.0)
 

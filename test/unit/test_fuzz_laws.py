@@ -23,7 +23,7 @@ import numpy as np
 from hypothesis import HealthCheck, assume, given, settings, strategies as st
 
 from warmup_project import neato
-from warmup_project.control import field_law, person_law, square, wall_law
+from warmup_project.control import clearance, field_law, person_law, square, wall_law
 from warmup_project.geometry import Pose2D
 from warmup_project.perception import field, person, scan_memory, wall
 
@@ -225,7 +225,7 @@ def test_person_law_refuses_a_follow_distance_under_the_laser(follow_m):
 @SETTINGS
 @given(points)
 def test_rear_clearance(xy):
-    c = person_law.rear_clearance(np.array(xy, dtype=float).reshape(-1, 2),
+    c = clearance.rear_clearance(np.array(xy, dtype=float).reshape(-1, 2),
                                   neato.ROBOT_RADIUS_M)
     assert c == math.inf or (math.isfinite(c) and c >= 0.0)
 

@@ -12,7 +12,8 @@ import numpy as np
 import pytest
 
 from warmup_project import neato
-from warmup_project.control.person_law import MIN_FOLLOW_M, PersonLaw, rear_clearance
+from warmup_project.control.clearance import rear_clearance
+from warmup_project.control.person_law import MIN_FOLLOW_M, PersonLaw
 from warmup_project.geometry import Pose2D, to_local, to_parent
 from warmup_project.perception import person as P
 

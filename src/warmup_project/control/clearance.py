@@ -16,6 +16,9 @@ laser, when it is there, only limits its forward speed:
           walking into the robot's side then meets a robot that is all but standing),
           rising to the full speed over side_ramp_m more.
 
+`rear_clearance` is the free length behind the body: PersonFollow backs away from a person
+who comes too close, and ObstacleAvoid's bump reflex backs off, only into free space.
+
 Give it the points of a second or so of scans (perception.scan_memory.ScanMemory): the Neato
 misses half of its beams or more, in runs, and one scan may not show the leg next to it.
 """
@@ -67,3 +70,15 @@ class ClearanceLimit(object):
             share = clamp((gap - self.side_margin_m) / self.side_ramp_m, 0.0, 1.0)
             limit = min(limit, crawl + (max_linear_mps - crawl) * share)
         return max(0.0, limit), False
+
+
+def rear_clearance(xy, body_radius_m, half_width_m=None):
+    """Free space behind the body: the distance from the robot's back (x = -body_radius_m) to
+    the nearest point in the corridor behind it (|y| <= half_width_m, default the body's
+    radius), or inf when that corridor holds no point. xy: (N, 2) points in base_link."""
+    half = body_radius_m if half_width_m is None else half_width_m
+    xy = np.asarray(xy, dtype=float).reshape(-1, 2)
+    behind = xy[(xy[:, 0] < 0.0) & (np.abs(xy[:, 1]) <= half)]
+    if len(behind) == 0:
+        return float('inf')
+    return max(0.0, float(np.min(-behind[:, 0])) - body_radius_m)

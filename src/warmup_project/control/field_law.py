@@ -9,8 +9,10 @@ clearance ahead (slow near obstacles) and by the distance to the goal (slow on a
 the pressed side for turn_s. It is a small state machine on the time the caller passes in.
 Switches that still read pressed stuck_s after the first press, through the reflex's back-offs
 and turns, are taken as stuck (a real Neato's switch stayed pressed for 10 s in one recording):
-the reflex then holds the robot still, instead of backing off and turning on and on, until
-the caller reports them released.
+the reflex then ignores them, instead of backing off and turning on and on, until the caller
+reports them released, and the robot goes on by its laser. (A real contact that two
+reflexes did not free is left to the potential field, which pushes away from what the laser
+sees; cmd_guard still refuses forward motion while a front switch reads pressed.)
 """
 import math
 
@@ -140,10 +142,10 @@ class BumpReaction(object):
         self.count += 1
 
     def command(self, now_s):
-        """(v, w) while reacting, (0, 0) while stuck, None when idle."""
+        """(v, w) while reacting; None when idle, or when the switches are stuck."""
         if self.stuck(now_s):
             self.start_s = None
-            return 0.0, 0.0
+            return None
         p = self.phase(now_s)
         if p is None:
             self.start_s = None

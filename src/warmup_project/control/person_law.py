@@ -16,8 +16,6 @@ sense at its back).
 """
 import math
 
-import numpy as np
-
 from warmup_project.geometry import clamp
 
 DEFAULT_FOLLOW_M = 0.8
@@ -64,15 +62,3 @@ class PersonLaw(object):
         reverse = self.max_reverse_mps if rear_clearance_m > self.rear_margin_m else 0.0
         v = clamp(v, -reverse, self.max_linear_mps)
         return v, w
-
-
-def rear_clearance(xy, body_radius_m, half_width_m=None):
-    """Free space behind the body: the distance from the robot's back (x = -body_radius_m) to
-    the nearest point in the corridor behind it (|y| <= half_width_m, default the body's
-    radius), or inf when that corridor holds no point. xy: (N, 2) points in base_link."""
-    half = body_radius_m if half_width_m is None else half_width_m
-    xy = np.asarray(xy, dtype=float).reshape(-1, 2)
-    behind = xy[(xy[:, 0] < 0.0) & (np.abs(xy[:, 1]) <= half)]
-    if len(behind) == 0:
-        return float('inf')
-    return max(0.0, float(np.min(-behind[:, 0])) - body_radius_m)

@@ -6,9 +6,9 @@ reset(). Each step: the obstacle points and the goal, in base_link, go through
 perception.field (attraction + repulsion; with method 'improved' the points of the last
 ~memory_s of scans, the dead-ahead steering onto a free corridor and the local-minimum
 escape), and control.field_law turns the force into (v, w). A pressed bump switch starts
-the reflex of control.field_law.BumpReaction (back off, turn away; switches that stay pressed
-~bump_stuck_s through it are stuck, and the robot holds still until they release, with a
-warning); with method 'baseline'
+the reflex of control.field_law.BumpReaction (back off, into free space only, then turn away;
+switches that stay pressed ~bump_stuck_s through it are stuck, and are ignored, with a
+warning, until they release); with method 'baseline'
 (the original's plain field, on the latest scan alone) there is no reflex. step() returns 'done'
 within ~goal_tolerance_m of the goal.
 
@@ -20,6 +20,7 @@ import numpy as np
 import rospy
 
 from warmup_project import markers, neato
+from warmup_project.control.clearance import rear_clearance
 from warmup_project.control.field_law import (
     APPROACH_M, BACKOFF_MPS, BACKOFF_S, BUMP_STUCK_S, BUMP_TURN_RADPS, BUMP_TURN_S, CRUISE_MPS,
     MAX_TURN_RADPS, SLOW_CLEARANCE_M, STOP_CLEARANCE_M, TURN_GAIN, BumpReaction, FieldLaw)
@@ -36,6 +37,7 @@ DEFAULT_GOAL_Y_M = 0.0
 # done this near the goal by odometry: odometry drifts up to ~0.1 m over the obstacles world,
 # so the true miss stays within 0.2 m
 GOAL_TOLERANCE_M = 0.1
+REAR_MARGIN_M = 0.1            # the reflex backs off only with this much free behind the body
 ARROW_M_PER_FORCE = 0.5        # marker arrows: metres of arrow per unit of force
 GOAL_MARKER_M = 0.2
 
@@ -93,7 +95,7 @@ class ObstacleAvoid(Controller):
         Param('bump_turn_radps', BUMP_TURN_RADPS, 'improved: ... at this rate, rad/s',
               low=0.0, high=neato.MAX_ANGULAR_RADPS),
         Param('bump_stuck_s', BUMP_STUCK_S, 'improved: switches pressed this long through the '
-              'reflex are stuck: hold still until they release (0: never), s',
+              'reflex are stuck: ignored until they release (0: never), s',
               low=0.0, high=60.0),
     )
 
@@ -167,10 +169,13 @@ class ObstacleAvoid(Controller):
             elif self.reflex.stuck(now_s):
                 rospy.logwarn_throttle(WARN_PERIOD_S, '%s: the bump switches %s have read pressed '
                                        'for %.1f s, through backing off and turning: taken as '
-                                       'stuck; holding still until they release' % (
+                                       'stuck and ignored until they release' % (
                                            self.NAME, neato.pressed_names(self.bump),
                                            now_s - self.reflex.pressed_since_s))
             cmd = self.reflex.command(now_s)
+            if cmd is not None and cmd[0] < 0.0 and \
+                    rear_clearance(points, neato.ROBOT_RADIUS_M) < REAR_MARGIN_M:
+                cmd = (0.0, cmd[1])      # something behind: no backing into it
             if cmd is not None:
                 self.mode = 'bump'
                 self.navigator.monitor.reset()

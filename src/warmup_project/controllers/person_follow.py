@@ -26,9 +26,10 @@ import math
 import rospy
 
 from warmup_project import markers, neato
+from warmup_project.control.clearance import rear_clearance
 from warmup_project.control.person_law import (
     DEFAULT_FEEDFORWARD, DEFAULT_FOLLOW_M, DEFAULT_K_BEARING, DEFAULT_K_DISTANCE,
-    DEFAULT_MAX_REVERSE_MPS, DEFAULT_REAR_MARGIN_M, MIN_FOLLOW_M, PersonLaw, rear_clearance)
+    DEFAULT_MAX_REVERSE_MPS, DEFAULT_REAR_MARGIN_M, MIN_FOLLOW_M, PersonLaw)
 from warmup_project.controllers.base import BUMPED, WARN_PERIOD_S, Controller, run_node
 from warmup_project.params import Param
 from warmup_project.perception import person
