@@ -11,7 +11,8 @@ A behaviour subclasses Controller and writes:
 The base turns messages into plain data: `self.pose` (x, y, yaw in odom), `self.scan`
 (neato.Scan, points in base_link), `self.bump` (neato.Bump); `points_now()` gives the
 latest scan's points (or a ScanMemory's) as seen from where the robot is now.
-run() loops at ~rate_hz, stops the robot (zero Twist) whenever a needed input is stale or unusable, and
+run() loops at ~rate_hz, stops the robot (zero Twist) whenever a needed input is stale or
+unusable, and
 always sends a zero Twist when it ends, however it ends.
 
 What counts as unusable: no message yet or none for ~stale_s; a scan that cannot be read,

@@ -25,8 +25,9 @@ deterministically: the side the caller pinned (side_hint, so that the choice doe
 one noisy scan to the next), else the side with more free space (less obstacle "mass" within
 lookahead), else left. Within ahead_m of the goal, with the corridor to it free, the force
 points straight at the goal (there tanh leaves the attraction too weak to beat the repulsion of
-a neighbouring obstacle). The controller feeds it a second of scans (perception/scan_memory.py)
-so that the Neato's missing beams do not open false gaps. `clearance_ahead` (the free length of the body's swept strip) is what
+a neighbouring obstacle). The controller feeds it a second of scans
+(perception/scan_memory.py) so that the Neato's missing beams do not open false gaps.
+`clearance_ahead` (the free length of the body's swept strip) is what
 the speed law slows down for.
 
 Improvement 2, local minima (`FieldNavigator`): a `ProgressMonitor` watches the distance to the

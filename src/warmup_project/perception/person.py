@@ -37,7 +37,8 @@ PersonTracker is the improvement its authors named:
      then it is lost (None). Time with no scan at all (a blind, frozen or refused laser: the
      scans come more than OUTAGE_GAP_S apart) is not counted in coast_s, up to OUTAGE_MAX_S
      of it: the person was not looked for then, so the track comes back from an outage still
-     coasting, its gate grown with the whole time unseen. A new track: every strong candidate in the acquisition window
+     coasting, its gate grown with the whole time unseen. A new track: every strong
+     candidate in the acquisition window
      starts a tentative track (up to MAX_TENTATIVE); the first seen in confirm_scans
      scans, CONFIRM_STRONG of them strong (its start included), becomes the track. For
      REACQUIRE_S after a loss, candidates within REACQUIRE_M of where the person was last seen,
