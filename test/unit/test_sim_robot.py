@@ -1,13 +1,15 @@
-"""Kinematics against the driver's arithmetic, contact, and which bump switch closes."""
+"""Kinematics against the driver's arithmetic, contact (pivot, slide, stall: judged by the true
+pose), which bump switch closes, and the ground truth of contact."""
 import math
 
 import numpy as np
 import pytest
+from hypothesis import given, settings, strategies as st
 
 from warmup_project import neato
 from warmup_project.geometry import Pose2D
 from warmup_project.neato import Bump
-from warmup_project.sim.robot import Robot, switches_for_bearing
+from warmup_project.sim.robot import WHEEL_ACCEL_MPS2 as WHEEL_ACCEL, Robot, contact_sectors, switches_for_bearing
 from warmup_project.sim.world import World
 
 DT = 0.01
@@ -159,3 +161,177 @@ def test_non_finite_command_stops():
     robot.command_wheels(float('nan'), 0.1)
     robot.step(DT)
     assert robot.pose == Pose2D(0.0, 0.0, 0.0)
+
+
+# --- contact: pivot, slide or stall, judged by the true pose ---------------------------------
+
+WALL_X = 2.0                                  # the room's wall in front of a robot facing +x
+TOUCHING_X = WALL_X - neato.ROBOT_RADIUS_M    # the centre of a body touching it
+PENETRATION_TOLERANCE_M = 1e-6
+
+
+def gap_to_everything(robot, legs=None):
+    """The true gap (m) between the robot's body and the nearest wall, obstacle or leg."""
+    x, y = robot.pose.x, robot.pose.y
+    gap = robot.world.distance_to_nearest(x, y) - robot.radius_m
+    if legs is not None:
+        gap = min([gap] + [math.hypot(lx - x, ly - y) - lr - robot.radius_m for lx, ly, lr in legs])
+    return gap
+
+
+def pinned_head_on():
+    robot = exact_robot(World(ROOM))
+    drive(robot, 0.3, 0.0, 8.0)
+    return robot
+
+
+def test_head_on_stays_pinned():
+    robot = pinned_head_on()
+    before = robot.pose
+    drive(robot, 0.3, 0.0, 5.0)
+    assert robot.pose.x == pytest.approx(TOUCHING_X, abs=1e-3)
+    assert robot.pose.x <= TOUCHING_X + PENETRATION_TOLERANCE_M
+    assert robot.pose.y == pytest.approx(before.y, abs=1e-9)
+    assert robot.pose.yaw == pytest.approx(before.yaw, abs=1e-9)
+    assert robot.blocked and robot.bump == Bump(True, False, True, False)
+    assert robot.odom_pose.x == pytest.approx(robot.pose.x, abs=1e-3)   # no runaway odometry
+
+
+@pytest.mark.parametrize('angular', [1.0, -1.0])
+def test_pinned_robot_turns_in_place(angular):
+    robot = pinned_head_on()
+    x, y = robot.pose.x, robot.pose.y
+    drive(robot, 0.0, angular, 1.0)
+    assert robot.pose.yaw == pytest.approx(angular, abs=1e-6)
+    assert (robot.pose.x, robot.pose.y) == pytest.approx((x, y), abs=1e-9)
+    assert robot.odom_pose.yaw == pytest.approx(angular, abs=1e-6)
+
+
+def test_wall_on_the_left_turning_away_it_leaves():
+    """A robot that hit a wall on its left while driving straight turns away and drives off."""
+    wall_y = 2.0
+    robot = exact_robot(World(ROOM), Pose2D(0.0, 1.5, math.radians(60.0)))
+    drive(robot, 0.2, 0.0, 5.0)
+    assert gap_to_everything(robot) < 1e-3           # touching the wall y = 2, ahead-left
+    yaw_at_contact = robot.pose.yaw
+    drive(robot, 0.2, -0.5, 4.0)
+    assert robot.pose.yaw == pytest.approx(yaw_at_contact - 2.0, abs=1e-3)   # turned right
+    assert wall_y - robot.pose.y - robot.radius_m > 0.1                     # and left the wall
+    assert robot.bump == neato.NO_BUMP
+
+
+def test_at_30_degrees_to_a_wall_it_slides_along():
+    heading = math.radians(60.0)                # 30 degrees from the wall x = 2, which runs along y
+    robot = exact_robot(World(ROOM), Pose2D(TOUCHING_X - 1e-4, 0.0, heading))
+    seconds = 2.0
+    drive(robot, 0.2, 0.0, seconds)
+    free_run = 0.2 * seconds
+    along = robot.pose.y
+    assert 0.5 * free_run * math.cos(math.radians(30.0)) < along < free_run   # slides, slowed
+    assert robot.pose.x == pytest.approx(TOUCHING_X, abs=1e-3)                # along the wall
+    assert robot.pose.x <= TOUCHING_X + PENETRATION_TOLERANCE_M
+    assert robot.pose.yaw == pytest.approx(heading, abs=1e-9)
+    assert robot.bump.right_side                                              # wall at -60 deg
+
+
+def test_head_on_with_little_angle_stalls():
+    """Friction: a push within atan(1 / friction) of head on does not scrape along."""
+    heading = math.radians(5.0)
+    robot = exact_robot(World(ROOM), Pose2D(TOUCHING_X - 1e-4, 0.0, heading))
+    drive(robot, 0.3, 0.0, 2.0)
+    assert abs(robot.pose.y) < 1e-3
+
+
+def test_a_robot_that_hit_while_turning_obeys_the_next_command():
+    robot = exact_robot(World(ROOM), Pose2D(TOUCHING_X - 0.05, 0.0, 0.0))
+    drive(robot, 0.25, 0.8, 0.6)
+    assert robot.blocked
+    for angular in (-1.5, 0.0, 0.5):
+        yaw = robot.pose.yaw
+        drive(robot, 0.0, angular, 1.0)
+        turned = math.atan2(math.sin(robot.pose.yaw - yaw), math.cos(robot.pose.yaw - yaw))
+        assert turned == pytest.approx(angular, abs=1e-3)
+    drive(robot, 0.0, 0.0, 0.1)
+    x = robot.pose.x
+    drive(robot, -0.2, 0.0, 1.0)           # and backs off when told to
+    assert robot.pose.x < x - 0.15
+
+
+def test_the_motors_ramp_while_the_body_is_pinned():
+    """With finite acceleration, the turn rate builds up against a wall as in free space."""
+    robot = Robot(World(ROOM), noise=False)
+    drive(robot, 0.3, 0.0, 10.0)
+    assert robot.blocked
+    yaw = robot.pose.yaw
+    drive(robot, 0.3, -0.54, 3.0)
+    assert robot.pose.yaw < yaw - 0.5
+
+
+def test_a_corner_stops_the_body_on_both_walls():
+    robot = exact_robot(World(ROOM), Pose2D(1.0, 1.0, math.radians(45.0)))
+    drive(robot, 0.3, 0.0, 10.0)
+    assert robot.pose.x == pytest.approx(TOUCHING_X, abs=1e-3)
+    assert robot.pose.y == pytest.approx(TOUCHING_X, abs=1e-3)
+    assert gap_to_everything(robot) >= -PENETRATION_TOLERANCE_M
+
+
+def test_slides_round_an_obstacle_and_a_leg():
+    # met 24 degrees off its centre line: more than atan(friction), so it scrapes round
+    robot = exact_robot(World([], [(1.0, 0.15, 0.2)]))
+    drive(robot, 0.2, 0.0, 12.0)
+    assert robot.pose.x > 1.0
+    assert gap_to_everything(robot) >= -PENETRATION_TOLERANCE_M
+    robot = exact_robot()
+    legs = np.array([[1.0, 0.1, 0.06]])
+    drive(robot, 0.2, 0.0, 12.0, legs)
+    assert robot.pose.x > 1.0
+    assert gap_to_everything(robot, legs) >= -PENETRATION_TOLERANCE_M
+
+
+def test_rear_contact_is_in_the_ground_truth_but_closes_no_switch():
+    robot = exact_robot(World(ROOM), Pose2D(-1.0, 0.0, 0.0))
+    drive(robot, -0.3, 0.0, 6.0)
+    assert robot.pose.x == pytest.approx(-WALL_X + neato.ROBOT_RADIUS_M, abs=1e-3)
+    assert robot.bump == neato.NO_BUMP                   # the Neato has no rear switch
+    assert len(robot.contacts) == 1
+    assert abs(robot.contacts[0]) == pytest.approx(math.pi, abs=1e-6)
+    point = robot.contact_points[0]
+    assert (point.x, point.y) == pytest.approx((-WALL_X, 0.0), abs=1e-3)
+    assert contact_sectors(robot.contacts) == (False, False, False, False, True)
+    assert robot.encoders_m[0] == pytest.approx(robot.pose.x + 1.0, abs=1e-3)  # no runaway
+
+
+def test_gazebo_bump_model_any_contact_closes_all_four():
+    robot = Robot(World(ROOM), noise=False, wheel_accel_mps2=math.inf, bump_model='gazebo')
+    robot.reset(Pose2D(-1.0, 0.0, 0.0))
+    drive(robot, -0.3, 0.0, 6.0)
+    assert robot.bump == Bump(True, True, True, True)
+    drive(robot, 0.2, 0.0, 1.0)
+    assert robot.bump == neato.NO_BUMP
+    with pytest.raises(ValueError):
+        Robot(World(), bump_model='stage')
+
+
+def test_odometry_can_start_away_from_zero():
+    robot = exact_robot()
+    robot.reset_odom((1.0, -2.0, 0.5))
+    drive(robot, 0.2, 0.0, 1.0)
+    assert robot.odom_pose.x == pytest.approx(1.0 + 0.2 * math.cos(0.5), abs=1e-9)
+    assert robot.odom_pose.y == pytest.approx(-2.0 + 0.2 * math.sin(0.5), abs=1e-9)
+
+
+CLUTTER = World(ROOM + [(-0.5, -1.0, 0.5, -0.6)], [(1.0, 0.8, 0.25), (-1.0, 1.0, 0.15)])
+COMMAND = st.tuples(st.floats(-0.4, 0.4), st.floats(-3.0, 3.0), st.floats(0.05, 1.5))
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.lists(COMMAND, min_size=1, max_size=12), st.booleans())
+def test_the_body_never_penetrates_anything(commands, ramped):
+    """Property: whatever it is told, the body stays out of walls, obstacles and legs."""
+    robot = Robot(CLUTTER, noise=False, wheel_accel_mps2=WHEEL_ACCEL if ramped else math.inf)
+    legs = np.array([[0.6, 0.0, 0.06], [0.6, 0.25, 0.06]])
+    for linear, angular, seconds in commands:
+        robot.command_wheels(*neato.wheel_speeds(linear, angular))
+        for _ in range(int(round(seconds / DT))):
+            robot.step(DT, legs)
+            assert gap_to_everything(robot, legs) >= -PENETRATION_TOLERANCE_M

@@ -138,11 +138,13 @@ class World(object):
         Returns (distance_m (L,), points (L, 2)) over the M segments then the K obstacles;
         an obstacle's distance is negative when (x, y) is inside it.
         """
-        p = np.array([x, y], dtype=float)
-        t = np.einsum('ij,ij->i', p - self._seg_start, self._seg_vec) / self._seg_len2
-        t = np.clip(t, 0.0, 1.0)
+        sx, sy = self._seg_start[:, 0], self._seg_start[:, 1]
+        ex, ey = self._seg_vec[:, 0], self._seg_vec[:, 1]
+        t = np.clip(((x - sx) * ex + (y - sy) * ey) / self._seg_len2, 0.0, 1.0)
         seg_pts = self._seg_start + t[:, None] * self._seg_vec
         seg_d = np.hypot(seg_pts[:, 0] - x, seg_pts[:, 1] - y)
+        if not len(self.obstacles):
+            return seg_d, seg_pts
         cx, cy, r = self.obstacles[:, 0], self.obstacles[:, 1], self.obstacles[:, 2]
         centre_d = np.hypot(cx - x, cy - y)
         safe = np.maximum(centre_d, PARALLEL_EPS)
