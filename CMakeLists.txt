@@ -1,18 +1,49 @@
 cmake_minimum_required(VERSION 3.0.2)
 project(warmup_project)
 
-find_package(catkin REQUIRED COMPONENTS rospy)
+find_package(catkin REQUIRED)
 catkin_python_setup()
-catkin_package()
+# Pure Python: nothing to build against, but a package that depends on this one gets these
+# at run time too (they are the exec_depends of package.xml that are catkin packages).
+catkin_package(
+  CATKIN_DEPENDS genpy geometry_msgs nav_msgs rosbag rosgraph_msgs rospy
+    sensor_msgs std_msgs std_srvs tf tf2_ros visualization_msgs
+)
 
-file(GLOB WARMUP_SCRIPTS RELATIVE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/scripts/*)
-catkin_install_python(PROGRAMS ${WARMUP_SCRIPTS}
+# Every node script, listed by name so that catkin_lint (and a reader) can see it installed.
+catkin_install_python(PROGRAMS
+  scripts/bag_report
+  scripts/cmd_guard
+  scripts/drive_square
+  scripts/fsm
+  scripts/neato_sim
+  scripts/obstacle_avoid
+  scripts/person_follow
+  scripts/plot_run
+  scripts/score
+  scripts/teleop
+  scripts/wall_follow
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
+# Launch files, the rviz config and the worlds: found through the package's share directory
+# (rospkg) in the devel space (the source folder) and the install space alike.
 install(DIRECTORY launch rviz worlds
   DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
+# tools/ holds the developer's programs (run_tests.py, bench.py, soak.py, ...), run from the
+# checkout with the interpreter named (`make test`, `make bench`); they are not installed.
+#catkin_lint: ignore uninstalled_script
+
 if(CATKIN_ENABLE_TESTING)
+  # Tier 1, the unit tests of the pure code: pytest, no master (test/unit/conftest.py puts
+  # src/ on the path). catkin_run_tests_target is what catkin_add_nosetests itself calls:
+  # the run is part of `catkin_make run_tests` and its JUnit file of catkin_test_results.
+  set(WARMUP_UNIT_XML ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pytest-unit.xml)
+  catkin_run_tests_target("pytest" "unit" "pytest-unit.xml"
+    COMMAND "${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider --junitxml=${WARMUP_UNIT_XML} ${PROJECT_SOURCE_DIR}/test/unit"
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+  # Tier 2, the rostests against the simulator.
   find_package(rostest REQUIRED)
   file(GLOB WARMUP_ROSTESTS RELATIVE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/test/rostest/*.test)
   foreach(T ${WARMUP_ROSTESTS})

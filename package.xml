@@ -11,26 +11,39 @@
   <maintainer email="dev@warmup.local">warmup_project developers</maintainer>
   <license>MIT</license>
 
+  <!-- Every key is a rosdep key; tools/install_deps.sh maps each to its Debian package
+       (a ROS package foo_bar is python3-foo-bar, python3-* and the few in its table as named). -->
   <buildtool_depend>catkin</buildtool_depend>
-  <build_depend>rospy</build_depend>
 
-  <exec_depend>rospy</exec_depend>
-  <exec_depend>rosbag</exec_depend>
-  <exec_depend>tf2_ros</exec_depend>
-  <exec_depend>geometry_msgs</exec_depend>
-  <exec_depend>sensor_msgs</exec_depend>
-  <exec_depend>nav_msgs</exec_depend>
-  <exec_depend>std_msgs</exec_depend>
-  <exec_depend>std_srvs</exec_depend>
-  <exec_depend>tf2_msgs</exec_depend>
-  <exec_depend>visualization_msgs</exec_depend>
+  <!-- imported by the nodes and tools (src/, scripts/); <depend> because CMakeLists.txt
+       passes them on as CATKIN_DEPENDS (a build_export_depend and an exec_depend) -->
+  <depend>rospy</depend>
+  <depend>rosbag</depend>
+  <depend>genpy</depend>
+  <depend>tf</depend>
+  <depend>tf2_ros</depend>
+  <depend>geometry_msgs</depend>
+  <depend>nav_msgs</depend>
+  <depend>rosgraph_msgs</depend>
+  <depend>sensor_msgs</depend>
+  <depend>std_msgs</depend>
+  <depend>std_srvs</depend>
+  <depend>visualization_msgs</depend>
+  <!-- smach comes from PyPI's standalone-smach (tools/install_deps.sh): Debian has none -->
   <exec_depend>smach</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
+  <!-- started by the launch files -->
+  <exec_depend>roslaunch</exec_depend>
   <exec_depend>rviz</exec_depend>
 
+  <!-- the test tiers: rostest, and the unit tier's pytest -->
   <test_depend>rostest</test_depend>
+  <test_depend>rosgraph</test_depend>
+  <test_depend>rosnode</test_depend>
+  <test_depend>rospkg</test_depend>
+  <test_depend>rosbash</test_depend>
   <test_depend>python3-pytest</test_depend>
   <test_depend>python3-hypothesis</test_depend>
 </package>

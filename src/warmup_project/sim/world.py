@@ -32,9 +32,12 @@ import yaml
 from warmup_project.geometry import Pose2D
 from warmup_project.neato import ROBOT_RADIUS_M
 
-# The package's worlds/ folder, found from this file: src/warmup_project/sim/world.py
+# The source tree's worlds/ folder, found from this file (src/warmup_project/sim/world.py):
+# where the worlds are when no catkin workspace is sourced (the unit tests, a bare checkout).
+# A sourced devel or install space is asked first: see worlds_dir().
 WORLDS_DIR = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)),
                                            '..', '..', '..', 'worlds'))
+PACKAGE_NAME = 'warmup_project'
 WORLD_SUFFIX = '.yaml'
 
 TOP_KEYS = ('robot', 'walls', 'obstacles', 'person')
@@ -189,19 +192,43 @@ def _rays_vs_circles(ox, oy, dx, dy, circles, best, cos_inc):
 
 # --- loading -------------------------------------------------------------------------------
 
+_share_cache = {}
+
+
+def worlds_dir():
+    """The package's worlds/ folder: in its share directory as ROS finds it (rospkg, through
+    ROS_PACKAGE_PATH: the source folder in a devel space, share/warmup_project in an install
+    space), else the source tree's (WORLDS_DIR), for a checkout with no workspace sourced."""
+    key = os.environ.get('ROS_PACKAGE_PATH', '')
+    if key not in _share_cache:
+        share = None
+        if key:
+            try:
+                import rospkg
+                share = rospkg.RosPack().get_path(PACKAGE_NAME)
+            except Exception:   # rospkg missing, or the package not on ROS_PACKAGE_PATH
+                share = None
+        _share_cache[key] = share
+    share = _share_cache[key]
+    if share and os.path.isdir(os.path.join(share, 'worlds')):
+        return os.path.join(share, 'worlds')
+    return WORLDS_DIR
+
+
 def resolve_world_path(name_or_path):
     """worlds/NAME.yaml of the package for a bare name, else the path as given."""
     text = str(name_or_path)
     if os.sep in text or text.endswith(WORLD_SUFFIX) or os.path.exists(text):
         return os.path.abspath(os.path.expanduser(text))
-    return os.path.join(WORLDS_DIR, text + WORLD_SUFFIX)
+    return os.path.join(worlds_dir(), text + WORLD_SUFFIX)
 
 
 def available_worlds():
     """The names of the worlds shipped in the package's worlds/ folder."""
-    if not os.path.isdir(WORLDS_DIR):
+    folder = worlds_dir()
+    if not os.path.isdir(folder):
         return []
-    return sorted(f[:-len(WORLD_SUFFIX)] for f in os.listdir(WORLDS_DIR)
+    return sorted(f[:-len(WORLD_SUFFIX)] for f in os.listdir(folder)
                   if f.endswith(WORLD_SUFFIX))
 
 
