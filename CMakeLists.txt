@@ -38,9 +38,12 @@ if(CATKIN_ENABLE_TESTING)
   # Tier 1, the unit tests of the pure code: pytest, no master (test/unit/conftest.py puts
   # src/ on the path). catkin_run_tests_target is what catkin_add_nosetests itself calls:
   # the run is part of `catkin_make run_tests` and its JUnit file of catkin_test_results.
+  # The real path of test/unit: in a workspace made of links to a checkout (the Makefile's),
+  # conftest.py then finds the checkout's ../shared/bags as it does when run from there.
+  get_filename_component(WARMUP_UNIT_DIR ${PROJECT_SOURCE_DIR}/test/unit REALPATH)
   set(WARMUP_UNIT_XML ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pytest-unit.xml)
   catkin_run_tests_target("pytest" "unit" "pytest-unit.xml"
-    COMMAND "${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider --junitxml=${WARMUP_UNIT_XML} ${PROJECT_SOURCE_DIR}/test/unit"
+    COMMAND "${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider --junitxml=${WARMUP_UNIT_XML} ${WARMUP_UNIT_DIR}"
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
   # Tier 2, the rostests against the simulator.

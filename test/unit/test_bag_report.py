@@ -1,7 +1,11 @@
-"""bag_report: its columns on a small bag the test writes, and its summaries on the real ones."""
+"""bag_report: its columns on a small bag the test writes, and its summaries on the real ones;
+its errors (a bad --out, a damaged bag) as one line and exit 2, and a failed run that leaves
+the previous report whole."""
 import csv
+import errno
 import math
 import os
+import shutil
 
 import pytest
 
@@ -13,6 +17,8 @@ import rospy  # noqa: E402  (rospy.Time only; no master)
 from nav_msgs.msg import Odometry  # noqa: E402
 from sensor_msgs.msg import LaserScan  # noqa: E402
 from std_msgs.msg import Int8MultiArray  # noqa: E402
+from geometry_msgs.msg import TransformStamped  # noqa: E402
+from tf2_msgs.msg import TFMessage  # noqa: E402
 
 WALL_RIGHT_M = 0.6      # a wall along the robot's right side
 PERSON = (1.0, 0.2)     # a pair of legs ahead, in base_link
@@ -45,10 +51,22 @@ def synthetic_ranges():
     return ranges
 
 
-def write_bag(path, scans=15, bump_at=(5, 6), bump_type='int8'):
+def laser_transform(x_m, yaw_rad, t):
+    """The base_link -> base_laser_link transform of a /tf or /tf_static message."""
+    tf = TransformStamped()
+    tf.header.stamp, tf.header.frame_id = t, neato.BASE_FRAME
+    tf.child_frame_id = neato.LASER_FRAME
+    tf.transform.translation.x = x_m
+    tf.transform.rotation.z, tf.transform.rotation.w = math.sin(yaw_rad / 2), math.cos(yaw_rad / 2)
+    return TFMessage(transforms=[tf])
+
+
+def write_bag(path, scans=15, bump_at=(5, 6), bump_type='int8', tf_static=None):
     with rosbag.Bag(path, 'w') as bag:
         for k in range(scans):
             t = rospy.Time.from_sec(100.0 + 0.2 * k)
+            if tf_static is not None and k == 3:     # latched: recorded a little late
+                bag.write('/tf_static', tf_static, t)
             scan = LaserScan()
             scan.header.stamp, scan.header.frame_id = t, neato.LASER_FRAME
             scan.angle_min, scan.angle_max = -math.pi, math.pi
@@ -131,6 +149,253 @@ def test_bad_input_exits_non_zero_with_a_message(tmp_path, capsys):
         bag.write('/bump', Int8MultiArray(data=[0, 0, 0, 0]), rospy.Time.from_sec(1.0))
     assert bag_report.main([str(empty)]) == 2
     assert 'no LaserScan' in capsys.readouterr().err
+
+
+def test_laser_mounting_is_read_from_tf_static(tmp_path):
+    """A laser mounted facing forward (yaw 0, not the Neato's pi) given on /tf_static only:
+    the wall is then seen on the left, the first scans included (/tf_static is read first)."""
+    bag = str(tmp_path / 'static.bag')
+    write_bag(bag, tf_static=laser_transform(neato.LASER_X_M, 0.0, rospy.Time.from_sec(100.6)))
+    analysis, _ = bag_report.analyse_bag(bag)
+    assert analysis.laser_pose == pytest.approx((neato.LASER_X_M, 0.0, 0.0), abs=1e-9)
+    assert [r['wall_side'] for r in analysis.rows] == ['left'] * 15
+    default, _ = bag_report.analyse_bag(write_default(tmp_path))
+    assert [r['wall_side'] for r in default.rows] == ['right'] * 15
+
+
+def write_default(tmp_path):
+    bag = str(tmp_path / 'default.bag')
+    write_bag(bag)
+    return bag
+
+
+# --- errors of the output side: one line naming the path and why, exit 2, nothing half-made
+
+def run_main(capsys, *args):
+    """(exit status, stderr lines) of bag_report.main(args)."""
+    rc = bag_report.main([str(a) for a in args])
+    err = capsys.readouterr().err
+    return rc, err.splitlines()
+
+
+def assert_one_line_error(rc, lines, path, why):
+    assert rc == 2
+    assert len(lines) == 1, lines
+    assert lines[0].startswith('bag_report: cannot write the report to %s: ' % path), lines
+    assert why in lines[0], lines
+
+
+@pytest.fixture
+def small_bag(tmp_path):
+    return write_default(tmp_path)
+
+
+def unwritable_folder(tmp_path):
+    """A folder nobody may write into: a mode 0555 one, or /sys for root (whom modes do not
+    stop); None where neither holds (then the test is skipped)."""
+    if os.geteuid() != 0:
+        folder = tmp_path / 'read_only'
+        folder.mkdir()
+        folder.chmod(0o555)
+        return str(folder)
+    if os.path.isdir('/sys'):
+        try:
+            os.mkdir('/sys/warmup_project_probe')
+        except OSError:
+            return '/sys'
+        os.rmdir('/sys/warmup_project_probe')
+    return None
+
+
+def test_out_is_a_file(tmp_path, small_bag, capsys):
+    out = tmp_path / 'a_file'
+    out.write_text('not a folder')
+    rc, lines = run_main(capsys, small_bag, '--out', out)
+    assert_one_line_error(rc, lines, out, 'is a file, not a folder')
+    assert out.read_text() == 'not a folder'
+
+
+def test_out_under_a_missing_parent(tmp_path, small_bag, capsys):
+    out = tmp_path / 'missing' / 'out'
+    rc, lines = run_main(capsys, small_bag, '--out', out)
+    assert_one_line_error(rc, lines, out, 'parent folder %s does not exist' % out.parent)
+    assert not out.parent.exists()
+
+
+def test_out_under_a_file(tmp_path, small_bag, capsys):
+    parent = tmp_path / 'a_file'
+    parent.write_text('x')
+    out = parent / 'out'
+    rc, lines = run_main(capsys, small_bag, '--out', out)
+    assert_one_line_error(rc, lines, out, 'its parent %s is a file, not a folder' % parent)
+
+
+def test_out_not_writable(tmp_path, small_bag, capsys):
+    folder = unwritable_folder(tmp_path)
+    if folder is None:
+        pytest.skip('no folder here refuses writing to this user')
+    rc, lines = run_main(capsys, small_bag, '--out', folder)
+    assert_one_line_error(rc, lines, folder, 'the folder is not writable')
+
+
+def test_out_under_a_read_only_parent(tmp_path, small_bag, capsys):
+    folder = unwritable_folder(tmp_path)
+    if folder is None:
+        pytest.skip('no folder here refuses writing to this user')
+    out = os.path.join(folder, 'warmup_report')
+    rc, lines = run_main(capsys, small_bag, '--out', out)
+    assert_one_line_error(rc, lines, out, 'its parent folder %s is not writable' % folder)
+    assert not os.path.exists(out)
+
+
+def test_out_is_checked_before_the_bag_is_read(tmp_path, monkeypatch, capsys):
+    def must_not_run(*args, **kwargs):
+        raise AssertionError('the bag was read before the output folder was checked')
+    monkeypatch.setattr(bag_report, 'analyse_bag', must_not_run)
+    out = tmp_path / 'missing' / 'out'
+    rc, lines = run_main(capsys, tmp_path / 'no_such.bag', '--out', out)
+    assert_one_line_error(rc, lines, out, 'does not exist')
+
+
+def previous_report(out):
+    out.mkdir()
+    (out / 'report.csv').write_text('old csv')
+    (out / 'report.png').write_bytes(b'old png')
+    (out / 'notes.txt').write_text('mine')
+
+
+def assert_previous_report(out):
+    assert (out / 'report.csv').read_text() == 'old csv'
+    assert (out / 'report.png').read_bytes() == b'old png'
+    assert (out / 'notes.txt').read_text() == 'mine'
+    assert sorted(p.name for p in out.iterdir()) == ['notes.txt', 'report.csv', 'report.png']
+
+
+def test_a_failed_write_leaves_the_old_report_whole(tmp_path, small_bag, monkeypatch, capsys):
+    """The CSV written, then the picture fails (a full disk): the old pair stays, no
+    temporary folder is left, and the error is one line."""
+    out = tmp_path / 'out'
+    previous_report(out)
+
+    def disk_full(analysis, path, title, text=''):
+        with open(path, 'wb') as f:
+            f.write(b'half a png')
+        raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC), path)
+    monkeypatch.setattr(bag_report, 'draw', disk_full)
+    rc, lines = run_main(capsys, small_bag, '--out', out)
+    assert_one_line_error(rc, lines, out, 'No space left on device')
+    assert_previous_report(out)
+
+
+def test_a_failed_move_puts_the_old_report_back(tmp_path, small_bag, monkeypatch, capsys):
+    """The new CSV already in place when moving the picture fails: the old CSV comes back."""
+    out = tmp_path / 'out'
+    previous_report(out)
+    real_replace = os.replace
+    calls = []
+
+    def replace(src, dst):
+        calls.append(dst)
+        if str(dst).endswith('report.png') and os.path.basename(str(src)) == 'report.png':
+            raise OSError(errno.EIO, os.strerror(errno.EIO), dst)
+        return real_replace(src, dst)
+    monkeypatch.setattr(bag_report.os, 'replace', replace)
+    rc, lines = run_main(capsys, small_bag, '--out', out)
+    assert_one_line_error(rc, lines, out, 'Input/output error')
+    assert any(str(c).endswith('report.csv') for c in calls)
+    assert_previous_report(out)
+
+
+def test_a_failed_first_report_leaves_no_folder(tmp_path, small_bag, monkeypatch, capsys):
+    out = tmp_path / 'new_out'
+
+    def fails(analysis, path, title, text=''):
+        raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC), path)
+    monkeypatch.setattr(bag_report, 'draw', fails)
+    rc, lines = run_main(capsys, small_bag, '--out', out)
+    assert_one_line_error(rc, lines, out, 'No space left on device')
+    assert not out.exists()
+
+
+def test_a_good_run_replaces_the_old_report(tmp_path, small_bag, capsys):
+    out = tmp_path / 'out'
+    previous_report(out)
+    rc, _ = run_main(capsys, small_bag, '--out', out)
+    assert rc == 0
+    assert (out / 'report.csv').read_text().startswith(','.join(bag_report.COLUMNS))
+    assert (out / 'report.png').read_bytes()[:4] == b'\x89PNG'
+    assert sorted(p.name for p in out.iterdir()) == ['notes.txt', 'report.csv', 'report.png']
+
+
+# --- a bag damaged in the middle: its index intact, 64 KiB of its data zeroed ----------
+
+def zero_the_middle(path, size=64 * 1024):
+    n = os.path.getsize(path)
+    assert n > 3 * size, 'the bag is too small to damage in the middle'
+    with open(path, 'r+b') as f:
+        f.seek(n // 2 - size // 2)
+        f.write(b'\0' * size)
+
+
+def assert_damaged(rc, lines, path):
+    assert rc == 2
+    assert len(lines) == 1, lines
+    assert lines[0].startswith('bag_report: %s is damaged: reading stopped after ' % path)
+    assert ' of its ' in lines[0] and ' s of its ' in lines[0]
+
+
+def test_a_synthetic_bag_damaged_mid_read(tmp_path, capsys):
+    bag = str(tmp_path / 'damaged.bag')
+    write_bag(bag, scans=300)
+    zero_the_middle(bag)
+    rc, lines = run_main(capsys, bag, '--out', tmp_path / 'out')
+    assert_damaged(rc, lines, bag)
+    assert not (tmp_path / 'out').exists()
+
+
+def test_a_recording_damaged_mid_read(bag_path, tmp_path, capsys):
+    bag = str(tmp_path / 'wall_follow_right_2017.bag')
+    shutil.copyfile(bag_path('wall_follow_right_2017'), bag)
+    zero_the_middle(bag)
+    out = tmp_path / 'out'
+    previous_report(out)
+    rc, lines = run_main(capsys, bag, '--out', out)
+    assert_damaged(rc, lines, bag)
+    assert_previous_report(out)
+
+
+# --- the picture -------------------------------------------------------------------------
+
+def test_the_map_is_drawn_in_odom_along_the_path(tmp_path):
+    """The robot drives 1 m forward along x: its path and the wall fits are in odom, so the
+    right wall at y = -0.6 spans x from the first scan's to the last's."""
+    bag = str(tmp_path / 'moving.bag')
+    with rosbag.Bag(bag, 'w') as b:
+        for k in range(20):
+            t = rospy.Time.from_sec(10.0 + 0.2 * k)
+            odom = Odometry()
+            odom.header.stamp = t
+            odom.pose.pose.position.x = 0.05 * k
+            odom.pose.pose.orientation.w = 1.0
+            scan = LaserScan()
+            scan.header.stamp, scan.header.frame_id = t, neato.LASER_FRAME
+            scan.angle_min, scan.angle_max = -math.pi, math.pi
+            scan.angle_increment = math.pi / 180
+            scan.range_min, scan.range_max = 0.02, 5.0
+            scan.ranges = synthetic_ranges()
+            b.write('/odom', odom, t)
+            b.write('/scan', scan, t)
+    analysis, _ = bag_report.analyse_bag(bag)
+    assert [p.x for _, p in analysis.path] == pytest.approx([0.05 * k for k in range(20)])
+    ys = [bag_report.in_odom(pose, (start, end))[:, 1]
+          for pose, side, start, end in analysis.wall_lines]
+    assert all(side == 'right' for _, side, _, _ in analysis.wall_lines)
+    assert all(y == pytest.approx(-WALL_RIGHT_M, abs=0.05) for line in ys for y in line)
+    xs = [bag_report.in_odom(pose, xy)[:, 0].mean() for _, pose, xy in analysis.points]
+    assert xs[-1] - xs[0] == pytest.approx(0.05 * 15, abs=0.15)   # scans 1 and 16 drawn
+    out = tmp_path / 'out'
+    assert bag_report.main([bag, '--out', str(out)]) == 0
+    assert (out / 'report.png').stat().st_size > 10000
 
 
 # --- the real recordings: what ../shared/bags/README.md says they show -----------------

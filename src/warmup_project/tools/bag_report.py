@@ -3,9 +3,12 @@
     rosbag-free of a master: rosrun warmup_project bag_report BAG [--out DIR]
                                                   [--scan-topic /scan|/stable_scan]
 
-Writes DIR/report.csv (one row per scan, columns COLUMNS), DIR/report.png (the scans'
-points with the wall fits and the person track, and the estimates against time) and
-prints a summary. The perception is the very code the nodes run: neato.scan_from_msg,
+Writes DIR/report.csv (one row per scan, columns COLUMNS), DIR/report.png (a map of the
+scans' points in odom with the robot's path, the wall fits by side and the person track by
+time; the estimates against time; the summary) and prints the summary. DIR is checked before
+the bag is read, and the two files are written to a temporary folder inside DIR and moved
+into place together: a run that fails leaves the previous report whole (or none). Any error,
+of the bag or of DIR, is one line on stderr and exit status 2. The perception is the very code the nodes run: neato.scan_from_msg,
 perception.wall.WallFinder, perception.person.PersonTracker, perception.field.PotentialField,
 and neato.bump_from_msg for both bump types (neato_node/Bump of the 2017-2018 recordings,
 std_msgs/Int8MultiArray of the Noetic robot).
@@ -14,12 +17,14 @@ import argparse
 import csv
 import math
 import os
+import shutil
 import sys
+import tempfile
 
 import numpy as np
 
 from warmup_project import neato
-from warmup_project.geometry import Pose2D, yaw_from_quaternion, all_finite
+from warmup_project.geometry import Pose2D, all_finite, to_parent_array, yaw_from_quaternion
 from warmup_project.perception.field import PotentialField
 from warmup_project.perception.person import PersonTracker
 from warmup_project.perception.wall import LEFT, RIGHT, SIDE_SECTORS, WallFinder
@@ -27,13 +32,21 @@ from warmup_project.perception.wall import LEFT, RIGHT, SIDE_SECTORS, WallFinder
 COLUMNS = ('t', 'valid_beams', 'wall_side', 'wall_distance_m', 'wall_angle_rad',
            'person_x_m', 'person_y_m', 'obstacle_force_x', 'obstacle_force_y', 'bump')
 SCAN_TOPICS = ('/scan', '/stable_scan')
-BUMP_TOPIC, ODOM_TOPIC, TF_TOPIC = '/bump', '/odom', '/tf'
-PLOT_EVERY_N_SCANS = 5          # the points panel draws every Nth scan
-PLOT_RANGE_M = 3.0              # and only points this near
+BUMP_TOPIC, ODOM_TOPIC, TF_TOPIC, TF_STATIC_TOPIC = '/bump', '/odom', '/tf', '/tf_static'
+REPORT_FILES = ('report.csv', 'report.png')
+PLOT_EVERY_N_SCANS = 5          # the map draws every Nth scan
+PLOT_RANGE_M = 3.0              # and only points this near the robot
 
 
 class ReportError(Exception):
-    """A recording that cannot be reported on (missing, unreadable, no scans)."""
+    """A recording that cannot be reported on (missing, unreadable, damaged, no scans)."""
+
+
+class OutputError(ReportError):
+    """The report cannot be written where it was asked for; the message names the path."""
+
+    def __init__(self, path, why):
+        ReportError.__init__(self, 'cannot write the report to %s: %s' % (path, why))
 
 
 def nearest_side_wall(finder, xy):
@@ -55,8 +68,12 @@ class Analysis(object):
         self.tracker = PersonTracker()
         self.field = PotentialField()
         self.rows = []
-        self.points = []          # (t, xy) of some scans, for the plot
-        self.wall_lines = []      # (start, end) of the same scans' wall fits
+        # for the plot, all in base_link with the odometry pose of the moment (None before
+        # the first /odom): every Nth scan's near points, and the same scans' wall fits
+        self.points = []          # (t, pose, xy)
+        self.wall_lines = []      # (pose, side, start, end)
+        self.path = []            # (t, pose) at every scan that had a pose
+        self.people = []          # (t, pose, (x, y)) at every scan with a person estimate
         self.bump = neato.NO_BUMP
         self.bump_presses = 0
         self.pose = None
@@ -95,6 +112,10 @@ class Analysis(object):
             return
         wall = nearest_side_wall(self.walls, scan.xy)
         person = self.tracker.update(scan.xy, t, self.pose)
+        if self.pose is not None:
+            self.path.append((t, self.pose))
+        if person:
+            self.people.append((t, self.pose, (person.x_m, person.y_m)))
         force = self.field.repulsive(scan.xy)
         self.rows.append({
             't': t, 'valid_beams': len(scan),
@@ -108,9 +129,9 @@ class Analysis(object):
         })
         if len(self.rows) % PLOT_EVERY_N_SCANS == 1:
             near = scan.xy[scan.range_m <= PLOT_RANGE_M]
-            self.points.append((t, near))
+            self.points.append((t, self.pose, near))
             if wall:
-                self.wall_lines.append((wall.start_xy, wall.end_xy))
+                self.wall_lines.append((self.pose, wall.side, wall.start_xy, wall.end_xy))
 
     def summary(self):
         rows = self.rows
@@ -148,31 +169,148 @@ def choose_scan_topic(topics, wanted=None):
 
 
 def analyse_bag(path, scan_topic=None):
-    """Read the recording and run the perception; returns (Analysis, scan topic used)."""
+    """Read the recording and run the perception; returns (Analysis, scan topic used).
+
+    Raises ReportError (one line) for a missing, unreadable or damaged bag or one without
+    scans. The laser's mounting comes from /tf_static (read first) and /tf."""
     import rosbag
     if not os.path.isfile(path):
         raise ReportError('no such file: %s' % path)
     try:
         bag = rosbag.Bag(path)
     except Exception as err:   # rosbag raises several types for a broken file
-        raise ReportError('cannot read %s as a ROS bag: %s' % (path, err))
+        raise ReportError('cannot read %s as a ROS bag: %s' % (path, one_line(err)))
     with bag:
         info = bag.get_type_and_topic_info().topics
         topics = {name: t.msg_type for name, t in info.items()}
         scan_topic = choose_scan_topic(topics, scan_topic)
-        start = bag.get_start_time()
+        start, end = bag.get_start_time(), bag.get_end_time()
         a = Analysis()
-        for topic, msg, stamp in bag.read_messages(
-                topics=[scan_topic, BUMP_TOPIC, ODOM_TOPIC, TF_TOPIC]):
+        if TF_STATIC_TOPIC in topics:    # latched, so maybe recorded after the first scans
+            for _, msg, _ in read_or_fail(bag, [TF_STATIC_TOPIC], path, start, end):
+                a.on_tf(msg)
+        wanted = [scan_topic, BUMP_TOPIC, ODOM_TOPIC, TF_TOPIC, TF_STATIC_TOPIC]
+        for topic, msg, stamp in read_or_fail(bag, wanted, path, start, end):
             if topic == scan_topic:
                 a.on_scan(stamp.to_sec() - start, msg)
             elif topic == BUMP_TOPIC:
                 a.on_bump(msg)
             elif topic == ODOM_TOPIC:
                 a.on_odom(msg)
-            elif topic == TF_TOPIC:
+            else:
                 a.on_tf(msg)
     return a, scan_topic
+
+
+def read_or_fail(bag, topics, path, start, end):
+    """bag.read_messages(topics), but a record that cannot be read (a bag damaged in the
+    middle: its index intact, its data not) is a ReportError saying how far it got."""
+    total = sum(bag.get_message_count(t) for t in topics)
+    count, last = 0, None
+    messages = bag.read_messages(topics=topics)
+    while True:
+        try:
+            topic, msg, stamp = next(messages)
+        except StopIteration:
+            return
+        except Exception as err:   # ROSBagFormatException, struct.error, genpy's, ...
+            at = 'before the first message' if last is None else \
+                'after %d of its %d messages (%.1f s of its %.1f s)' % (
+                    count, total, last - start, end - start)
+            raise ReportError('%s is damaged: reading stopped %s: %s'
+                              % (path, at, one_line(err)))
+        count, last = count + 1, stamp.to_sec()
+        yield topic, msg, stamp
+
+
+def one_line(err):
+    """An exception as one line of text: its type when it has no message."""
+    text = ' '.join(str(err).split())
+    return text or type(err).__name__
+
+
+# --- the output folder --------------------------------------------------------------------
+
+def check_output_dir(out):
+    """Raise OutputError unless the report can be written to the folder out (created by
+    write_report if missing; its parent must exist). Nothing is left behind."""
+    path = os.path.abspath(out)
+    if os.path.exists(path):
+        if not os.path.isdir(path):
+            raise OutputError(path, 'it is a file, not a folder')
+        probe_in = path
+    else:
+        parent = os.path.dirname(path)
+        if not os.path.exists(parent):
+            raise OutputError(path, 'its parent folder %s does not exist' % parent)
+        if not os.path.isdir(parent):
+            raise OutputError(path, 'its parent %s is a file, not a folder' % parent)
+        probe_in = parent
+    for name in REPORT_FILES:
+        if os.path.isdir(os.path.join(path, name)):
+            raise OutputError(path, '%s in it is a folder' % name)
+    try:   # the one sure test of writability: os.access says yes to root on a read-only mount
+        probe = tempfile.mkdtemp(prefix='.bag_report-', dir=probe_in)
+        with open(os.path.join(probe, 'probe'), 'w') as f:
+            f.write('x')
+        shutil.rmtree(probe)
+    except OSError as err:
+        where = 'the folder' if probe_in == path else 'its parent folder %s' % probe_in
+        raise OutputError(path, '%s is not writable (%s)' % (where, err.strerror or err))
+
+
+def write_report(out, write_files):
+    """write_files(folder) writes REPORT_FILES into a temporary folder inside out; then they
+    replace the old ones. Any OSError leaves the old report as it was (or no report) and
+    becomes an OutputError."""
+    path = os.path.abspath(out)
+    made = False
+    tmp = None
+    try:
+        if not os.path.isdir(path):
+            os.mkdir(path)
+            made = True
+        tmp = tempfile.mkdtemp(prefix='.bag_report-', dir=path)
+        write_files(tmp)
+        replace_all(tmp, path)
+    except OSError as err:
+        if made:
+            shutil.rmtree(path, ignore_errors=True)
+        why = err.strerror or one_line(err)
+        if getattr(err, 'filename', None):
+            why = '%s: %s' % (why, err.filename)
+        raise OutputError(path, why)
+    finally:
+        if tmp and os.path.isdir(tmp):
+            shutil.rmtree(tmp, ignore_errors=True)
+
+
+def replace_all(tmp, path):
+    """Move REPORT_FILES from tmp to path, all or none: each old file is first linked (or
+    copied) into tmp, and put back if a later move fails."""
+    old = {}
+    for name in REPORT_FILES:
+        target = os.path.join(path, name)
+        if os.path.lexists(target):
+            keep = os.path.join(tmp, 'old-' + name)
+            try:
+                os.link(target, keep)
+            except OSError:
+                shutil.copy2(target, keep)
+            old[name] = keep
+    moved = []
+    try:
+        for name in REPORT_FILES:
+            os.replace(os.path.join(tmp, name), os.path.join(path, name))
+            moved.append(name)
+    except OSError:
+        for name in moved:
+            target = os.path.join(path, name)
+            if name in old:
+                os.replace(old[name], target)
+            else:
+                os.remove(target)
+        raise
 
 
 def write_csv(rows, path):
@@ -183,48 +321,139 @@ def write_csv(rows, path):
             w.writerow({k: ('%.4f' % v if isinstance(v, float) else v) for k, v in r.items()})
 
 
-def draw(analysis, path, title):
+WALL_COLOURS = {LEFT: 'tab:blue', RIGHT: 'tab:orange'}
+
+
+def in_odom(pose, xy):
+    """Points (N, 2) of base_link at pose, in odom (as given when pose is None)."""
+    xy = np.asarray(xy, dtype=float).reshape(-1, 2)
+    return xy if pose is None else to_parent_array(pose, xy)
+
+
+def draw(analysis, path, title, summary_text=''):
+    """The report's picture: the map (left), distances and beams against time (right), and
+    the summary text along the bottom."""
     import matplotlib
     matplotlib.use('Agg')
     import matplotlib.pyplot as plt
-    fig, (ax, ts) = plt.subplots(1, 2, figsize=(13, 6))
-    for t, xy in analysis.points:
-        ax.plot(xy[:, 0], xy[:, 1], '.', color='0.6', markersize=2)
-    for start, end in analysis.wall_lines:
-        ax.plot([start[0], end[0]], [start[1], end[1]], color='tab:cyan', linewidth=1)
-    people = [(r['person_x_m'], r['person_y_m']) for r in analysis.rows if r['person_x_m'] != '']
-    if people:
-        p = np.array(people)
-        ax.plot(p[:, 0], p[:, 1], '.', color='tab:green', markersize=4, label='person track')
-    ax.plot([0], [0], 'k^', markersize=10, label='robot (base_link)')
-    ax.set_aspect('equal')
-    ax.set_xlim(-PLOT_RANGE_M, PLOT_RANGE_M)
-    ax.set_ylim(-PLOT_RANGE_M, PLOT_RANGE_M)
-    ax.set_xlabel('x forward (m)')
-    ax.set_ylabel('y left (m)')
-    ax.set_title('scan points (grey), wall fits (cyan), person (green)')
-    ax.legend(loc='lower left', fontsize='small')
-    rows = analysis.rows
-    t = [r['t'] for r in rows]
-
-    def series(key):
-        return [r[key] if r[key] != '' else np.nan for r in rows]
-    ts.plot(t, series('wall_distance_m'), label='wall distance (m)', color='tab:cyan')
-    ts.plot(t, [math.hypot(r['person_x_m'], r['person_y_m']) if r['person_x_m'] != ''
-                else np.nan for r in rows], label='person range (m)', color='tab:green')
-    ts.plot(t, [r['valid_beams'] / 100.0 for r in rows], label='valid beams / 100',
-            color='0.5', linewidth=0.8)
-    bumps = [r['t'] for r in rows if r['bump']]
-    if bumps:
-        ts.plot(bumps, [0.05] * len(bumps), 'rv', label='bump pressed')
-    ts.set_xlabel('t since the start of the bag (s)')
-    ts.set_title('estimates against time')
-    ts.grid(True, alpha=0.3)
-    ts.legend(loc='upper right', fontsize='small')
+    fig = plt.figure(figsize=(14, 7.5))
+    grid = fig.add_gridspec(2, 2, width_ratios=(1.1, 1.0), height_ratios=(1.4, 1.0),
+                            left=0.06, right=0.97, top=0.90, bottom=0.20, hspace=0.12,
+                            wspace=0.30)
+    draw_map(analysis, fig.add_subplot(grid[:, 0]), fig)
+    dist = fig.add_subplot(grid[0, 1])
+    beams = fig.add_subplot(grid[1, 1], sharex=dist)
+    draw_time(analysis, dist, beams)
     fig.suptitle(title)
-    fig.tight_layout()
+    if summary_text:
+        fig.text(0.06, 0.02, summary_text, family='monospace', fontsize=9, va='bottom',
+                 bbox=dict(boxstyle='round', facecolor='0.95', edgecolor='0.7'))
     fig.savefig(path, dpi=90)
     plt.close(fig)
+
+
+def draw_map(analysis, ax, fig):
+    """Scan points, wall fits and the person track in odom, with the robot's path; in
+    base_link, as seen from the robot, when the bag has no odometry."""
+    have_odom = bool(analysis.path)
+    frame = 'odom' if have_odom else 'base_link'
+
+    def usable(pose):
+        return pose is not None or not have_odom
+    clouds = [in_odom(pose, xy) for _, pose, xy in analysis.points if usable(pose)]
+    if clouds:
+        xy = np.vstack(clouds)
+        ax.plot(xy[:, 0], xy[:, 1], ',' if len(xy) > 20000 else '.', color='0.55',
+                markersize=1.5, label='scan points (every %dth scan)' % PLOT_EVERY_N_SCANS)
+    for side in (LEFT, RIGHT):
+        lines = [in_odom(pose, (start, end)) for pose, s, start, end in analysis.wall_lines
+                 if s == side and usable(pose)]
+        for k, line in enumerate(lines):
+            ax.plot(line[:, 0], line[:, 1], color=WALL_COLOURS[side], linewidth=1.2,
+                    label='wall fit, %s side' % side if k == 0 else None)
+        if lines:   # the side written on the middle fit too
+            mid = lines[len(lines) // 2].mean(axis=0)
+            ax.annotate('%s wall' % side, mid, color=WALL_COLOURS[side], fontsize=9,
+                        fontweight='bold', xytext=(4, 4), textcoords='offset points',
+                        bbox=dict(boxstyle='round,pad=0.1', facecolor='white', alpha=0.7,
+                                  edgecolor='none'))
+    if have_odom:
+        robot = np.array([(p.x, p.y) for _, p in analysis.path])
+        ax.plot(robot[:, 0], robot[:, 1], '-', color='k', linewidth=1.2, label='robot path')
+        ax.plot(robot[0, 0], robot[0, 1], 'o', color='k', markersize=6, label='robot start')
+        last = analysis.path[-1][1]
+        ax.plot(last.x, last.y, marker=(3, 0, math.degrees(last.yaw) - 90), color='k',
+                markersize=10, linestyle='none', label='robot end')
+    else:
+        ax.plot([0], [0], marker=(3, 0, -90), color='k', markersize=10, linestyle='none',
+                label='robot (base_link)')
+    people = [(t, in_odom(pose, xy)[0]) for t, pose, xy in analysis.people if usable(pose)]
+    if people:
+        t = np.array([p[0] for p in people])
+        xy = np.array([p[1] for p in people])
+        dots = ax.scatter(xy[:, 0], xy[:, 1], c=t, cmap='viridis', s=10, zorder=3,
+                          label='person estimate (colour: time)')
+        bar = fig.colorbar(dots, ax=ax, fraction=0.04, pad=0.02)
+        bar.set_label('person estimate at t (s)')
+    ax.set_aspect('equal', adjustable='datalim')
+    if not have_odom:
+        ax.set_xlim(-PLOT_RANGE_M, PLOT_RANGE_M)
+        ax.set_ylim(-PLOT_RANGE_M, PLOT_RANGE_M)
+    ax.set_xlabel('x in %s (m)' % frame)
+    ax.set_ylabel('y in %s (m)' % frame)
+    ax.set_title('map in %s: points within %.0f m of the robot' % (frame, PLOT_RANGE_M)
+                 if have_odom else 'no /odom in the bag: seen from the robot (base_link)')
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc='best', fontsize='small', framealpha=0.8)
+
+
+def draw_time(analysis, dist, beams):
+    """Distances (m) above, valid beams (count) below, against time; bump presses shaded."""
+    rows = analysis.rows
+    t = np.array([r['t'] for r in rows])
+
+    def series(key):
+        return np.array([r[key] if r[key] != '' else np.nan for r in rows], dtype=float)
+    for side in (LEFT, RIGHT):
+        d = np.array([r['wall_distance_m'] if r['wall_side'] == side else np.nan
+                      for r in rows], dtype=float)
+        if np.isfinite(d).any():
+            dist.plot(t, d, '.', markersize=3, color=WALL_COLOURS[side],
+                      label='wall distance, %s side' % side)
+    rng = np.hypot(series('person_x_m'), series('person_y_m'))
+    if np.isfinite(rng).any():
+        dist.plot(t, rng, '.', markersize=3, color='tab:green', label='person range')
+    dist.set_ylabel('distance (m)')
+    dist.set_ylim(bottom=0.0)
+    dist.set_title('estimates against time')
+    beams.plot(t, [r['valid_beams'] for r in rows], color='0.4', linewidth=0.8,
+               label='valid beams')
+    beams.set_ylabel('valid beams (count)')
+    beams.set_ylim(bottom=0)
+    beams.set_xlabel('t since the start of the bag (s)')
+    pressed = [r['bump'] for r in rows]
+    for ax in (dist, beams):
+        shade_presses(ax, t, pressed)
+        ax.grid(True, alpha=0.3)
+        handles, _ = ax.get_legend_handles_labels()
+        if handles:
+            ax.legend(loc='upper right', fontsize='small', framealpha=0.8)
+    dist.tick_params(labelbottom=False)
+
+
+def shade_presses(ax, t, pressed):
+    """A red band over each stretch of scans with the bumper pressed."""
+    k, first = 0, True
+    while k < len(t):
+        if not pressed[k]:
+            k += 1
+            continue
+        j = k
+        while j + 1 < len(t) and pressed[j + 1]:
+            j += 1
+        ax.axvspan(t[k], t[j] if j > k else t[k] + 0.1, color='tab:red', alpha=0.25,
+                   label='bumper pressed' if first else None)
+        first, k = False, j + 1
 
 
 def format_summary(s, name):
@@ -244,23 +473,28 @@ def format_summary(s, name):
 def main(argv=None):
     parser = argparse.ArgumentParser(description='Run the perception on every scan of a bag.')
     parser.add_argument('bag')
-    parser.add_argument('--out', default='.', help='folder for report.csv and report.png')
+    parser.add_argument('--out', default='.', help='folder for report.csv and report.png '
+                        '(created if missing; its parent must exist)')
     parser.add_argument('--scan-topic', choices=SCAN_TOPICS, default=None,
                         help='default: /scan if the bag has it, else /stable_scan')
     args = parser.parse_args(argv)
     try:
+        check_output_dir(args.out)          # before the bag: a bad --out costs no wait
         analysis, topic = analyse_bag(args.bag, args.scan_topic)
+        if not analysis.rows:
+            raise ReportError('%s has no usable scans on %s' % (args.bag, topic))
+        name = os.path.basename(args.bag)
+        text = format_summary(analysis.summary(), name)
+
+        def write_files(folder):
+            write_csv(analysis.rows, os.path.join(folder, 'report.csv'))
+            draw(analysis, os.path.join(folder, 'report.png'), '%s (%s)' % (name, topic),
+                 text)
+        write_report(args.out, write_files)
     except ReportError as err:
         print('bag_report: %s' % err, file=sys.stderr)
         return 2
-    if not analysis.rows:
-        print('bag_report: %s has no usable scans on %s' % (args.bag, topic), file=sys.stderr)
-        return 2
-    os.makedirs(args.out, exist_ok=True)
-    write_csv(analysis.rows, os.path.join(args.out, 'report.csv'))
-    name = os.path.basename(args.bag)
-    draw(analysis, os.path.join(args.out, 'report.png'), '%s (%s)' % (name, topic))
-    print(format_summary(analysis.summary(), name))
+    print(text)
     return 0
 
 
