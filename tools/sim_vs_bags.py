@@ -41,7 +41,7 @@ import numpy as np  # noqa: E402
 
 from warmup_project.geometry import Pose2D  # noqa: E402
 from warmup_project.neato import ROBOT_RADIUS_M, SCAN_TIME_S  # noqa: E402
-from warmup_project.sim.laser import Laser  # noqa: E402
+from warmup_project.sim.laser import STALE_REPEAT_2017, Laser  # noqa: E402
 from warmup_project.sim.person import Person  # noqa: E402
 from warmup_project.sim.world import load_world  # noqa: E402
 from warmup_project.tools import scan_stats as ss  # noqa: E402
@@ -58,6 +58,7 @@ DEFAULT_SEED = 11
 POSE_CLEARANCE_M = 0.3            # a sampled pose keeps this far from walls and legs
 MAX_POSE_TRIES = 10000
 PERSON_STEPS_PER_SCAN = 4         # the person walks in steps of SCAN_TIME_S / this
+STILL_STREAM = 7                  # the still robot's laser draws from its own stream of the seed
 MM_PER_M = 1000.0
 PERCENT = 100.0
 
@@ -221,8 +222,10 @@ class Walker(object):
         return self.person.legs()
 
 
-def sim_figures(world_name, scans, still_scans, seed):
-    """Figures of a world: scans from spread poses, and a still robot at the start pose."""
+def sim_figures(world_name, scans, still_scans, seed, stale=True):
+    """Figures of a world: scans from spread poses (independent poses: no stale repeats),
+    and a still robot at the start pose (with the 2017 driver's stale repeats, as the still
+    recordings are that driver's, unless stale is False)."""
     world = load_world(world_name)
     rng = np.random.default_rng(seed)
     laser = Laser(np.random.default_rng(seed + 1))
@@ -234,9 +237,13 @@ def sim_figures(world_name, scans, still_scans, seed):
         pose = free_pose(world, rng, legs)
         legs = walker.legs((pose.x, pose.y))
         spread.append((laser.scan(world, pose, legs), ss.SCAN_ANGLE_MIN_RAD, ss.SCAN_INCREMENT_RAD))
+    # the still recordings are the 2017 driver's, which re-sends readings not refreshed
+    still_laser = Laser(np.random.default_rng([seed, STILL_STREAM]),
+                        stale_repeat=STALE_REPEAT_2017 if stale else 0.0)
     walker = Walker(world)
     start = world.robot_start
-    still = [laser.scan(world, start, walker.legs((start.x, start.y))) for _ in range(still_scans)]
+    still = [still_laser.scan(world, start, walker.legs((start.x, start.y)))
+             for _ in range(still_scans)]
     return spread, still
 
 

@@ -15,8 +15,10 @@ Tolerances, and why:
   - 90th percentile run length within 25 %: the per-bag values of the moving-robot
     bags are 43 to 63 (about +-20 % around 52); the still-robot bags have a few
     very long runs over empty space, which the pooled figure averages in.
-The simulator is measured in the room world from poses spread over the room,
-which, like the recordings' rooms, keeps every wall within the laser's 5 m.
+The simulator is measured as tools/sim_vs_bags.py measures it: from poses spread
+over the free space of the room, corridor and person worlds (the missing beams
+belong to the surfaces, so one small room alone has too few of them to show the
+recordings' spread of runs).
 """
 import glob
 import os
@@ -32,12 +34,13 @@ from warmup_project.tools.scan_stats import DISTINCT_BEAMS, circular_runs, missi
 from conftest import bags_dir  # noqa: E402
 
 BAGS = bags_dir()
-SIM_SCANS = 400
+SIM_SCANS = 200             # per world
+SIM_WORLDS = ('room', 'corridor', 'person')
 SEED = 11
 FRACTION_TOLERANCE = 0.06
 MEDIAN_RUN_TOLERANCE_BEAMS = 2
 P90_RUN_TOLERANCE = 0.25
-POSE_SPREAD_M = 1.2        # robot poses drawn within +-this of the room's centre
+POSE_CLEARANCE_M = 0.3     # a pose keeps this far from every wall
 
 
 def statistics(scans):
@@ -63,14 +66,27 @@ def real_scans():
     return scans
 
 
+def inside(world, x, y):
+    """Even-odd rule over the wall segments (inside a room, outside a corridor's island)."""
+    x1, y1, x2, y2 = world.segments.T
+    straddles = (y1 > y) != (y2 > y)
+    with np.errstate(divide='ignore', invalid='ignore'):
+        cross_x = x1 + (y - y1) * (x2 - x1) / (y2 - y1)
+    return bool(np.count_nonzero(straddles & (cross_x > x)) % 2)
+
+
 def simulated_scans():
-    world = load_world('room')
     rng = np.random.default_rng(SEED)
-    laser = Laser(np.random.default_rng(SEED + 1))
     scans = []
-    for _ in range(SIM_SCANS):
-        x, y = rng.uniform(-POSE_SPREAD_M, POSE_SPREAD_M, 2)
-        scans.append(laser.scan(world, Pose2D(x, y, rng.uniform(-np.pi, np.pi))))
+    for i, name in enumerate(SIM_WORLDS):
+        world = load_world(name)
+        laser = Laser(np.random.default_rng(SEED + 1 + i))
+        points = world.segments.reshape(-1, 2)
+        lo, hi = points.min(axis=0), points.max(axis=0)
+        while len(scans) < SIM_SCANS * (i + 1):
+            x, y = rng.uniform(lo, hi)
+            if inside(world, x, y) and world.distance_to_nearest(x, y) >= POSE_CLEARANCE_M:
+                scans.append(laser.scan(world, Pose2D(x, y, rng.uniform(-np.pi, np.pi))))
     return scans
 
 

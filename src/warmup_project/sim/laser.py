@@ -5,24 +5,47 @@ LASER_POSE (0.1016 m behind the centre, turned by pi) in base_link; so ranges[i]
 is the range i degrees counter-clockwise from the robot's front, and ranges[360]
 repeats ranges[0], as on the robot. Ranges are measured from the laser.
 
-Always (the real sensor's geometry): nothing nearer than MIN_VISIBLE_RANGE_M
-(0.20 m) or farther than range_max (5 m) returns.
+Always (the real sensor's geometry): nothing nearer than min_visible_m (0.20 m)
+or farther than range_max (5 m) returns.
 
-With noise (measured on the recordings in ../shared/bags, see tools in the tests):
+With noise (measured on the recordings in ../shared/bags, tools/sim_vs_bags.py):
   - range noise: Gaussian, RANGE_NOISE_SIGMA_M, then rounded to the 1 mm the
-    driver reports. Consecutive scans of a still robot differ by a std of 5 to
-    11 mm in the static bags, i.e. about 4 to 8 mm per scan;
-  - missing returns in runs along the beam angle, which is what the recordings
-    show: about 70 % of beams missing, missing runs with median 8 beams and 90th
-    percentile ~52, runs of returns with median 5, 90th percentile ~28 and 99th 45. The
-    model alternates runs of each kind with lognormal lengths fitted to those
-    figures (MISS_RUN_*, HIT_RUN_*), starting at a random beam;
-  - on top of chance, far and grazing beams return less often (the recordings'
-    returns have a median range of 1.5 m and few beyond 4 m): a beam beyond
-    FAR_START_M loses its return with a probability rising to FAR_DROP_MAX at
-    range_max, and a beam hitting a surface at an incidence whose cosine is below
-    GRAZING_COS loses it with GRAZING_DROP.
+    driver reports;
+  - missing returns (dropouts='surface', the default) that stay where the real
+    ones do. The recordings miss about 70 % of the beams in runs (missing runs of
+    median 8 beams, 90th percentile ~52; runs of returns of median 5, 90th
+    percentile ~28), a still robot's missing beams are missing in the next scan
+    too (persistence 0.99), and near surfaces give longer runs in beams than far
+    ones (a wall at 0.5 m: runs of returns of median 10 beams; a room at 1.3 to
+    1.7 m: 4 to 5). So the dropouts belong to the surfaces: along every wall
+    segment and round every obstacle, a dark/lit pattern of alternating stretches
+    with lognormal lengths in metres (MISS_RUN_*_M, HIT_RUN_*_M: the beam figures
+    at the recordings' median range REFERENCE_RANGE_M), drawn once per surface
+    from the laser's seed. A beam on a dark stretch has no return, on a still robot
+    scan after scan and from wherever the robot looks at that stretch;
+  - on top, far and grazing beams return less often (the recordings' returns have
+    a median range of 1.3 m and few beyond 4 m): beyond FAR_START_M a beam is lost
+    with a probability rising to FAR_DROP_MAX at range_max, and at an incidence
+    whose cosine is below GRAZING_COS with GRAZING_DROP. Which beams these are is
+    also a property of the surface (each stretch has a fixed uniform, its grain, held
+    against the probability: a far lit stretch goes dark as a whole), so they
+    persist too;
+  - scan to scan, a few beams flicker: a dark beam returns with FLICKER_RETURN, a
+    lit one drops with FLICKER_DROP (the recordings' persistence is 0.99, not 1);
+  - the person's legs (the moving circles) are cloth, not walls: each of their
+    beams returns with LEG_RETURN_P, drawn afresh every scan (the legs move). The
+    recordings' labelled person gives about half of the beams it subtends, 0.3 to
+    2.5 m away (tools/sim_vs_bags.py --legs measures it).
+  dropouts='per_scan' is the older model: alternating runs of lognormal lengths in
+  beams (MISS_RUN_*, HIT_RUN_*) drawn afresh for every scan, plus far and grazing
+  losses drawn per scan; dropouts='none' keeps every beam that hits something in
+  range (the course's Gazebo).
 Without noise: exact ranges, every beam that hits something within range returns.
+
+stale_repeat (default 0, off): the share of beams that repeat, exactly, what the
+same beam reported in the previous scan, return or no return, as the 2017
+driver re-sends readings the laser has not refreshed (STALE_REPEAT_2017: a still
+robot's returns equal the previous scan's in 66 % of the recordings' beams).
 
 A missing beam reads `no_return`: 0.0 (the robot) or inf (the course's Gazebo).
 No rospy here.
@@ -34,10 +57,13 @@ import numpy as np
 from warmup_project.geometry import compose
 from warmup_project.neato import (LASER_POSE, MIN_VISIBLE_RANGE_M, NO_RETURN, SCAN_ANGLE_MIN_RAD,
                                   SCAN_BEAMS, SCAN_INCREMENT_RAD, SCAN_RANGE_MAX_M)
+from warmup_project.sim.world import NO_SURFACE
 
 RANGE_NOISE_SIGMA_M = 0.002       # a still robot's returns scatter 1.7 mm about each beam's median
 RANGE_RESOLUTION_M = 0.001
-# Lognormal run lengths in beams: median and log-space sigma. sigma = ln(p90 / median) / z90.
+DROPOUT_MODELS = ('surface', 'per_scan', 'none')
+# Lognormal run lengths in beams (the per-scan model): median and log-space sigma.
+# sigma = ln(p90 / median) / z90.
 Z90 = 1.2816
 MISS_RUN_MEDIAN_BEAMS = 7.5
 MISS_RUN_SIGMA = math.log(52.0 / 8.0) / Z90
@@ -45,25 +71,71 @@ HIT_RUN_MEDIAN_BEAMS = 5.0
 HIT_RUN_SIGMA = math.log(28.0 / 5.0) / Z90
 HIT_RUN_MAX_BEAMS = 45      # the recordings' runs of returns have a light tail (99th pct 45)
 MISS_RUN_MAX_BEAMS = 285    # the longest missing run in a recorded scan that has returns
-FAR_START_M = 3.5
+# The surface model: the same runs in metres of surface. One beam at the recordings' median
+# returned range REFERENCE_RANGE_M covers REFERENCE_RANGE_M * SCAN_INCREMENT_RAD of a surface
+# seen head on; surfaces are mostly seen at an angle (a beam then covers more of them) and
+# flickers cut runs, so the stretches are SURFACE_RUN_SCALE times longer than that
+# (tools/sim_vs_bags.py: at 1 the runs come out half as long as the recordings').
+REFERENCE_RANGE_M = 1.3
+SURFACE_RUN_SCALE = 2.0
+BEAM_FOOTPRINT_M = REFERENCE_RANGE_M * SCAN_INCREMENT_RAD * SURFACE_RUN_SCALE
+MISS_RUN_MEDIAN_M = MISS_RUN_MEDIAN_BEAMS * BEAM_FOOTPRINT_M
+MISS_RUN_SIGMA_M = MISS_RUN_SIGMA
+MISS_RUN_MAX_M = MISS_RUN_MAX_BEAMS * BEAM_FOOTPRINT_M
+HIT_RUN_MEDIAN_M = HIT_RUN_MEDIAN_BEAMS * BEAM_FOOTPRINT_M
+HIT_RUN_SIGMA_M = HIT_RUN_SIGMA
+HIT_RUN_MAX_M = HIT_RUN_MAX_BEAMS * BEAM_FOOTPRINT_M
+FLICKER_RETURN = 0.01       # a dark beam returns in one scan
+FLICKER_DROP = 0.01         # a lit beam drops in one scan
+LEG_RETURN_P = 0.5          # a leg's beam returns (cloth, moving)
+# Far beams: of the recordings' returns only 10 % lie beyond 3 m and 4 % beyond 4 m (median
+# 1.3 m); losses from 2 m on, rising to FAR_DROP_MAX at range_max, give the sim's worlds that
+# fall-off (tools/sim_vs_bags.py; from 3.5 m on the sim's returns had a median of 1.8 m)
+FAR_START_M = 2.0
 FAR_DROP_MAX = 0.8
 GRAZING_COS = 0.2           # incidence beyond about 78 degrees from the normal
 GRAZING_DROP = 0.7
 RUNS_PER_DRAW = 64          # run lengths drawn at once; more are drawn if they fall short
+STALE_REPEAT_2017 = 0.66    # the 2017 driver's share of re-sent readings on a still robot
+SEED_BITS = 63              # the surface patterns' seed, drawn once from the laser's rng
 
 
 class Laser(object):
-    """Casts the Neato's beams. scan(world, robot_pose, legs) -> numpy (361,) ranges."""
+    """Casts the Neato's beams. scan(world, robot_pose, legs) -> numpy (361,) ranges.
+
+    Keyword arguments beyond the first five (all optional, the robot's by default):
+      dropouts            'surface' (persistent, default), 'per_scan' (the older model) or
+                          'none' (every beam that hits something in range returns); only
+                          with noise
+      range_noise_sigma_m Gaussian range noise with noise on
+      range_resolution_m  ranges rounded to this (0: not rounded)
+      stale_repeat        share of beams that repeat the previous scan's value (0: off)
+    """
 
     def __init__(self, rng=None, noise=True, no_return=NO_RETURN, range_max_m=SCAN_RANGE_MAX_M,
-                 min_visible_m=MIN_VISIBLE_RANGE_M):
+                 min_visible_m=MIN_VISIBLE_RANGE_M, dropouts='surface',
+                 range_noise_sigma_m=RANGE_NOISE_SIGMA_M, range_resolution_m=RANGE_RESOLUTION_M,
+                 stale_repeat=0.0):
+        if dropouts not in DROPOUT_MODELS:
+            raise ValueError('dropouts %r: want one of %s' % (dropouts, ', '.join(DROPOUT_MODELS)))
+        if not 0.0 <= stale_repeat <= 1.0:
+            raise ValueError('stale_repeat %r: want a share in [0, 1]' % (stale_repeat,))
+        if not range_noise_sigma_m >= 0.0 or not range_resolution_m >= 0.0:
+            raise ValueError('range noise and resolution must be >= 0')
         self.rng = rng if rng is not None else np.random.default_rng()
         self.noise = bool(noise)
         self.no_return = float(no_return)
         self.range_max_m = range_max_m
         self.min_visible_m = min_visible_m
+        self.dropouts = dropouts
+        self.range_noise_sigma_m = float(range_noise_sigma_m)
+        self.range_resolution_m = float(range_resolution_m)
+        self.stale_repeat = float(stale_repeat)
         # beams 0..359 are distinct; beam 360 repeats beam 0
         self.beam_angles_rad = SCAN_ANGLE_MIN_RAD + SCAN_INCREMENT_RAD * np.arange(SCAN_BEAMS - 1)
+        self._pattern_seed = int(self.rng.integers(0, 2 ** SEED_BITS))
+        self._patterns = {}         # (world id, surface, length) -> SurfacePattern
+        self._last = None           # the previous scan's 360 values (stale repeats)
 
     def true_ranges(self, world, robot_pose, legs=None):
         """(range_m, cos_incidence) of the 360 distinct beams, exact, inf where nothing is hit."""
@@ -72,15 +144,65 @@ class Laser(object):
 
     def scan(self, world, robot_pose, legs=None):
         """The 361 ranges a scan from robot_pose (world frame) reports."""
-        ranges, cos_inc = self.true_ranges(world, robot_pose, legs)
+        lx, ly, lyaw = compose(robot_pose, LASER_POSE)
+        ranges, cos_inc, surface, along = world.cast_rays(lx, ly, lyaw + self.beam_angles_rad,
+                                                          legs, detail=True)
         seen = (ranges >= self.min_visible_m) & (ranges <= self.range_max_m)
         if self.noise:
-            ranges = ranges + self.rng.normal(0.0, RANGE_NOISE_SIGMA_M, size=ranges.shape)
-            ranges = np.round(ranges / RANGE_RESOLUTION_M) * RANGE_RESOLUTION_M
-            seen &= ~self.dropout(ranges, cos_inc)
+            if self.range_noise_sigma_m > 0.0:
+                ranges = ranges + self.rng.normal(0.0, self.range_noise_sigma_m,
+                                                  size=ranges.shape)
+            if self.range_resolution_m > 0.0:
+                ranges = np.round(ranges / self.range_resolution_m) * self.range_resolution_m
+            if self.dropouts == 'surface':
+                first_leg = len(world.segments) + len(world.obstacles)
+                seen &= ~self.surface_dropout(world, ranges, cos_inc, surface, along, first_leg)
+            elif self.dropouts == 'per_scan':
+                seen &= ~self.dropout(ranges, cos_inc)
             seen &= (ranges >= self.min_visible_m) & (ranges <= self.range_max_m)
         out = np.where(seen, ranges, self.no_return)
+        if self.stale_repeat > 0.0:
+            if self._last is not None:
+                stale = self.rng.random(len(out)) < self.stale_repeat
+                out = np.where(stale, self._last, out)
+            self._last = out.copy()
         return np.append(out, out[0])
+
+    # --- the surface model ---------------------------------------------------------------------
+
+    def surface_dropout(self, world, ranges, cos_inc, surface, along, first_leg):
+        """Boolean mask of the beams that lose their return: the surfaces' dark stretches, far
+        and grazing losses fixed on the surfaces, a few flickers; legs by chance."""
+        n = len(ranges)
+        lost = np.zeros(n, dtype=bool)
+        grain = np.ones(n)      # the surface's fixed uniform where each beam lands
+        far = np.clip((ranges - FAR_START_M) / (self.range_max_m - FAR_START_M), 0.0, 1.0)
+        loss_p = far * FAR_DROP_MAX + np.where(cos_inc < GRAZING_COS, GRAZING_DROP, 0.0)
+        static = (surface != NO_SURFACE) & (surface < first_leg)
+        for sid in np.unique(surface[static]):
+            beams = surface == sid
+            pattern = self._pattern(world, int(sid))
+            lost[beams], grain[beams] = pattern.at(along[beams])
+        lost |= static & (grain < loss_p)
+        chance = self.rng.random(n)
+        flicker_back = lost & (chance < FLICKER_RETURN)
+        flicker_off = ~lost & (chance < FLICKER_DROP)
+        lost = (lost & ~flicker_back) | flicker_off
+        legs = surface >= first_leg
+        if legs.any():
+            lost[legs] = self.rng.random(int(legs.sum())) >= LEG_RETURN_P
+        return lost
+
+    def _pattern(self, world, sid):
+        key = (id(world), sid)
+        pattern = self._patterns.get(key)
+        if pattern is None:
+            length = _surface_length(world, sid)
+            rng = np.random.default_rng([self._pattern_seed, sid])
+            pattern = self._patterns[key] = SurfacePattern(rng, length)
+        return pattern
+
+    # --- the per-scan model --------------------------------------------------------------------
 
     def dropout(self, ranges, cos_inc):
         """Boolean mask of the beams that lose their return: runs by chance, far, grazing."""
@@ -109,3 +231,41 @@ class Laser(object):
         mask = np.repeat(states, lengths)
         start = int(self.rng.integers(0, len(mask) - n + 1))
         return mask[start:start + n].copy()
+
+
+class SurfacePattern(object):
+    """One surface's fixed dropout pattern over [0, length_m] of it.
+
+    at(along_m) -> (dark (bool array), grain (uniforms in [0, 1))): whether each point lies
+    on a dark stretch, and the surface's fixed uniform there (one per stretch).
+    """
+
+    def __init__(self, rng, length_m):
+        # alternate dark and lit stretches from a random phase before the surface's start
+        miss_median, hit_median = math.log(MISS_RUN_MEDIAN_M), math.log(HIT_RUN_MEDIAN_M)
+        offset = rng.uniform(0.0, MISS_RUN_MEDIAN_M + HIT_RUN_MEDIAN_M)
+        edges, total = [], 0.0
+        while total < length_m + offset:
+            miss = np.minimum(rng.lognormal(miss_median, MISS_RUN_SIGMA_M, RUNS_PER_DRAW),
+                              MISS_RUN_MAX_M)
+            hit = np.minimum(rng.lognormal(hit_median, HIT_RUN_SIGMA_M, RUNS_PER_DRAW),
+                             HIT_RUN_MAX_M)
+            pair = np.cumsum(np.column_stack((miss, hit)).ravel()) + total
+            edges.append(pair)
+            total = float(pair[-1])
+        self.edges_m = np.concatenate(edges) - offset       # stretch k ends at edges_m[k]
+        self.grain = rng.random(len(self.edges_m) + 1)
+
+    def at(self, along_m):
+        k = np.searchsorted(self.edges_m, along_m, side='right')
+        dark = k % 2 == 0           # even stretches are dark
+        return dark, self.grain[k]
+
+
+def _surface_length(world, sid):
+    """Length (m) of surface sid of world: a segment's length or an obstacle's circumference."""
+    m = len(world.segments)
+    if sid < m:
+        x1, y1, x2, y2 = world.segments[sid]
+        return math.hypot(x2 - x1, y2 - y1)
+    return 2.0 * math.pi * float(world.obstacles[sid - m][2])

@@ -52,6 +52,7 @@ MAX_COORDINATE_M = 1000.0       # a world bigger than a kilometre is a typo
 
 # Below this a ray is taken as parallel to a segment
 PARALLEL_EPS = 1e-12
+NO_SURFACE = -1         # cast_rays(detail=True)'s surface of a ray that hits nothing
 
 PersonConfig = namedtuple('PersonConfig',
                           'path pauses_s speed_mps loop leg_radius_m leg_separation_m')
@@ -91,28 +92,37 @@ class World(object):
 
     # --- rays --------------------------------------------------------------------------
 
-    def cast_rays(self, origin_x, origin_y, angles_rad, extra_circles=None):
+    def cast_rays(self, origin_x, origin_y, angles_rad, extra_circles=None, detail=False):
         """First hit of each ray from (origin_x, origin_y) at the given world angles.
 
         extra_circles: optional (J, 3) x, y, r of moving round things (the person's legs).
         Returns (range_m, cos_incidence): numpy arrays of len(angles_rad); range is inf
         where the ray hits nothing; cos_incidence is |cos| of the angle between the ray
         and the surface normal at the hit (1 = head on, 0 = grazing), 0 where no hit.
+        With detail=True also (surface, along_m): which surface each ray hit (the M
+        segments are 0..M-1, the K obstacles M..M+K-1, the extra circles M+K..; -1 where
+        nothing is hit) and where on it: the distance from the segment's start, or the arc
+        length round the circle from its +x point counter-clockwise, m.
         """
         angles = np.asarray(angles_rad, dtype=float)
         dx, dy = np.cos(angles), np.sin(angles)
         best = np.full(angles.shape, np.inf)
         cos_inc = np.zeros(angles.shape)
+        surface = np.full(angles.shape, NO_SURFACE, dtype=int) if detail else None
+        along = np.zeros(angles.shape) if detail else None
         if len(self.segments):
-            self._rays_vs_segments(origin_x, origin_y, dx, dy, best, cos_inc)
+            self._rays_vs_segments(origin_x, origin_y, dx, dy, best, cos_inc, surface, along)
         circles = self.obstacles
         if extra_circles is not None and len(extra_circles):
             circles = np.vstack((circles, np.asarray(extra_circles, dtype=float).reshape(-1, 3)))
         if len(circles):
-            _rays_vs_circles(origin_x, origin_y, dx, dy, circles, best, cos_inc)
+            _rays_vs_circles(origin_x, origin_y, dx, dy, circles, best, cos_inc, surface, along,
+                             len(self.segments))
+        if detail:
+            return best, cos_inc, surface, along
         return best, cos_inc
 
-    def _rays_vs_segments(self, ox, oy, dx, dy, best, cos_inc):
+    def _rays_vs_segments(self, ox, oy, dx, dy, best, cos_inc, surface=None, along=None):
         """Ray o + s*d against segment p + u*e: s = cross(p-o, e)/cross(d, e),
         u = cross(p-o, d)/cross(d, e), a hit when s > 0 and 0 <= u <= 1."""
         ex, ey = self._seg_vec[:, 0], self._seg_vec[:, 1]
@@ -132,6 +142,9 @@ class World(object):
         seg_len = np.sqrt(self._seg_len2[j])
         # |cos| between ray and normal = |cross(d, e)| / |e|
         cos_inc[closer] = np.abs(denom[rows, j] / seg_len)[closer]
+        if surface is not None:
+            surface[closer] = j[closer]
+            along[closer] = (u[rows, j] * seg_len)[closer]
 
     # --- distances -----------------------------------------------------------------------
 
@@ -164,9 +177,11 @@ class World(object):
         return float(d.min()) if len(d) else math.inf
 
 
-def _rays_vs_circles(ox, oy, dx, dy, circles, best, cos_inc):
+def _rays_vs_circles(ox, oy, dx, dy, circles, best, cos_inc, surface=None, along=None,
+                     first_surface=0):
     """Ray o + s*d (|d| = 1) against circles: s = -b - sqrt(b^2 - c), b = d.(o-c),
-    c = |o-c|^2 - r^2; rays starting inside a circle see nothing of it."""
+    c = |o-c|^2 - r^2; rays starting inside a circle see nothing of it. Circle j is
+    surface first_surface + j."""
     fx, fy = ox - circles[:, 0], oy - circles[:, 1]
     r = circles[:, 2]
     b = dx[:, None] * fx[None, :] + dy[:, None] * fy[None, :]                    # (N, J)
@@ -188,6 +203,9 @@ def _rays_vs_circles(ox, oy, dx, dy, circles, best, cos_inc):
     with np.errstate(invalid='ignore', divide='ignore'):
         cos = np.abs(dx * hx + dy * hy) / r[j]
     cos_inc[closer] = np.clip(cos[closer], 0.0, 1.0)
+    if surface is not None:
+        surface[closer] = first_surface + j[closer]
+        along[closer] = (np.mod(np.arctan2(hy, hx), 2.0 * math.pi) * r[j])[closer]
 
 
 # --- loading -------------------------------------------------------------------------------
