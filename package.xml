@@ -43,6 +43,7 @@
   <test_depend>rosgraph</test_depend>
   <test_depend>rosnode</test_depend>
   <test_depend>rospkg</test_depend>
+  <test_depend>tf2_msgs</test_depend>
   <test_depend>rosbash</test_depend>
   <test_depend>python3-pytest</test_depend>
   <test_depend>python3-hypothesis</test_depend>

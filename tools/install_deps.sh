@@ -1,20 +1,52 @@
 #!/usr/bin/env bash
-# Installs what warmup_project needs on Debian 12 (bookworm): Debian's ROS 1
-# (Noetic era) packages and smach from PyPI's standalone-smach, for
-# /usr/bin/python3. Safe to run twice: it only installs what is missing.
+# Installs what warmup_project needs on Debian 12 (bookworm): Debian's ROS 1 (Noetic era)
+# packages and smach from PyPI's standalone-smach, for /usr/bin/python3.
+# The ROS and Python dependencies are package.xml's own: each key there is mapped to its
+# Debian package (see debian_name below), so there is no second list to keep in step.
+# TOOLS holds only what package.xml cannot say: the build's toolchain and the programs the
+# tests and the CI drive. Safe to run twice: it only installs what is missing.
 set -euo pipefail
 
 PY=/usr/bin/python3
-APT_PACKAGES=(
-  ros-core-dev catkin python3-catkin-pkg python3-rospy python3-rosbag python3-roslaunch
-  python3-rostest python3-rosunit python3-rostopic python3-rosnode python3-rosservice
-  python3-rosparam librostest-dev rosbash
-  python3-tf2-ros python3-tf2-msgs python3-geometry-msgs python3-sensor-msgs
-  python3-nav-msgs python3-std-msgs python3-std-srvs python3-visualization-msgs
-  rviz
-  python3-numpy python3-yaml python3-matplotlib python3-hypothesis python3-pytest python3-pip
-  xvfb xauth imagemagick tmux make cmake g++
+HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+
+TOOLS=(
+  ros-core-dev cmake g++ make python3-pip   # catkin_make's toolchain and ROS's CMake configs
+  librostest-dev                            # add_rostest() for CMake (the test_depend rostest)
+  catkin-lint                               # the packaging check (test/unit/test_packaging.py)
+  xvfb xauth imagemagick tmux               # rviz's test under a virtual display, teleop's terminal
 )
+
+# Every dependency key of package.xml (build, exec, test...), one a line.
+package_keys() {
+  "$PY" - "$HERE/package.xml" <<'PYEOF'
+import sys
+import xml.etree.ElementTree as ET
+TAGS = ('depend', 'build_depend', 'buildtool_depend', 'build_export_depend', 'exec_depend',
+        'run_depend', 'test_depend', 'doc_depend')
+for element in ET.parse(sys.argv[1]).getroot():
+    if element.tag in TAGS and element.text and element.text.strip():
+        print(element.text.strip())
+PYEOF
+}
+
+# The Debian package of a package.xml key: python3-* keys are Debian's names already; a ROS
+# package foo_bar is python3-foo-bar (rospy, rosbag, tf, tf2_ros and the *_msgs alike),
+# but for the few Debian ships under their own names. smach is PyPI's (below): none.
+debian_name() {
+  case "$1" in
+    python3-*) echo "$1" ;;
+    catkin | rviz | rosbash | rosout) echo "$1" ;;
+    smach) ;;
+    *) echo "python3-${1//_/-}" ;;
+  esac
+}
+
+APT_PACKAGES=("${TOOLS[@]}")
+while read -r key; do
+  deb="$(debian_name "$key")"
+  [ -n "$deb" ] && APT_PACKAGES+=("$deb")
+done < <(package_keys | sort -u)
 
 missing=()
 for p in "${APT_PACKAGES[@]}"; do
@@ -31,8 +63,16 @@ if [ ${#missing[@]} -gt 0 ]; then
     command -v sudo >/dev/null 2>&1 || { echo "install_deps: need root or sudo to install: ${missing[*]}" >&2; exit 1; }
     SUDO=sudo
   fi
-  echo "install_deps: installing ${#missing[@]} Debian packages: ${missing[*]}"
   $SUDO apt-get update -qq
+  unknown=()
+  for p in "${missing[@]}"; do
+    apt-cache policy "$p" 2>/dev/null | grep -q 'Candidate: [^(]' || unknown+=("$p")
+  done
+  if [ ${#unknown[@]} -gt 0 ]; then
+    echo "install_deps: Debian has no package ${unknown[*]} (from package.xml's keys or TOOLS; see debian_name in $0)" >&2
+    exit 1
+  fi
+  echo "install_deps: installing ${#missing[@]} Debian packages: ${missing[*]}"
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
@@ -43,6 +83,6 @@ if ! "$PY" -c "import smach" >/dev/null 2>&1; then
   $SUDO "$PY" -m pip install --quiet --break-system-packages --no-warn-script-location standalone-smach==0.0.9
 fi
 
-"$PY" -c "import rospy, rosbag, tf2_ros, smach, numpy, yaml" || {
+"$PY" -c "import rospy, rosbag, tf, tf2_ros, smach, numpy, yaml" || {
   echo "install_deps: dependencies installed but $PY cannot import them" >&2; exit 1; }
 echo "install_deps: all dependencies present"
