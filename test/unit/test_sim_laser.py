@@ -73,3 +73,89 @@ def test_legs_are_seen():
     assert ranges[0] > 1.8            # between the legs: the wall
     left = ranges[8:16]
     assert left.min() == pytest.approx(math.hypot(1.0 + LASER_BACK_M, 0.2) - 0.06, abs=0.01)
+
+
+# --- persistent dropouts, stale repeats, the models --------------------------------------------
+
+def missing(ranges):
+    return ~(np.isfinite(ranges[:360]) & (ranges[:360] > 0.0))
+
+
+def test_a_still_robot_misses_the_same_beams_scan_after_scan():
+    world = World(ROOM)
+    laser = Laser(np.random.default_rng(3))
+    masks = np.array([missing(laser.scan(world, Pose2D(0.3, -0.2, 0.4))) for _ in range(20)])
+    persistence = (masks[:-1] & masks[1:]).sum() / masks[:-1].sum()
+    assert persistence > 0.95                      # the recordings: 0.99
+    assert 0.2 < masks.mean() < 0.95               # and there are missing beams to persist
+
+
+def test_missing_beams_stay_on_the_same_surface_points_as_the_robot_turns():
+    """Turned by 20 degrees on the spot, the laser (0.10 m behind the centre) sees the walls
+    from nearly the same place: the missing stretches of wall are the same ones."""
+    world = World(ROOM)
+    laser = Laser(np.random.default_rng(4))
+    turn_deg = 20
+    a = missing(laser.scan(world, Pose2D(0.0, 0.0, 0.0)))
+    b = missing(laser.scan(world, Pose2D(0.0, 0.0, math.radians(turn_deg))))
+    # beam i of the turned robot looks where beam i + turn_deg of the first one looked
+    same = np.mean(np.roll(a, -turn_deg) == b)
+    independent = Laser(np.random.default_rng(5))
+    c = missing(independent.scan(world, Pose2D(0.0, 0.0, math.radians(turn_deg))))
+    assert same > 0.8
+    assert same > np.mean(np.roll(a, -turn_deg) == c) + 0.1
+
+
+def test_the_per_scan_model_draws_dropouts_afresh():
+    world = World(ROOM)
+    laser = Laser(np.random.default_rng(3), dropouts='per_scan')
+    masks = np.array([missing(laser.scan(world, Pose2D(0.3, -0.2, 0.4))) for _ in range(20)])
+    persistence = (masks[:-1] & masks[1:]).sum() / masks[:-1].sum()
+    assert persistence < 0.9
+
+
+def test_stale_repeats_resend_the_previous_value_exactly():
+    world = World(ROOM)
+    laser = Laser(np.random.default_rng(6), stale_repeat=0.66)
+    scans = np.array([laser.scan(world, Pose2D(0.0, 0.0, 0.0)) for _ in range(40)])
+    both = (scans[1:, :360] > 0) & (scans[:-1, :360] > 0)
+    equal = both & (scans[1:, :360] == scans[:-1, :360])
+    assert equal.sum() / both.sum() == pytest.approx(0.66, abs=0.08)
+    fresh = Laser(np.random.default_rng(6))
+    scans = np.array([fresh.scan(world, Pose2D(0.0, 0.0, 0.0)) for _ in range(40)])
+    both = (scans[1:, :360] > 0) & (scans[:-1, :360] > 0)
+    assert (both & (scans[1:, :360] == scans[:-1, :360])).sum() / both.sum() < 0.3
+
+
+def test_no_dropouts_every_beam_in_range_returns_with_noise():
+    world = World(ROOM)
+    laser = Laser(np.random.default_rng(7), dropouts='none', no_return=math.inf,
+                  range_noise_sigma_m=0.01, range_resolution_m=0.0)
+    ranges = laser.scan(world, Pose2D(0.0, 0.0, 0.0))
+    truth = exact().scan(world, Pose2D(0.0, 0.0, 0.0))
+    assert np.all(np.isfinite(ranges))
+    error = ranges - truth
+    assert 0.005 < np.std(error) < 0.02
+    assert not np.allclose(ranges * 1000, np.round(ranges * 1000))     # not rounded to 1 mm
+
+
+def test_close_legs_give_about_half_their_beams():
+    """The recordings' labelled person at 0.3 to 0.6 m: about half of the beams it subtends."""
+    laser = Laser(np.random.default_rng(8))
+    legs = np.array([[0.45, 0.1, 0.06], [0.45, -0.15, 0.06]])
+    counts = []
+    for _ in range(50):
+        ranges = laser.scan(World(), Pose2D(0.0, 0.0, 0.0), legs)
+        counts.append(np.count_nonzero(ranges[:360] > 0))
+    subtended = np.count_nonzero(exact().scan(World(), Pose2D(0.0, 0.0, 0.0), legs)[:360] > 0)
+    assert 0.3 * subtended < np.median(counts) < 0.7 * subtended
+    few = Laser(np.random.default_rng(8), leg_return_p=0.1)
+    ranges = few.scan(World(), Pose2D(0.0, 0.0, 0.0), legs)
+    assert np.count_nonzero(ranges[:360] > 0) < 0.3 * subtended
+
+
+@pytest.mark.parametrize('kwargs', [{'dropouts': 'sometimes'}, {'stale_repeat': 1.5},
+                                    {'leg_return_p': -0.1}, {'range_noise_sigma_m': -1.0}])
+def test_bad_keyword_arguments_are_refused(kwargs):
+    with pytest.raises(ValueError):
+        Laser(**kwargs)

@@ -30,12 +30,13 @@ With noise (measured on the recordings in ../shared/bags, tools/sim_vs_bags.py):
     also a property of the surface (each stretch has a fixed uniform, its grain, held
     against the probability: a far lit stretch goes dark as a whole), so they
     persist too;
-  - scan to scan, a few beams flicker: a dark beam returns with FLICKER_RETURN, a
-    lit one drops with FLICKER_DROP (the recordings' persistence is 0.99, not 1);
+  - scan to scan, a few beams flicker: a beam at the edge of a dark stretch flips
+    with FLICKER_EDGE (the recordings' persistence is 0.99, not 1);
   - the person's legs (the moving circles) are cloth, not walls: each of their
     beams returns with LEG_RETURN_P, drawn afresh every scan (the legs move). The
-    recordings' labelled person gives about half of the beams it subtends, 0.3 to
-    2.5 m away (tools/sim_vs_bags.py --legs measures it).
+    recordings' labelled person (../shared/bags/labels) gives about half of the
+    beams it subtends, 0.3 to 2.5 m away: 12 to 21 returns within 0.3 m of the
+    person's centre at 0.3 to 0.6 m. leg_return_p sets it per laser.
   dropouts='per_scan' is the older model: alternating runs of lognormal lengths in
   beams (MISS_RUN_*, HIT_RUN_*) drawn afresh for every scan, plus far and grazing
   losses drawn per scan; dropouts='none' keeps every beam that hits something in
@@ -72,21 +73,19 @@ HIT_RUN_SIGMA = math.log(28.0 / 5.0) / Z90
 HIT_RUN_MAX_BEAMS = 45      # the recordings' runs of returns have a light tail (99th pct 45)
 MISS_RUN_MAX_BEAMS = 285    # the longest missing run in a recorded scan that has returns
 # The surface model: the same runs in metres of surface. One beam at the recordings' median
-# returned range REFERENCE_RANGE_M covers REFERENCE_RANGE_M * SCAN_INCREMENT_RAD of a surface
-# seen head on; surfaces are mostly seen at an angle (a beam then covers more of them) and
-# flickers cut runs, so the stretches are SURFACE_RUN_SCALE times longer than that
-# (tools/sim_vs_bags.py: at 1 the runs come out half as long as the recordings').
+# returned range REFERENCE_RANGE_M covers REFERENCE_RANGE_M * SCAN_INCREMENT_RAD (2.3 cm) of a
+# surface seen head on; surfaces are mostly seen at an angle, where a beam covers more of
+# them, so the stretches are longer than the beam runs times that: fitted with
+# tools/sim_vs_bags.py over seeds 3, 5 and 11 (dark 0.26 m and lit 0.23 m give the recordings'
+# median runs of 8 and 5 beams).
 REFERENCE_RANGE_M = 1.3
-SURFACE_RUN_SCALE = 2.0
-BEAM_FOOTPRINT_M = REFERENCE_RANGE_M * SCAN_INCREMENT_RAD * SURFACE_RUN_SCALE
-MISS_RUN_MEDIAN_M = MISS_RUN_MEDIAN_BEAMS * BEAM_FOOTPRINT_M
+MISS_RUN_MEDIAN_M = 0.26
 MISS_RUN_SIGMA_M = MISS_RUN_SIGMA
-MISS_RUN_MAX_M = MISS_RUN_MAX_BEAMS * BEAM_FOOTPRINT_M
-HIT_RUN_MEDIAN_M = HIT_RUN_MEDIAN_BEAMS * BEAM_FOOTPRINT_M
+MISS_RUN_MAX_M = 10.0       # a whole wall of a room can be dark
+HIT_RUN_MEDIAN_M = 0.23
 HIT_RUN_SIGMA_M = HIT_RUN_SIGMA
-HIT_RUN_MAX_M = HIT_RUN_MAX_BEAMS * BEAM_FOOTPRINT_M
-FLICKER_RETURN = 0.01       # a dark beam returns in one scan
-FLICKER_DROP = 0.01         # a lit beam drops in one scan
+HIT_RUN_MAX_M = 2.0         # the recordings' light tail of returns (45 beams at 2.6 cm)
+FLICKER_EDGE = 0.1          # a beam at the edge of a dark stretch flips in one scan
 LEG_RETURN_P = 0.5          # a leg's beam returns (cloth, moving)
 # Far beams: of the recordings' returns only 10 % lie beyond 3 m and 4 % beyond 4 m (median
 # 1.3 m); losses from 2 m on, rising to FAR_DROP_MAX at range_max, give the sim's worlds that
@@ -109,17 +108,21 @@ class Laser(object):
                           with noise
       range_noise_sigma_m Gaussian range noise with noise on
       range_resolution_m  ranges rounded to this (0: not rounded)
-      stale_repeat        share of beams that repeat the previous scan's value (0: off)
+      stale_repeat        share of beams that repeat the previous scan's value (0: off;
+                          STALE_REPEAT_2017 as the 2017 driver)
+      leg_return_p        a leg's beam returns with this probability, every scan afresh
     """
 
     def __init__(self, rng=None, noise=True, no_return=NO_RETURN, range_max_m=SCAN_RANGE_MAX_M,
                  min_visible_m=MIN_VISIBLE_RANGE_M, dropouts='surface',
                  range_noise_sigma_m=RANGE_NOISE_SIGMA_M, range_resolution_m=RANGE_RESOLUTION_M,
-                 stale_repeat=0.0):
+                 stale_repeat=0.0, leg_return_p=LEG_RETURN_P):
         if dropouts not in DROPOUT_MODELS:
             raise ValueError('dropouts %r: want one of %s' % (dropouts, ', '.join(DROPOUT_MODELS)))
         if not 0.0 <= stale_repeat <= 1.0:
             raise ValueError('stale_repeat %r: want a share in [0, 1]' % (stale_repeat,))
+        if not 0.0 <= leg_return_p <= 1.0:
+            raise ValueError('leg_return_p %r: want a probability in [0, 1]' % (leg_return_p,))
         if not range_noise_sigma_m >= 0.0 or not range_resolution_m >= 0.0:
             raise ValueError('range noise and resolution must be >= 0')
         self.rng = rng if rng is not None else np.random.default_rng()
@@ -131,6 +134,7 @@ class Laser(object):
         self.range_noise_sigma_m = float(range_noise_sigma_m)
         self.range_resolution_m = float(range_resolution_m)
         self.stale_repeat = float(stale_repeat)
+        self.leg_return_p = float(leg_return_p)
         # beams 0..359 are distinct; beam 360 repeats beam 0
         self.beam_angles_rad = SCAN_ANGLE_MIN_RAD + SCAN_INCREMENT_RAD * np.arange(SCAN_BEAMS - 1)
         self._pattern_seed = int(self.rng.integers(0, 2 ** SEED_BITS))
@@ -184,13 +188,12 @@ class Laser(object):
             pattern = self._pattern(world, int(sid))
             lost[beams], grain[beams] = pattern.at(along[beams])
         lost |= static & (grain < loss_p)
-        chance = self.rng.random(n)
-        flicker_back = lost & (chance < FLICKER_RETURN)
-        flicker_off = ~lost & (chance < FLICKER_DROP)
-        lost = (lost & ~flicker_back) | flicker_off
+        # flickers happen at the edges of the dark stretches (marginal returns)
+        edge = (lost != np.roll(lost, 1)) | (lost != np.roll(lost, -1))
+        lost ^= edge & (self.rng.random(n) < FLICKER_EDGE)
         legs = surface >= first_leg
         if legs.any():
-            lost[legs] = self.rng.random(int(legs.sum())) >= LEG_RETURN_P
+            lost[legs] = self.rng.random(int(legs.sum())) >= self.leg_return_p
         return lost
 
     def _pattern(self, world, sid):
