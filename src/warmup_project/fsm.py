@@ -29,6 +29,7 @@ from visualization_msgs.msg import MarkerArray
 from warmup_project import markers
 from warmup_project.controllers.base import BUMPED, DONE, PREEMPTED
 from warmup_project.controllers.drive_square import DriveSquare
+from warmup_project.controllers.io import RosIO
 from warmup_project.controllers.person_follow import PersonFollow
 from warmup_project.params import Param, ParamError, read_params
 
@@ -58,6 +59,7 @@ class ControllerState(smach.State):
                                                    {PREEMPTED, ABORTED}))
         self.name, self.controller, self.outcomes, self.on_enter = (
             name, controller, outcomes, on_enter)
+        self.io = controller.io
 
     def execute(self, userdata):
         self.on_enter(self.name)
@@ -69,7 +71,7 @@ class ControllerState(smach.State):
             self.controller.stop()
             return ABORTED
         self.controller.stop()
-        if result == PREEMPTED or self.preempt_requested() or rospy.is_shutdown():
+        if result == PREEMPTED or self.preempt_requested() or self.io.is_shutdown():
             self.service_preempt()
             return PREEMPTED
         if result not in self.outcomes:
@@ -79,15 +81,19 @@ class ControllerState(smach.State):
 
 
 class WarmupMachine(object):
-    """Builds the controllers and the machine; publishes the state and a status line."""
+    """Builds the controllers and the machine; publishes the state and a status line.
 
-    def __init__(self, params):
+    io: the controllers' link to the world (controllers/io.py; RosIO by default, the
+    evaluator's LockstepIO to run the machine without ROS)."""
+
+    def __init__(self, params, io=None):
         self.params = params
-        self.follow = PersonFollow(param_ns='~follow/')
-        self.square = DriveSquare(param_ns='~square/')
+        self.io = io if io is not None else RosIO()
+        self.follow = PersonFollow(param_ns='~follow/', io=self.io)
+        self.square = DriveSquare(param_ns='~square/', io=self.io)
         self.state = None
-        self.state_pub = rospy.Publisher('fsm/state', String, queue_size=1, latch=True)
-        self.marker_pub = rospy.Publisher('fsm/markers', MarkerArray, queue_size=1, latch=True)
+        self.state_pub = self.io.publisher('fsm/state', String, latch=True)
+        self.marker_pub = self.io.publisher('fsm/markers', MarkerArray, latch=True)
         self.machine = smach.StateMachine(outcomes=[PREEMPTED, ABORTED])
         with self.machine:
             smach.StateMachine.add(
@@ -111,6 +117,8 @@ class WarmupMachine(object):
 
     def publish_state(self, label):
         self.state_pub.publish(String(data=label))
+        if self.marker_pub is None:         # nobody looks (the evaluator)
+            return
         self.marker_pub.publish(markers.array([
             markers.text('fsm_state', 0, MARKER_FRAME, (0.0, 0.0), label, color='white',
                          z_m=STATE_TEXT_Z_M, frame_locked=True)]))
@@ -133,9 +141,9 @@ class WarmupMachine(object):
     def run(self):
         """Execute the machine until it ends; returns its outcome."""
         if self.params.status_period_s > 0:
-            rospy.Timer(rospy.Duration(self.params.status_period_s),
-                        lambda _: rospy.loginfo('fsm: ' + self.status_line()), reset=True)
-        rospy.on_shutdown(self.on_shutdown)
+            self.io.timer(self.params.status_period_s,
+                          lambda: rospy.loginfo('fsm: ' + self.status_line()))
+        self.io.on_shutdown(self.on_shutdown)
         outcome = self.machine.execute()
         self.follow.stop()
         self.square.stop()

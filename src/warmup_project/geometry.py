@@ -6,6 +6,8 @@ A pose is (x, y, yaw): metres, metres, radians, in some named frame.
 import math
 from collections import namedtuple
 
+import numpy as np
+
 Pose2D = namedtuple('Pose2D', 'x y yaw')
 
 
@@ -67,6 +69,22 @@ def to_parent(pose, point):
     """A point (x, y) in the frame of pose, seen in the parent frame."""
     c, s = math.cos(pose[2]), math.sin(pose[2])
     return (pose[0] + c * point[0] - s * point[1], pose[1] + s * point[0] + c * point[1])
+
+
+def to_parent_array(pose, xy):
+    """Points (N, 2) in the frame of pose, seen in the parent frame: an (N, 2) array."""
+    xy = np.asarray(xy, dtype=float).reshape(-1, 2)
+    c, s = math.cos(pose[2]), math.sin(pose[2])
+    return np.column_stack((pose[0] + c * xy[:, 0] - s * xy[:, 1],
+                            pose[1] + s * xy[:, 0] + c * xy[:, 1]))
+
+
+def to_local_array(pose, xy):
+    """Points (N, 2) in the parent frame, seen in the frame of pose: an (N, 2) array."""
+    xy = np.asarray(xy, dtype=float).reshape(-1, 2)
+    dx, dy = xy[:, 0] - pose[0], xy[:, 1] - pose[1]
+    c, s = math.cos(pose[2]), math.sin(pose[2])
+    return np.column_stack((c * dx + s * dy, -s * dx + c * dy))
 
 
 def distance(a, b):

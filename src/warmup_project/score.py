@@ -27,7 +27,10 @@ heading to the final yaw.
 Figures (keys), every length in m, time in s, angle in degrees:
   common  duration_s, path_length_m, bumps (rising edges of any switch), contact_s,
           max_speed_at_bump_mps (the highest ground-truth speed in the bump_window_s
-          before each press; 0 without bumps), cmd_count
+          before each press; 0 without bumps), cmd_count, touches (rising edges of the
+          body touching anything, by ground truth: add_contact; None when none was given),
+          min_clearance_m (the smallest gap between the body and a wall or obstacle; None
+          without a world)
   square  closure_error_m, closure_heading_deg, corners_deg (absolute turn angles),
           corners_signed_deg (+ left), sides_m, square_time_s (first motion to stop)
   wall    wall_distance_m (median), wall_distance_p05_m, wall_distance_p95_m,
@@ -46,7 +49,8 @@ from collections import namedtuple
 
 import numpy as np
 
-from warmup_project.geometry import to_parent
+from warmup_project.geometry import to_parent, yaw_from_quaternion
+from warmup_project.neato import ROBOT_RADIUS_M
 
 TASKS = ('any', 'square', 'wall', 'person', 'goal')
 
@@ -89,6 +93,14 @@ Side.__doc__ = """A straight side: sample indices [i0, i1], chord heading, chord
 
 
 # --- small numeric helpers ---------------------------------------------------------
+
+def pose_sample(msg):
+    """(t_s, x_m, y_m, yaw_rad, linear_mps, angular_radps) of a ground-truth nav_msgs/Odometry
+    (any object of its shape): what Scorer.add_pose takes."""
+    p, q = msg.pose.pose.position, msg.pose.pose.orientation
+    return (msg.header.stamp.to_sec(), p.x, p.y, yaw_from_quaternion(q.x, q.y, q.z, q.w),
+            msg.twist.twist.linear.x, msg.twist.twist.angular.z)
+
 
 def _median(values):
     return float(np.median(values)) if len(values) else None
@@ -294,6 +306,7 @@ class Scorer(object):
         self._bump = []         # (t, pressed)
         self._person = []       # (t, x, y)
         self._cmd = []          # (t, v, w)
+        self._contact = []      # (t, touching)
 
     # --- input ---
 
@@ -316,6 +329,10 @@ class Scorer(object):
     def add_person(self, t_s, x_m, y_m):
         if all(math.isfinite(a) for a in (t_s, x_m, y_m)):
             self._person.append((float(t_s), float(x_m), float(y_m)))
+
+    def add_contact(self, t_s, touching):
+        """Whether the body touches anything (ground truth, e.g. the simulator's sim/contact)."""
+        self._contact.append((float(t_s), bool(touching)))
 
     def add_cmd(self, t_s, linear_mps, angular_radps):
         self._cmd.append((float(t_s), float(linear_mps), float(angular_radps)))
@@ -377,6 +394,17 @@ class Scorer(object):
             if window.any():
                 speed_at = max(speed_at, float(np.max(np.abs(v[window]))))
         out.update(bumps=bumps, contact_s=contact_s, max_speed_at_bump_mps=speed_at)
+        out['touches'] = None
+        if self._contact:
+            touching = [c for _, c in sorted(self._contact)]
+            out['touches'] = int(sum(1 for k, c in enumerate(touching)
+                                     if c and (k == 0 or not touching[k - 1])))
+        out['min_clearance_m'] = None
+        c = self.config
+        if len(t) and (c.segments is not None and len(c.segments) or
+                       c.obstacles is not None and len(c.obstacles)):
+            gap, _ = nearest_surface(x, y, c.segments, c.obstacles)
+            out['min_clearance_m'] = float(np.min(gap)) - ROBOT_RADIUS_M
         return out
 
     def _moving(self, v, w):

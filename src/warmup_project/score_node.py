@@ -5,6 +5,7 @@ Subscribes (relative names):
   sim/person        geometry_msgs/PoseStamped in `world` (worlds with a person)
   bump              any bump type (std_msgs/Int8MultiArray or neato_node/Bump)
   cmd_vel           geometry_msgs/Twist (counted; for latency figures later)
+  sim/contact       std_msgs/Int8MultiArray, the body touching something (ground truth)
 Offers:
   score/report      std_srvs/Trigger: success true, message = the figures so far as JSON
   score/figures     std_msgs/String, latched, the JSON figures, republished every ~period_s
@@ -32,11 +33,10 @@ import threading
 import rospy
 from geometry_msgs.msg import PoseStamped, Twist
 from nav_msgs.msg import Odometry
-from std_msgs.msg import String
+from std_msgs.msg import Int8MultiArray, String
 from std_srvs.srv import Trigger, TriggerResponse
 
 from warmup_project import neato, score
-from warmup_project.geometry import yaw_from_quaternion
 from warmup_project.params import Param, ParamError, read_params
 
 UNSET = ''     # a goal coordinate left unset
@@ -117,22 +117,22 @@ class ScoreNode(object):
             rospy.Subscriber('sim/person', PoseStamped, self.on_person, queue_size=50),
             rospy.Subscriber('bump', rospy.AnyMsg, self.on_bump, queue_size=50),
             rospy.Subscriber('cmd_vel', Twist, self.on_cmd, queue_size=50),
+            rospy.Subscriber('sim/contact', Int8MultiArray, self.on_contact, queue_size=50),
         ]
         self.srv = rospy.Service('score/report', Trigger, self.on_report)
         self._written = False
         rospy.on_shutdown(self.finish)
 
     def on_truth(self, msg):
-        p, q = msg.pose.pose.position, msg.pose.pose.orientation
-        t = _stamp_s(msg.header)
+        sample = score.pose_sample(msg)
+        t = sample[0] if sample[0] > 0.0 else rospy.get_time()
         with self.lock:
             if self.last_t is not None and t < self.last_t - 1e-6:
                 rospy.logwarn('score: time went back (%.2f -> %.2f s): a new run, figures '
                               'cleared' % (self.last_t, t))
                 self.scorer.clear()
             self.last_t = t
-            self.scorer.add_pose(t, p.x, p.y, yaw_from_quaternion(q.x, q.y, q.z, q.w),
-                                 msg.twist.twist.linear.x, msg.twist.twist.angular.z)
+            self.scorer.add_pose(t, *sample[1:])
 
     def on_person(self, msg):
         with self.lock:
@@ -148,6 +148,10 @@ class ScoreNode(object):
             return
         with self.lock:
             self.scorer.add_bump(rospy.get_time(), neato.any_pressed(bump))
+
+    def on_contact(self, msg):
+        with self.lock:
+            self.scorer.add_contact(rospy.get_time(), any(msg.data))
 
     def on_cmd(self, msg):
         with self.lock:

@@ -32,13 +32,13 @@ Common params (each read once at construction, under `param_ns`, default '~'):
 import math
 
 import rospy
-import tf2_ros
 from geometry_msgs.msg import Twist
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import LaserScan
 from visualization_msgs.msg import MarkerArray
 
 from warmup_project import neato
+from warmup_project.controllers.io import RosIO
 from warmup_project.geometry import Pose2D, yaw_from_quaternion, all_finite
 from warmup_project.params import Param, read_params
 from warmup_project.perception.odometry import OdomContinuity, PoseHistory
@@ -56,7 +56,6 @@ COMMON_PARAMS = (
 )
 
 WARN_PERIOD_S = 2.0       # throttle for repeated warnings
-TF_TIMEOUT_S = 0.05       # how long one laser TF look-up may wait
 DONE = 'done'
 PREEMPTED = 'preempted'
 BUMPED = 'bumped'
@@ -68,8 +67,11 @@ class Controller(object):
     NEEDS = ('odom', 'scan')
 
     def __init__(self, param_ns='~', overrides=None, subscribe=True, cmd_topic='cmd_vel',
-                 marker_topic=None):
-        self.params = read_params(COMMON_PARAMS + tuple(self.PARAMS), rospy.get_param,
+                 marker_topic=None, io=None):
+        # io: the clock, topics and params (controllers/io.py); RosIO unless the evaluator's
+        # lockstep runner gives its own
+        self.io = io if io is not None else RosIO()
+        self.params = read_params(COMMON_PARAMS + tuple(self.PARAMS), self.io.get_param,
                                   prefix=param_ns, overrides=overrides)
         self.pose = None            # Pose2D in odom, from the latest usable odometry
         self.odom_time_s = None     # ROS time it arrived
@@ -82,18 +84,16 @@ class Controller(object):
         self._laser_poses = {}      # frame_id -> (x, y, yaw) in base_link
         self._odom = OdomContinuity()
         self._history = PoseHistory()
-        self._tf_buffer = None
-        self.cmd_pub = rospy.Publisher(cmd_topic, Twist, queue_size=1)
-        self.marker_pub = rospy.Publisher(marker_topic or (self.NAME + '/markers'),
-                                          MarkerArray, queue_size=1)
+        self.cmd_pub = self.io.publisher(cmd_topic, Twist)
+        self.marker_pub = self.io.publisher(marker_topic or (self.NAME + '/markers'),
+                                            MarkerArray)
         self._subs = []
         if subscribe:
-            self._tf_buffer = tf2_ros.Buffer()
-            self._tf_listener = tf2_ros.TransformListener(self._tf_buffer)
-            self._subs = [rospy.Subscriber('odom', Odometry, self.on_odom, queue_size=1),
-                          rospy.Subscriber('scan', LaserScan, self.on_scan, queue_size=1),
-                          rospy.Subscriber('bump', rospy.AnyMsg, self.on_bump, queue_size=5)]
-        rospy.on_shutdown(self.stop)
+            self.io.listen_tf()
+            self._subs = [self.io.subscribe('odom', Odometry, self.on_odom),
+                          self.io.subscribe('scan', LaserScan, self.on_scan),
+                          self.io.subscribe('bump', None, self.on_bump)]   # either bump type
+        self.io.on_shutdown(self.stop)
 
     # --- callbacks: store the latest data as plain numbers ---------------------------
 
@@ -104,7 +104,7 @@ class Controller(object):
             self._fault['odom'] = 'odometry pose is not finite (x=%r, y=%r, yaw=%r)' % (
                 p.x, p.y, yaw)
             return
-        now_s = rospy.get_time()
+        now_s = self.io.now_s()
         # jumps are judged against the time the pose was true (its stamp), not its arrival:
         # a node that lags receives two poses close together that were measured far apart
         stamp_s = msg.header.stamp.to_sec() or now_s
@@ -137,7 +137,7 @@ class Controller(object):
         # the pose at the scan's stamp, not the latest one: when the machine is busy the two
         # callbacks run late and in either order
         seen_from = self._history.at(msg.header.stamp.to_sec()) or self.pose
-        self.scan, self.scan_time_s, self.scan_pose = scan, rospy.get_time(), seen_from
+        self.scan, self.scan_time_s, self.scan_pose = scan, self.io.now_s(), seen_from
 
     def on_bump(self, msg):
         """Any bump type: raw bytes (rospy.AnyMsg, decoded by the connection's type) or, when
@@ -153,7 +153,7 @@ class Controller(object):
             rospy.logwarn_throttle(WARN_PERIOD_S, '%s: bump message refused: %s'
                                    % (self.NAME, err))
             return
-        self.bump_time_s = rospy.get_time()
+        self.bump_time_s = self.io.now_s()
         if neato.any_pressed(self.bump):
             self.on_bump_pressed()
 
@@ -163,16 +163,7 @@ class Controller(object):
     def _laser_pose(self, frame_id):
         if frame_id in self._laser_poses:
             return self._laser_poses[frame_id]
-        pose = None
-        if self._tf_buffer is not None:
-            try:
-                t = self._tf_buffer.lookup_transform(neato.BASE_FRAME, frame_id, rospy.Time(0),
-                                                     rospy.Duration(TF_TIMEOUT_S))
-                tr, q = t.transform.translation, t.transform.rotation
-                pose = (tr.x, tr.y, yaw_from_quaternion(q.x, q.y, q.z, q.w))
-            except (tf2_ros.LookupException, tf2_ros.ConnectivityException,
-                    tf2_ros.ExtrapolationException, tf2_ros.InvalidArgumentException):
-                pose = None
+        pose = self.io.transform(neato.BASE_FRAME, frame_id)
         if pose is None and frame_id == neato.LASER_FRAME:
             pose = neato.LASER_POSE     # the Neato's fixed mount, until TF arrives
             rospy.logwarn_throttle(WARN_PERIOD_S * 5, '%s: no TF for %s yet; using the '
@@ -228,19 +219,23 @@ class Controller(object):
                                                                     self.params.stale_s)
         return None
 
+    def begin(self):
+        """Called as run() starts; override to set up what a run needs (call super().begin())."""
+
     def run(self, preempt=None):
-        """Control until step() returns an outcome, preempt() is true, or ROS shuts down.
+        """Control until step() returns an outcome, preempt() is true, or the io shuts down.
 
         Returns the outcome string (DONE, BUMPED, ...), or PREEMPTED.
         """
-        rate = rospy.Rate(self.params.rate_hz)
+        self.begin()
+        rate = self.io.rate(self.params.rate_hz)
         outcome = PREEMPTED
         waiting_since = None
         try:
-            while not rospy.is_shutdown():
+            while not self.io.is_shutdown():
                 if preempt is not None and preempt():
                     break
-                now_s = rospy.get_time()
+                now_s = self.io.now_s()
                 why = self.unusable(now_s)
                 if why is not None:
                     self.stop()
@@ -256,14 +251,15 @@ class Controller(object):
                         outcome = result
                         break
                     self.publish(*result)
-                markers = self.draw()
-                if markers:
-                    self.marker_pub.publish(MarkerArray(markers=markers))
+                if self.marker_pub is not None:
+                    markers = self.draw()
+                    if markers:
+                        self.marker_pub.publish(MarkerArray(markers=markers))
                 try:
                     rate.sleep()
                 except rospy.ROSTimeMovedBackwardsException:
                     rospy.logwarn('%s: time moved backwards; carrying on' % self.NAME)
-                    rate = rospy.Rate(self.params.rate_hz)
+                    rate = self.io.rate(self.params.rate_hz)
         except rospy.ROSInterruptException:
             pass
         finally:

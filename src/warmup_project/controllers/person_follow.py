@@ -98,13 +98,13 @@ class PersonFollow(Controller):
         if not self._held_at_start:
             self._bump_latched = True
 
-    def run(self, preempt=None):
+    def begin(self):
         # a press remembered from before this run (another behaviour was driving) is not ours,
         # and neither is a switch still closed now (stuck, or the press that ended the last
         # run): only a press after every switch has opened ends this run
+        super(PersonFollow, self).begin()
         self._bump_latched = False
         self._held_at_start = neato.any_pressed(self.bump)
-        return super(PersonFollow, self).run(preempt)
 
     def reset(self):
         super(PersonFollow, self).reset()

@@ -140,7 +140,7 @@ class WallFollow(Controller):
 
     def on_bump_pressed(self):
         if self.params.backoff_s > 0.0:
-            self._backoff_until_s = rospy.get_time() + self.params.backoff_s
+            self._backoff_until_s = self.io.now_s() + self.params.backoff_s
 
     # --- the behaviour --------------------------------------------------------------------
 

@@ -1,0 +1,131 @@
+"""evaluate: run a behaviour on hundreds of generated scenes in lockstep and summarise.
+
+    rosrun warmup_project evaluate BEHAVIOUR [--family F] [--n 200] [--seed S] [--jobs 2]
+                                   [--out DIR] [--method M] [--scenes DIR]
+
+BEHAVIOUR is square, wall, person, obstacles or fsm; --family one of its families (or
+'all', the default). The scenes are drawn from --seed (scene i of family F is the same on
+any machine), written to DIR/scenes/ (each opens with `sim.launch world:=`), and run with
+the simulator's noise on, seed --seed. --method M adds a row of the behaviour run with
+its `method` param set to M (e.g. 'baseline', the original 2017 method). --scenes DIR
+runs the scenes found there (NAME.yaml with NAME.task.yaml) instead of drawing new ones.
+Writes DIR/summary.md, DIR/summary.json and DIR/failures/*.png; prints progress to stderr
+and the summary to stdout. Exit status 0 when it ran (whatever the success rate), 2 on
+bad arguments.
+"""
+import argparse
+import glob
+import multiprocessing
+import os
+import sys
+import time
+
+from warmup_project.evaluate import report
+from warmup_project.evaluate.episode import METHODS_2017, run_scene
+from warmup_project.evaluate.families import FAMILIES, SEED_STRIDE
+from warmup_project.evaluate.scene import TASK_SUFFIX, WORLD_SUFFIX, load_scene
+
+DEFAULT_N = 200
+DEFAULT_JOBS = 2
+PROGRESS_EVERY_S = 2.0
+
+
+def _make_scene(job):
+    """In a worker: draw scene `index` of a family (or load a file), write it."""
+    import random
+    behaviour, family, seed, index, scenes_dir, path = job
+    if path is not None:
+        return load_scene(path)
+    scene = FAMILIES[behaviour][family](random.Random(seed * SEED_STRIDE + index), index)
+    scene.write(scenes_dir)
+    return scene
+
+
+def _run_job(job):
+    scene_job, method, seed = job
+    scene = _make_scene(scene_job)
+    try:
+        return run_scene(scene, method=method, seed=seed)
+    except Exception as err:    # a crash is a failure of that scene, reported, not the end
+        return {'name': scene.name, 'behaviour': scene.behaviour, 'family': scene.family,
+                'method': method or 'default', 'seed': seed, 'success': False,
+                'why': ['crashed: %r' % err], 'figures': {}, 'extra': {}, 'path': [],
+                'person': [], 'sim_s': 0.0, 'wall_s': 0.0, 'world': scene.world_path}
+
+
+def parse_args(argv):
+    parser = argparse.ArgumentParser(prog='evaluate', description=__doc__.splitlines()[0])
+    parser.add_argument('behaviour', choices=sorted(FAMILIES))
+    parser.add_argument('--family', default='all')
+    parser.add_argument('--n', type=int, default=DEFAULT_N, help='scenes per family')
+    parser.add_argument('--seed', type=int, default=1)
+    parser.add_argument('--jobs', type=int, default=DEFAULT_JOBS)
+    parser.add_argument('--out', default=None, help='default: artifacts/eval/BEHAVIOUR')
+    parser.add_argument('--method', default=None, help='also run with this method param')
+    parser.add_argument('--scenes', default=None, help='run the scene files in this folder')
+    args = parser.parse_args(argv)
+    families = FAMILIES[args.behaviour]
+    if args.family != 'all' and args.family not in families:
+        parser.error('--family %r: %s has %s (or all)' % (args.family, args.behaviour,
+                                                          ', '.join(sorted(families))))
+    if args.n < 1 or args.jobs < 1 or args.seed < 0:
+        parser.error('--n and --jobs must be >= 1, --seed >= 0')
+    if args.method is not None and args.behaviour not in METHODS_2017:
+        parser.error('%s has one method only' % args.behaviour)
+    if args.scenes is not None and not os.path.isdir(args.scenes):
+        parser.error('--scenes %s: no such folder' % args.scenes)
+    if args.out is None:
+        args.out = os.path.join('artifacts', 'eval', args.behaviour)
+    return args
+
+
+def jobs_for(args):
+    scenes_dir = os.path.join(args.out, 'scenes')
+    scene_jobs = []
+    if args.scenes is not None:
+        for task in sorted(glob.glob(os.path.join(args.scenes, '*' + TASK_SUFFIX))):
+            path = task[:-len(TASK_SUFFIX)] + WORLD_SUFFIX
+            scene_jobs.append((args.behaviour, None, args.seed, None, None, path))
+    else:
+        families = sorted(FAMILIES[args.behaviour]) if args.family == 'all' else [args.family]
+        for family in families:
+            scene_jobs += [(args.behaviour, family, args.seed, i, scenes_dir, None)
+                           for i in range(args.n)]
+    methods = [None] + ([args.method] if args.method else [])
+    return [(sj, m, args.seed) for m in methods for sj in scene_jobs]
+
+
+def evaluate(args, stream=sys.stderr):
+    """Run every job; returns the results (a list of run_scene dicts)."""
+    jobs = jobs_for(args)
+    os.makedirs(args.out, exist_ok=True)
+    results, start, last = [], time.monotonic(), 0.0
+    with multiprocessing.get_context('fork').Pool(args.jobs) as pool:
+        for result in pool.imap_unordered(_run_job, jobs):
+            results.append(result)
+            now = time.monotonic()
+            if now - last >= PROGRESS_EVERY_S or len(results) == len(jobs):
+                last = now
+                ok = sum(1 for r in results if r['success'])
+                stream.write('\revaluate %s: %d/%d scenes, %d succeeded, %.0f s' % (
+                    args.behaviour, len(results), len(jobs), ok, now - start))
+                stream.flush()
+    stream.write('\n')
+    return results
+
+
+def main(argv=None):
+    args = parse_args(sys.argv[1:] if argv is None else argv)
+    results = evaluate(args)
+    command = 'evaluate ' + ' '.join(sys.argv[1:] if argv is None else argv)
+    for r in results:
+        if not r['success'] and r['world']:
+            from warmup_project.sim.world import load_world
+            report.draw_failure(args.out, r, load_world(r['world']))
+    text = report.write_summary(args.out, args.behaviour, results, command)
+    sys.stdout.write(text)
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())

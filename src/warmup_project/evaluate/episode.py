@@ -1,0 +1,201 @@
+"""One scene, one run: build the behaviour in lockstep, run it, judge it.
+
+run_scene(scene, method=None, seed=0) returns a plain dict (JSON-ready):
+  name, behaviour, family, method, seed, success (bool), why (the failed criteria),
+  figures (the scorer's), extra (the family's own figures), path ([t, x, y] of the robot,
+  world frame, 5 Hz), person ([t, x, y]), sim_s, wall_s
+The success criteria (CRITERIA) are the targets of the evaluator's issue:
+  square     closure_error_m <= 0.05
+  wall       wall_within_band_fraction >= 0.95, no touch
+  person     person_within_band_fraction >= 0.90, no touch (fast walkers: the track kept,
+             in the band at the end of every pause)
+  obstacles  within 0.2 m of the goal at the end by ground truth, no touch, min clearance
+             >= 0.05 m
+  fsm        every press during PERSON_FOLLOW gives DRIVE_SQUARE then PERSON_FOLLOW again
+"""
+import math
+import time
+
+from warmup_project import score
+from warmup_project.controllers.base import PREEMPTED
+from warmup_project.controllers.drive_square import DriveSquare
+from warmup_project.controllers.obstacle_avoid import ObstacleAvoid
+from warmup_project.controllers.person_follow import PersonFollow
+from warmup_project.controllers.wall_follow import WallFollow
+from warmup_project.evaluate.lockstep import Lockstep, quiet_ros_logging
+from warmup_project.params import read_params
+
+SQUARE_CLOSURE_M = 0.05
+WALL_BAND_FRACTION = 0.95
+PERSON_BAND_FRACTION = 0.90
+GOAL_M = 0.2
+CLEARANCE_M = 0.05
+PATH_PERIOD_S = 0.2             # the path kept for the picture
+AFTER_DONE_S = 1.0              # the world runs on this long after a behaviour ends
+CONTROLLERS = {'square': DriveSquare, 'wall': WallFollow, 'person': PersonFollow,
+               'obstacles': ObstacleAvoid}
+# the original 2017 method of each behaviour that has one (its `method` param's value)
+METHODS_2017 = {'person': 'baseline', 'obstacles': 'baseline'}
+
+
+class _Recorder(object):
+    """A probe: the robot's true path and the person's, every PATH_PERIOD_S."""
+
+    def __init__(self):
+        self.path, self.person, self.next_s = [], [], 0.0
+
+    def __call__(self, runner):
+        t = runner.core.now_s
+        if t + 1e-9 < self.next_s:
+            return
+        self.next_s += PATH_PERIOD_S
+        pose = runner.core.robot.pose
+        self.path.append([round(t, 3), round(pose.x, 4), round(pose.y, 4)])
+        person = runner.core.person
+        if person is not None:
+            self.person.append([round(t, 3), round(person.x, 4), round(person.y, 4)])
+
+
+def score_config(scene, world):
+    fields = dict(scene.score)
+    fields.setdefault('task', 'any')
+    return score.ScoreConfig(segments=world.segments, obstacles=world.obstacles,
+                             start_pose=tuple(world.robot_start), **fields)
+
+
+def _events(scene):
+    out = []
+    for e in scene.events:
+        if e.get('press_bump'):
+            out.append((float(e['at_s']), lambda runner: runner.core.press_bump()))
+    return out
+
+
+def run_scene(scene, method=None, seed=0):
+    quiet_ros_logging()
+    world = scene.world()
+    params = dict(scene.params)
+    if method is not None:
+        if scene.behaviour not in METHODS_2017:
+            raise ValueError('%s has no other method' % scene.behaviour)
+        params['method'] = method
+    recorder = _Recorder()
+    runner = Lockstep(world, sim_params={'seed': seed}, duration_s=scene.duration_s,
+                      score_config=score_config(scene, world), events=_events(scene),
+                      probes=[recorder], params={'~' + k: v for k, v in params.items()})
+    start = time.perf_counter()
+    if scene.behaviour == 'fsm':
+        import smach
+        from warmup_project import fsm
+        quiet = lambda *args: None      # noqa: E731  (smach's loggers, for hundreds of runs)
+        smach.set_loggers(quiet, quiet, quiet, quiet)
+        machine = fsm.WarmupMachine(read_params(fsm.PARAMS, runner.io.get_param), io=runner.io)
+        runner.run(machine.run)
+    else:
+        controller = CONTROLLERS[scene.behaviour](io=runner.io)
+        outcome = runner.run(controller.run)
+        if outcome != PREEMPTED:
+            runner.advance_to(min(scene.duration_s, runner.now_s() + AFTER_DONE_S))
+    wall_s = time.perf_counter() - start
+    figures = runner.scorer.figures()
+    extra = {}
+    why = JUDGES[scene.behaviour](scene, figures, extra, runner, recorder)
+    return {'name': scene.name, 'behaviour': scene.behaviour, 'family': scene.family,
+            'method': method or 'default', 'seed': seed, 'success': not why, 'why': why,
+            'figures': figures, 'extra': extra, 'path': recorder.path,
+            'person': recorder.person, 'sim_s': round(runner.core.now_s, 3),
+            'wall_s': round(wall_s, 3), 'world': scene.world_path}
+
+
+# --- the judges: each returns the list of criteria not met ----------------------------------
+
+def _touch(figures):
+    return ['touched something %d times' % figures['touches']] if figures['touches'] else []
+
+
+def _judge_square(scene, f, extra, runner, rec):
+    c = f['closure_error_m']
+    if c is None or c > SQUARE_CLOSURE_M:
+        return ['closure %s m > %g m' % (c, SQUARE_CLOSURE_M)]
+    return []
+
+
+def _judge_wall(scene, f, extra, runner, rec):
+    why = _touch(f)
+    band = f['wall_within_band_fraction']
+    if band is None or band < WALL_BAND_FRACTION:
+        why.append('in band %s < %g' % (band, WALL_BAND_FRACTION))
+    return why
+
+
+def _judge_person(scene, f, extra, runner, rec):
+    why = _touch(f)
+    if scene.family == 'fast':
+        extra.update(_pause_figures(scene, f, rec))
+        if f['person_losses']:
+            why.append('lost the person %d times' % f['person_losses'])
+        if extra['pauses_closed'] < extra['pauses']:
+            why.append('closed the gap at %d of %d pauses' % (extra['pauses_closed'],
+                                                              extra['pauses']))
+        return why
+    band = f['person_within_band_fraction']
+    if band is None or band < PERSON_BAND_FRACTION:
+        why.append('in band %s < %g' % (band, PERSON_BAND_FRACTION))
+    return why
+
+
+def _pause_figures(scene, f, rec):
+    """Fast walkers: at the end of each pause (the person still for its last second), is the
+    robot in the band?"""
+    cfg = score.ScoreConfig()
+    band_hi = cfg.follow_m + cfg.band_m
+    still, closed, pauses = 0.0, 0, 0
+    robot = {p[0]: p for p in rec.path}
+    for a, b in zip(rec.person[:-1], rec.person[1:]):
+        moved = math.hypot(b[1] - a[1], b[2] - a[2])
+        if moved < 1e-3:
+            still += b[0] - a[0]
+            continue
+        if still >= 1.0 and a[0] in robot:
+            pauses += 1
+            r = robot[a[0]]
+            closed += math.hypot(r[1] - a[1], r[2] - a[2]) <= band_hi
+        still = 0.0
+    return {'pauses': pauses, 'pauses_closed': closed}
+
+
+def _judge_obstacles(scene, f, extra, runner, rec):
+    why = _touch(f)
+    final = f['final_goal_distance_m']
+    if final is None or final > GOAL_M:
+        why.append('ended %s m from the goal' % final)
+    if f['min_clearance_m'] is not None and f['min_clearance_m'] < CLEARANCE_M:
+        why.append('passed %.3f m from an obstacle' % f['min_clearance_m'])
+    shortest = scene.extra.get('shortest_path_m')
+    if shortest and f['path_length_m']:
+        extra['path_ratio'] = round(f['path_length_m'] / shortest, 3)
+    return why
+
+
+def _judge_fsm(scene, f, extra, runner, rec):
+    states = [(t, m.data) for t, m in runner.io.published.get('fsm/state', [])]
+    presses = [float(e['at_s']) for e in scene.events if e.get('press_bump')]
+    why, cycles = [], 0
+    for t in presses:
+        state_at = None
+        for ts, name in states:
+            if ts <= t:
+                state_at = name
+        if state_at != 'PERSON_FOLLOW':
+            continue                      # pressed during a square: ignored by design
+        after = [name for ts, name in states if ts > t]
+        if after[:2] == ['DRIVE_SQUARE', 'PERSON_FOLLOW']:
+            cycles += 1
+        else:
+            why.append('press at %.1f s: then %s' % (t, ' -> '.join(after[:2]) or 'nothing'))
+    extra.update(cycles=cycles, transitions=len(states))
+    return why
+
+
+JUDGES = {'square': _judge_square, 'wall': _judge_wall, 'person': _judge_person,
+          'obstacles': _judge_obstacles, 'fsm': _judge_fsm}

@@ -1,0 +1,340 @@
+"""The simulator's clock and messages, without the transport: the heart of neato_sim.
+
+SimCore owns the world, the robot, the laser, the person and the fault schedule. Each
+step() advances one tick and returns the messages due then as (topic, message) pairs,
+the same message objects the node publishes (built with genpy's Time, no rospy). The
+node (sim/node.py) publishes them and paces the ticks on the wall clock; the
+evaluator's lockstep runner (evaluate/lockstep.py) hands them straight to controllers'
+callbacks. What one does, the other does, to the message.
+
+Topics of step() (relative, as the node publishes them): odom, tf (a TransformStamped),
+sim/ground_truth, sim/contact, bump, accel, encoders, sim/person (with odometry, 20 Hz);
+scan, stable_scan, projected_stable_scan, sim/person_marker (with each scan, 5 Hz);
+sim/faults (on a change). `wanted`, a set of topic names, limits what is built (a
+PointCloud2 or a marker nobody reads costs time); None builds everything.
+tf_static (static_transforms()) is the node's to send when `statics_changed` is set.
+
+Commands: cmd_vel(v, w) and raw_vel(left, right) take any finite command and turn it into
+wheel speeds as the driver does (scaled down together past the wheels' limit); non-finite
+ones are refused. Each returns None or why it refused, for the caller to log.
+"""
+import math
+from collections import namedtuple
+
+import genpy
+import numpy as np
+from geometry_msgs.msg import PoseStamped, TransformStamped
+from nav_msgs.msg import Odometry
+from sensor_msgs.msg import LaserScan, PointCloud2, PointField
+from std_msgs.msg import Float32MultiArray, Int8MultiArray, String
+
+from warmup_project import markers, neato
+from warmup_project.geometry import Pose2D, compose, inverse, quaternion_from_yaw, to_parent_array
+from warmup_project.sim import faults as sim_faults
+from warmup_project.sim.laser import Laser
+from warmup_project.sim.person import Person
+from warmup_project.sim.robot import Robot, switches_for_bearing
+
+WORLD_FRAME = 'world'
+NS_PER_S = 1000000000
+ODOM_PERIOD_S = 0.05            # odom, tf, bump, accel, encoders, ground truth: 20 Hz
+SCAN_PERIOD_S = neato.SCAN_TIME_S
+PRESS_BUMP_S = 0.2
+SCAN_INTENSITY = 10.0
+POSE_COVARIANCE = 0.1           # the driver's, on x, y and z
+NO_RETURN_VALUES = {'zero': 0.0, 'inf': math.inf}
+WALL_HEIGHT_M = 0.4
+NOSE_WIDTH_M = 0.03
+FLOAT32_BYTES = 4
+
+Defaults = namedtuple('Defaults', 'seed noise no_return cmd_timeout_s tick_s faults')
+DEFAULTS = Defaults(seed=0, noise=True, no_return='zero', cmd_timeout_s=0.0, tick_s=0.01,
+                    faults=())
+
+
+def every(period_s, tick_s):
+    """Ticks between two messages of period_s (at least 1)."""
+    return max(1, int(period_s / tick_s + 1e-9))
+
+
+class SimCore(object):
+    """One simulated Neato in a world. params: a dict with DEFAULTS' keys (missing ones
+    take the default); world: a sim.world.World; log(level, text): 'info' or 'warn'."""
+
+    def __init__(self, params, world, log=None):
+        p = DEFAULTS._asdict()
+        p.update({k: v for k, v in params.items() if k in p})
+        self.p = p
+        self.world = world
+        self.log = log or (lambda level, text: None)
+        self.tick_s = p['tick_s']
+        self.tick_ns = int(round(self.tick_s * NS_PER_S))   # stamps from integers: no float drift
+        # spawn(3)'s first two children are spawn(2)'s: adding the fault stream changes no run
+        robot_seed, laser_seed, fault_seed = np.random.SeedSequence(p['seed']).spawn(3)
+        self.robot = Robot(world, np.random.default_rng(robot_seed), noise=p['noise'])
+        self.laser = Laser(np.random.default_rng(laser_seed), noise=p['noise'],
+                           no_return=NO_RETURN_VALUES[p['no_return']])
+        self.person = Person(world.person) if world.person is not None else None
+        self.ticks = 0
+        self.odom_every = every(ODOM_PERIOD_S, self.tick_s)
+        self.scan_every = every(SCAN_PERIOD_S, self.tick_s)
+        self.wheels_cmd = (0.0, 0.0)
+        self.last_cmd_s = 0.0
+        self.world_to_odom = world.robot_start
+        self.faults = sim_faults.FaultSchedule(p['faults'])
+        self.fault_rng = np.random.default_rng(fault_seed)
+        self.back_ticks = 0             # how far clock_back faults moved the published clock
+        self.pause_wall_s = 0.0         # a clock_stop fault waiting to pause the loop
+        self.statics_changed = True     # tf_static is due (world -> odom moved)
+        self.legs = None
+
+    @property
+    def now_s(self):
+        return self.ticks * self.tick_s
+
+    def stamp(self):
+        """Published sim time now, exact to the nanosecond."""
+        ns = (self.ticks - self.back_ticks) * self.tick_ns
+        return genpy.Time(ns // NS_PER_S, ns % NS_PER_S)
+
+    def published_s(self):
+        """Published sim time now, s (behind now_s after a clock_back fault)."""
+        return (self.ticks - self.back_ticks) * self.tick_s
+
+    # --- commands and services -----------------------------------------------------------
+
+    def cmd_vel(self, linear_mps, angular_radps):
+        if not (math.isfinite(linear_mps) and math.isfinite(angular_radps)):
+            return ('refused cmd_vel linear.x=%r angular.z=%r (want finite values)'
+                    % (linear_mps, angular_radps))
+        self.set_wheels(*neato.wheel_speeds(linear_mps, angular_radps))
+        return None
+
+    def raw_vel(self, wheels):
+        if len(wheels) != 2 or not all(math.isfinite(x) for x in wheels):
+            return 'refused raw_vel %r (want 2 finite wheel speeds, m/s)' % (list(wheels),)
+        self.set_wheels(*neato.wheel_speeds(*neato.body_twist(*wheels)))
+        return None
+
+    def set_wheels(self, left_mps, right_mps):
+        self.wheels_cmd = (left_mps, right_mps)
+        self.last_cmd_s = self.now_s
+
+    def fault_command(self, text):
+        """A sim/fault command; raises sim_faults.FaultError for one it cannot read."""
+        fault = self.faults.command(self.now_s, text)
+        if fault == sim_faults.CLEAR:
+            self.log('info', 'neato_sim: every fault cleared at %.2f s' % self.now_s)
+
+    def reset_odom(self):
+        self.robot.reset_odom()
+        self.world_to_odom = self.robot.pose    # odom's origin is where the robot is now
+        self.statics_changed = True
+
+    def set_odom(self, odom_pose):
+        """Move the odometry pose (a jump of the odometry frame); world -> odom follows."""
+        self.robot.odom_pose = Pose2D(*odom_pose)
+        self.world_to_odom = compose(self.robot.pose, inverse(self.robot.odom_pose))
+        self.statics_changed = True
+
+    def reset(self):
+        self.robot.reset()
+        self.wheels_cmd = (0.0, 0.0)
+        if self.person is not None:
+            self.person.reset()
+        self.world_to_odom = self.world.robot_start
+        self.statics_changed = True
+
+    def press_bump(self):
+        self.robot.press_front(PRESS_BUMP_S)
+        return 'front switches closed for %.1f s' % PRESS_BUMP_S
+
+    # --- one tick --------------------------------------------------------------------------
+
+    def step(self, wanted=None):
+        """One tick: command, person, robot; returns the (topic, message) pairs now due."""
+        self.apply_fault_events(self.faults.update(self.now_s))
+        timeout = self.p['cmd_timeout_s']
+        if timeout > 0.0 and self.now_s - self.last_cmd_s > timeout:
+            self.wheels_cmd = (0.0, 0.0)
+        self.robot.command_wheels(*self.wheels_cmd)
+        legs = None
+        if self.person is not None:
+            self.person.step(self.tick_s, self.robot.pose[:2], self.robot.radius_m)
+            legs = self.person.legs()
+        self.legs = legs
+        self.robot.step(self.tick_s, legs)
+        self.ticks += 1
+        out = []
+        stamp = self.stamp()
+        if self.ticks % self.odom_every == 0:
+            self.odometry_messages(stamp, out, wanted)
+        if self.ticks % self.scan_every == 0:
+            self.scan_messages(stamp, legs, out, wanted)
+        if self.faults.changed:
+            self.faults.changed = False
+            out.append(('sim/faults', String(data=self.faults.describe())))
+        return out
+
+    def apply_fault_events(self, started):
+        """The one-shot faults that started this tick."""
+        for f in started:
+            self.log('info', 'neato_sim: fault started at %.2f s: %s' % (self.now_s, f.describe()))
+            if f.name == 'odom_reset':
+                self.reset_odom()
+            elif f.name == 'odom_jump':
+                self.set_odom(sim_faults.jumped_pose(self.robot.odom_pose, f.arg))
+            elif f.name == 'clock_back':
+                self.back_ticks += sim_faults.clock_back_ticks(f, self.ticks - self.back_ticks,
+                                                               self.tick_s)
+            elif f.name == 'clock_stop':
+                self.pause_wall_s = f.duration_s
+
+    # --- outgoing messages: the one place where sensor data leaves the simulator ------------
+
+    def odometry_messages(self, stamp, out, wanted=None):
+        def want(topic):
+            return wanted is None or topic in wanted
+        r = self.robot
+        (x, y, q), _ = sim_faults.odom_message_fields(self.faults, self.now_s, r.odom_pose)
+        if want('odom'):
+            odom = odometry_msg(stamp, neato.ODOM_FRAME, (x, y, r.odom_pose.yaw),
+                                r.odom_twist_mps_radps, POSE_COVARIANCE)
+            o = odom.pose.pose.orientation
+            o.x, o.y, o.z, o.w = q
+            out.append(('odom', odom))
+        # a bad quaternion goes out on odom only: tf2 would refuse it (TF carries the pose)
+        if want('tf'):
+            out.append(('tf', transform_msg(stamp, neato.ODOM_FRAME, neato.BASE_FRAME,
+                                            (x, y, r.odom_pose.yaw))))
+        if want('sim/ground_truth'):
+            out.append(('sim/ground_truth', odometry_msg(stamp, WORLD_FRAME, r.pose,
+                                                         r.twist_mps_radps, 0.0)))
+        if want('sim/contact'):
+            out.append(('sim/contact', Int8MultiArray(data=touching_switches(r.contacts))))
+        if want('bump'):
+            bump = sim_faults.corrupt_bump(self.faults, self.now_s, r.bump)
+            out.append(('bump', Int8MultiArray(data=[int(s) for s in bump])))
+        if want('accel'):
+            out.append(('accel', Float32MultiArray(data=list(r.accel_g))))
+        if want('encoders'):
+            out.append(('encoders', Float32MultiArray(data=list(r.encoders_m))))
+        if self.person is not None and want('sim/person'):
+            msg = PoseStamped()
+            msg.header.stamp, msg.header.frame_id = stamp, WORLD_FRAME
+            msg.pose.position.x, msg.pose.position.y = self.person.x, self.person.y
+            set_quaternion(msg.pose.orientation, self.person.heading_rad)
+            out.append(('sim/person', msg))
+
+    def scan_messages(self, stamp, legs, out, wanted=None):
+        def want(topic):
+            return wanted is None or topic in wanted
+        if want('scan') or want('stable_scan') or want('projected_stable_scan'):
+            true_ranges = self.laser.scan(self.world, self.robot.pose, legs)
+            scan_out = sim_faults.corrupt_scan(self.faults, true_ranges,
+                                               neato.SCAN_ANGLE_MIN_RAD, neato.SCAN_INCREMENT_RAD,
+                                               neato.LASER_FRAME, self.laser.no_return,
+                                               self.fault_rng)
+            if scan_out is not None:        # None: laser_frozen, nothing goes out
+                scan = LaserScan()
+                scan.header.stamp, scan.header.frame_id = stamp, scan_out.frame_id
+                scan.angle_min, scan.angle_max = scan_out.angle_min, scan_out.angle_max
+                scan.angle_increment = scan_out.angle_increment
+                scan.scan_time = neato.SCAN_TIME_S
+                scan.range_min, scan.range_max = neato.SCAN_RANGE_MIN_M, neato.SCAN_RANGE_MAX_M
+                scan.ranges = scan_out.ranges.tolist()
+                scan.intensities = [SCAN_INTENSITY] * len(scan.ranges)
+                out.append(('scan', scan))
+                out.append(('stable_scan', scan))
+                if want('projected_stable_scan'):
+                    out.append(('projected_stable_scan', self.projected(stamp, scan_out)))
+        if self.person is not None and want('sim/person_marker'):
+            out.append(('sim/person_marker', self.person_marker(stamp, legs)))
+
+    def projected(self, stamp, scan_out):
+        """The scan's returns (a faults.ScanOut) as a PointCloud2 in odom, through odometry."""
+        points = neato.scan_to_points(scan_out.ranges, scan_out.angle_min,
+                                      scan_out.angle_increment)
+        xyz = np.zeros((len(points), 3), dtype=np.float32)
+        xyz[:, :2] = to_parent_array(self.robot.odom_pose, points.xy)
+        xyz[:, 2] = neato.LASER_Z_M
+        cloud = PointCloud2()
+        cloud.header.stamp, cloud.header.frame_id = stamp, neato.ODOM_FRAME
+        cloud.height, cloud.width = 1, len(xyz)
+        cloud.fields = [PointField(name=n, offset=FLOAT32_BYTES * i,
+                                   datatype=PointField.FLOAT32, count=1)
+                        for i, n in enumerate('xyz')]
+        cloud.is_bigendian, cloud.is_dense = False, True
+        cloud.point_step = 3 * FLOAT32_BYTES
+        cloud.row_step = cloud.point_step * len(xyz)
+        cloud.data = xyz.tobytes()
+        return cloud
+
+    def static_transforms(self):
+        """base_link -> base_laser_link and world -> odom (tf_static keeps one message)."""
+        self.statics_changed = False
+        stamp = self.stamp()
+        laser = transform_msg(stamp, neato.BASE_FRAME, neato.LASER_FRAME, neato.LASER_POSE)
+        laser.transform.translation.z = neato.LASER_Z_M
+        return [laser, transform_msg(stamp, WORLD_FRAME, neato.ODOM_FRAME, self.world_to_odom)]
+
+    # --- markers -----------------------------------------------------------------------------
+
+    def world_markers(self):
+        segments = [((x1, y1), (x2, y2)) for x1, y1, x2, y2 in self.world.segments]
+        out = []
+        if segments:
+            out.append(markers.line_list('walls', 0, WORLD_FRAME, segments, color='grey'))
+        out += [markers.cylinder('obstacles', i, WORLD_FRAME, (x, y), r, height_m=WALL_HEIGHT_M,
+                                 color='orange')
+                for i, (x, y, r) in enumerate(self.world.obstacles)]
+        body = markers.cylinder('robot', 0, neato.BASE_FRAME, (0.0, 0.0), neato.ROBOT_RADIUS_M,
+                                height_m=neato.LASER_Z_M, color='blue')
+        nose = markers.arrow('robot', 1, neato.BASE_FRAME, (0.0, 0.0),
+                             (neato.ROBOT_RADIUS_M, 0.0), color='white')
+        nose.scale.x = nose.scale.y = nose.scale.z = NOSE_WIDTH_M
+        nose.pose.position.z = neato.LASER_Z_M      # on top of the body
+        for m in (body, nose):
+            m.frame_locked = True                   # drawn where the robot is in TF
+        return markers.array(out + [body, nose])
+
+    def person_marker(self, stamp, legs):
+        return markers.points('person', 0, WORLD_FRAME, [(x, y) for x, y, _ in legs],
+                              color='green', size_m=2.0 * self.person.config.leg_radius_m,
+                              stamp=stamp)
+
+
+def touching_switches(contact_bearings):
+    """[leftFront, leftSide, rightFront, rightSide] closed by the body touching something (no
+    injected fault, no sim/press_bump tap)."""
+    closed = [0, 0, 0, 0]
+    for bearing in contact_bearings:
+        for i, s in enumerate(switches_for_bearing(bearing)):
+            closed[i] = closed[i] or int(s)
+    return closed
+
+
+def set_quaternion(q, yaw_rad):
+    q.x, q.y, q.z, q.w = quaternion_from_yaw(yaw_rad)
+
+
+def odometry_msg(stamp, frame, pose, twist, covariance):
+    msg = Odometry()
+    msg.header.stamp, msg.header.frame_id = stamp, frame
+    msg.child_frame_id = neato.BASE_FRAME
+    msg.pose.pose.position.x, msg.pose.pose.position.y = pose[0], pose[1]
+    set_quaternion(msg.pose.pose.orientation, pose[2])
+    if covariance:
+        cov = [0.0] * 36
+        cov[0] = cov[7] = cov[14] = covariance
+        msg.pose.covariance = cov
+    msg.twist.twist.linear.x, msg.twist.twist.angular.z = twist
+    return msg
+
+
+def transform_msg(stamp, parent, child, pose):
+    t = TransformStamped()
+    t.header.stamp, t.header.frame_id, t.child_frame_id = stamp, parent, child
+    t.transform.translation.x, t.transform.translation.y = pose[0], pose[1]
+    set_quaternion(t.transform.rotation, pose[2])
+    return t
