@@ -151,3 +151,78 @@ class PoseHistory(object):
         u = (stamp_s - t0) / (t1 - t0) if t1 > t0 else 1.0
         return Pose2D(a.x + u * (b.x - a.x), a.y + u * (b.y - a.y),
                       wrap_angle(a.yaw + u * angle_diff(b.yaw, a.yaw)))
+
+
+ODOM_CHILD_FRAMES = ('base_link', 'base_footprint')  # the Neato's (and the 2020 Gazebo's)
+ODOM_PARENT_FRAMES = ('odom',)     # the odometry frame of both drivers
+SOURCE_CONFIRM_S = 0.5             # a jumped pose is a new timeline (a reset) only when poses
+                                   # agreeing with it, and none continuing the old one, keep
+                                   # coming for this long: another robot's /odom interleaved
+                                   # with ours (at 7 to 20 Hz) always sends one sooner
+
+
+class OdomSourceFilter(object):
+    """Which /odom messages are this robot's: a second robot's on the same topic is dropped.
+
+    A message is accepted when its frames are the odometry's (frame_id in parent_frames,
+    child_frame_id in child_frames; empty ids are taken as the defaults), and its pose
+    continues the accepted ones (moved at most max_speed_mps, turned at most max_turn_radps
+    since the last, plus the slack). A pose that does not is held as a candidate jump: a
+    reset of our odometry is accepted once poses continuing it (the same speed limits) have
+    come for SOURCE_CONFIRM_S with no pose continuing the old timeline in
+    between; a pose that continues the old timeline drops the candidates (they were another
+    robot's, or spikes). Pure; poses are Pose2D or (x, y, yaw).
+
+        source = OdomSourceFilter()
+        if source.accept(t_s, pose, msg.child_frame_id, msg.header.frame_id):
+            use(pose)
+    """
+
+    def __init__(self, child_frames=ODOM_CHILD_FRAMES, parent_frames=ODOM_PARENT_FRAMES,
+                 max_speed_mps=MAX_SPEED_MPS, max_turn_radps=MAX_TURN_RADPS,
+                 confirm_s=SOURCE_CONFIRM_S):
+        self.child_frames = tuple(f.lstrip('/') for f in child_frames)
+        self.parent_frames = tuple(f.lstrip('/') for f in parent_frames)
+        self.max_speed_mps, self.max_turn_radps = max_speed_mps, max_turn_radps
+        self.confirm_s = confirm_s
+        self.reset()
+
+    def reset(self):
+        self.last = None            # (t, pose) of the last accepted message
+        self.pending = []           # (t, pose) of consecutive jumped poses agreeing
+        self.rejected = 0           # messages dropped, for a diagnostic
+
+    def _frames_ok(self, child_frame_id, frame_id):
+        child = (child_frame_id or '').lstrip('/') or self.child_frames[0]
+        parent = (frame_id or '').lstrip('/') or self.parent_frames[0]
+        return child in self.child_frames and parent in self.parent_frames
+
+    def _continues(self, a, b, dt_s):
+        dt_s = max(dt_s, 0.0)
+        return (math.hypot(b[0] - a[0], b[1] - a[1]) <= SLACK_M + self.max_speed_mps * dt_s
+                and abs(angle_diff(b[2], a[2])) <= SLACK_RAD + self.max_turn_radps * dt_s)
+
+    def accept(self, t_s, pose, child_frame_id='', frame_id=''):
+        """True when this message is this robot's odometry (and it becomes the last one)."""
+        if not self._frames_ok(child_frame_id, frame_id) or not all(
+                math.isfinite(v) for v in pose[:3]):
+            self.rejected += 1
+            return False
+        pose = tuple(float(v) for v in pose[:3])
+        if self.last is None or t_s < self.last[0]:
+            self.last, self.pending = (t_s, pose), []      # the first, or a replay restarted
+            return True
+        if self._continues(self.last[1], pose, t_s - self.last[0]):
+            self.pending = []
+            self.last = (t_s, pose)
+            return True
+        if self.pending and not self._continues(self.pending[-1][1], pose,
+                                                t_s - self.pending[-1][0]):
+            self.pending = []       # jumping about: judge again from this one
+        self.pending.append((t_s, pose))
+        if self.pending[-1][0] - self.pending[0][0] >= self.confirm_s:
+            self.pending = []       # the old timeline stopped, this one went on: a reset
+            self.last = (t_s, pose)
+            return True
+        self.rejected += 1
+        return False

@@ -1,0 +1,351 @@
+"""The person tracker: leg candidates, judged by motion against the background, one gated track.
+
+    tracker = PersonTracker()
+    person = tracker.update(scan_xy, time_s, odom_pose)   # -> PersonEstimate or None
+
+scan_xy is an (N, 2) array of points in base_link (neato.Scan.xy), time_s the scan's time,
+odom_pose the robot's Pose2D in odom at that time (optional: without it the robot is taken
+to stand still). The estimate is in base_link.
+
+  1. candidates: perception.legs.detect (walls out, clusters, leg pairs, wide clusters, lone
+     legs down to a single point);
+  2. motion: every candidate's points are judged against a short odometry-registered memory
+     of the scans before (perception.background): *static* when most of its points were
+     there seconds ago and none was seen through, *moving* when some were seen through (the
+     place was empty a moment ago). A wall end, a table or a chair is static; a walking
+     person is moving, and a person who stops while tracked stays out of the memory;
+  3. the track: an alpha-beta filter in odom, continued by the candidate nearest its
+     prediction within gate_m (the gate grows with the time unseen; a lone leg counts
+     LEG_ONLY_PENALTY_M further, a static candidate STATIC_PENALTY_M further). A track that
+     has been matched to moving candidates MOVING_MATCHES times is a *person*: from then on
+     a static candidate does not continue it, and its points are kept out of the memory.
+     Unmatched, it coasts on its prediction for coast_s, keeping its velocity COAST_HOLD_S,
+     then fading it, and never further from where it was last seen than a walk
+     (COAST_WALK_MPS for the time unseen); then it is lost (None). Time with no scan at all
+     (a blind, frozen or refused laser: scans more than OUTAGE_GAP_S apart) is not counted
+     in coast_s, up to OUTAGE_MAX_S of it;
+  4. a new track: every candidate in the acquisition window that is not static and either
+     well seen (strong) or moving starts a tentative track, the nearest to the robot first
+     (up to MAX_TENTATIVE); one seen in confirm_scans scans, CONFIRM_STRONG of them strong or
+     moving, becomes the track: a moving one before a still one, then the nearest to the
+     robot. While the track has not shown itself a person, tentative tracks are still
+     followed, and a moving one that is confirmed takes its place (furniture loses to a
+     person). For REACQUIRE_S after a loss, candidates near where the person was last seen
+     (REACQUIRE_M plus a REACQUIRE_WALK_MPS walk since, at most REACQUIRE_MAX_M) may start
+     one outside the window too. An odometry jump or time going backwards drops the track.
+
+Known limit: a person standing still from before the robot first sees them is as still as
+the furniture; they are taken by shape (a pair of legs) until they move.
+"""
+import math
+
+import numpy as np
+
+from warmup_project.geometry import to_local, to_parent, to_parent_array, wrap_angle
+from warmup_project.perception.background import StaticBackground
+from warmup_project.perception.legs import (COAST, CLUSTER_GAP_M, LEG, MAX_PERSON_SPEED_MPS,
+                                            MIN_RANGE_M, PAIR_MAX_M, PersonEstimate, detect)
+from warmup_project.perception.wall_runs import SENSOR_XY
+
+GATE_M = 0.35                       # a candidate this close to the prediction continues the track
+GATE_GROWTH_MPS = 0.3               # the gate grows by this per second unseen
+COAST_S = 1.0                       # keep the track this long with no match, then lose it
+ODOM_JUMP_M = 0.5                   # the odometry moved this far between two scans: it was
+ODOM_JUMP_RAD = 1.0                 # reset (or it jumped), and the track cannot be trusted
+COAST_HOLD_S = 0.6                  # a track unseen this long keeps its velocity (missing beams
+                                    # hide a walking person for a scan or two: fading at once
+                                    # made the follower trail a walker by 6 cm)...
+COAST_VELOCITY_TAU_S = 0.5          # ...then the velocity fades with this time constant
+COAST_WALK_MPS = 0.5                # unseen, the estimate stays within this walk of where the
+                                    # person was last seen: a person followed indoors walks
+                                    # at about this (the robot follows at most 0.3 m/s), and a
+                                    # velocity made of leg-to-leg hops must not carry it off
+OUTAGE_GAP_S = 0.5                  # scans further apart than this: the laser was out (blind,
+                                    # frozen, refused) for the rest of the gap, and time with no
+                                    # scan at all does not count against a track: it coasts on...
+OUTAGE_MAX_S = 4.0                  # ...but for this much outage at most: after a longer one
+                                    # the person may be anywhere, and a new track must be
+                                    # confirmed (near where they were last seen, or in front)
+MAX_TENTATIVE = 5                   # tentative tracks kept while looking for a person
+CONFIRM_SCANS = 3                   # scans a tentative track is seen in (each within coast_s
+                                    # of the last) before it is reported...
+CONFIRM_STRONG = 2                  # ...of which this many with a strong or moving match
+ALPHA = 0.6                         # position gain of the alpha-beta filter
+BETA = 0.15                         # velocity gain
+LEG_ONLY_PENALTY_M = 0.10           # a lone leg counts as this much further than a person
+STATIC_PENALTY_M = 0.30             # a static candidate counts as this much further
+STATIC_SHARE = 0.5                  # a candidate is static when this share of its points is...
+MOVING_SHARE = 0.25                 # ...and moving when this share was seen through
+PERSON_RADIUS_M = 0.3              # a person's legs lie this near their centre (legs apart)
+STEP_M = 0.3                        # a track that has gone this far from where it started, on
+                                    # things that are not background, has walked
+LEG_GATE_M = PAIR_MAX_M / 2.0       # a track last seen on a lone leg: its gate grows by this
+MOVING_MATCHES = 2                  # a track matched to moving candidates this often is a person
+REACQUIRE_M = 1.0                   # a lost person is looked for this near where last seen,
+REACQUIRE_WALK_MPS = 0.3            # ...plus as far as they can have walked since (a walk),
+REACQUIRE_MAX_M = 2.5               # ...at most this far...
+REACQUIRE_S = 5.0                   # ...for this long after the loss, also outside the
+                                    # acquisition window
+ACQUIRE_BEARING_RAD = math.radians(60.0)   # a new track starts within this of the front...
+ACQUIRE_RANGE_M = 2.5               # ...and this near
+
+
+class _Track(object):
+    """One track in odom: an alpha-beta filter on position and velocity."""
+
+    def __init__(self, z, time_s, kind, strong, moving=False):
+        self.p = np.array(z, dtype=float)
+        self.v = np.zeros(2)
+        self.seen_p = self.p.copy()  # where it was last matched
+        self.last_seen_s = time_s
+        self.outage_s = 0.0         # of the time since last_seen_s, how long there was no scan
+        self.matches = 1
+        self.strong_matches = 1 if strong or moving else 0
+        self.moving_matches = 1 if moving else 0
+        self.kind = kind
+        self.matched = None         # index of the candidate matched in the last scan
+        self.start_p = self.p.copy()  # where it started
+
+    @property
+    def person(self):
+        """True once it has moved like a person (MOVING_MATCHES moving matches)."""
+        return self.moving_matches >= MOVING_MATCHES
+
+    def predicted(self, dt):
+        return self.p + self.v * dt
+
+    def correct(self, z, dt, alpha, beta):
+        pred = self.predicted(dt)
+        r = np.asarray(z, dtype=float) - pred
+        self.p = pred + alpha * r
+        if dt > 0.0:
+            self.v = self.v + (beta / dt) * r
+            speed = float(np.hypot(*self.v))
+            if speed > MAX_PERSON_SPEED_MPS:
+                self.v *= MAX_PERSON_SPEED_MPS / speed
+
+    def looked_for_s(self, time_s):
+        """How long the track has been looked for in scans and not found."""
+        return time_s - self.last_seen_s - self.outage_s
+
+    def coast(self, dt, unseen_s, since_seen_s):
+        """Move on the prediction by dt; unseen_s: time looked for and not found, this step
+        included. The velocity is kept for COAST_HOLD_S of that, then fades; the position
+        stays within a COAST_WALK_MPS walk (for since_seen_s, outages included) of where it
+        was last seen."""
+        self.p = self.predicted(dt)
+        away = self.p - self.seen_p
+        reach = COAST_WALK_MPS * max(since_seen_s, 0.0)
+        dist = float(np.hypot(*away))
+        if dist > reach:
+            self.p = self.seen_p + away * (reach / dist)
+        fading_s = min(dt, unseen_s - COAST_HOLD_S)
+        if fading_s > 0.0:
+            self.v = self.v * math.exp(-fading_s / COAST_VELOCITY_TAU_S)
+
+
+class PersonTracker(object):
+    """Leg candidates judged by motion, walls out, one gated track that coasts briefly.
+
+    update(scan_xy, time_s, odom_pose=None) -> PersonEstimate in base_link, or None before
+    a track is confirmed and once it is lost. Give odom_pose always or never.
+    predict(time_s, odom_pose) -> the track between scans, seen from odom_pose.
+    After update: .candidates (this scan's, base_link), .static and .moving (bool per
+    candidate), .walls, .track_odom (x, y) or None.
+    """
+
+    def __init__(self, gate_m=GATE_M, coast_s=COAST_S, confirm_scans=CONFIRM_SCANS,
+                 acquire_bearing_rad=ACQUIRE_BEARING_RAD, acquire_range_m=ACQUIRE_RANGE_M,
+                 min_range_m=MIN_RANGE_M, alpha=ALPHA, beta=BETA, cluster_gap_m=CLUSTER_GAP_M):
+        self.gate_m, self.coast_s, self.confirm_scans = gate_m, coast_s, confirm_scans
+        self.acquire_bearing_rad, self.acquire_range_m = acquire_bearing_rad, acquire_range_m
+        self.min_range_m, self.alpha, self.beta = min_range_m, alpha, beta
+        self.cluster_gap_m = cluster_gap_m
+        self.background = StaticBackground()
+        self.reset()
+
+    def reset(self):
+        """Forget the track, the tentative ones and the background."""
+        self.track = None           # the confirmed _Track
+        self.tentative = []         # _Tracks not confirmed yet
+        self.lost = None            # (odom xy, time last seen, time lost) of the lost track
+        self.last_time_s = None
+        self.last_pose = None
+        self.candidates = []
+        self.static, self.moving = [], []
+        self.walls = []
+        self.estimate = None
+        self.background.reset()
+
+    def reset_track(self):
+        self.track = None
+        self.tentative = []
+        self.lost = None
+
+    @property
+    def track_odom(self):
+        t = self.track
+        return None if t is None else (float(t.p[0]), float(t.p[1]))
+
+    def update(self, scan_xy, time_s, odom_pose=None):
+        pose = tuple(odom_pose) if odom_pose is not None else (0.0, 0.0, 0.0)
+        if self.last_time_s is not None and time_s < self.last_time_s:
+            self.reset()            # time went backwards: a replay or a sim reset
+        if self.last_pose is not None and (
+                math.hypot(pose[0] - self.last_pose[0], pose[1] - self.last_pose[1]) > ODOM_JUMP_M
+                or abs(wrap_angle(pose[2] - self.last_pose[2])) > ODOM_JUMP_RAD):
+            self.reset_track()      # the odometry was reset or jumped: the track is lost
+            self.background.reset()
+        self.last_pose = pose
+        dt = 0.0 if self.last_time_s is None else time_s - self.last_time_s
+        self.last_time_s = time_s
+        outage_s = max(0.0, dt - OUTAGE_GAP_S)
+        for t in ([self.track] if self.track is not None else []) + self.tentative:
+            t.outage_s += min(outage_s, max(0.0, OUTAGE_MAX_S - t.outage_s))
+        cands, self.walls, _, xy = detect(scan_xy, self.cluster_gap_m)
+        cands = [c for c in cands if math.hypot(c.x_m, c.y_m) >= self.min_range_m]
+        self.candidates = cands
+        self._judge(cands, pose, time_s)
+        odom = [(c, np.array(to_parent(pose, (c.x_m, c.y_m))), s, m)
+                for c, s, m in zip(cands, self.static, self.moving)]
+        used = set()
+        if self.track is not None:
+            if not self._step(self.track, odom, time_s, dt, used):
+                self.lost = (self.track.seen_p.copy(), self.track.last_seen_s, time_s)
+                self.track = None
+        if self.track is None or not self.track.person:
+            self._acquire(odom, pose, time_s, dt, used)
+        self._remember(xy, pose, time_s)
+        if self.track is None:
+            self.estimate = None
+            return None
+        self.estimate = self._local(self.track.p, pose, time_s)
+        return self.estimate
+
+    def predict(self, time_s, odom_pose=None):
+        """The track between scans: its position predicted to time_s (no later than coast_s
+        after the last scan), in the base_link of odom_pose; None when there is no track."""
+        if self.track is None or self.last_time_s is None:
+            return None
+        pose = odom_pose if odom_pose is not None else (0.0, 0.0, 0.0)
+        ahead = min(max(0.0, time_s - self.last_time_s), self.coast_s)
+        return self._local(self.track.predicted(ahead), pose, time_s)
+
+    # --- steps ------------------------------------------------------------------------
+
+    def _judge(self, cands, pose, time_s):
+        """self.static, self.moving: each candidate against the background memory."""
+        self.static, self.moving = [], []
+        if not cands:
+            return
+        pts = np.vstack([c.xy for c in cands])
+        static, moving = self.background.evidence(time_s, to_parent_array(pose, pts))
+        i = 0
+        for c in cands:
+            k = len(c.xy)
+            s, m = float(np.mean(static[i:i + k])), float(np.mean(moving[i:i + k]))
+            self.moving.append(m >= MOVING_SHARE)
+            self.static.append(s >= STATIC_SHARE and m < MOVING_SHARE)
+            i += k
+
+    def _remember(self, xy, pose, time_s):
+        """Add this scan to the background, without the points of a person being tracked."""
+        pts = to_parent_array(pose, xy)
+        exclude = None
+        t = self.track
+        if t is not None and t.person and t.matched is not None and len(pts):
+            exclude = np.hypot(pts[:, 0] - t.p[0], pts[:, 1] - t.p[1]) <= PERSON_RADIUS_M
+        self.background.add(time_s, to_parent(pose, SENSOR_XY), pts, exclude)
+
+    def _step(self, track, cands, time_s, dt, used):
+        """Match track to the cheapest candidate in its gate (and correct it), or coast it.
+        Returns False once it has gone unseen longer than coast_s."""
+        pred = track.predicted(dt)
+        gate = self.gate_m + GATE_GROWTH_MPS * (time_s - track.last_seen_s)
+        if track.kind == LEG:
+            gate += LEG_GATE_M      # on one leg, the person's centre may be half a stride off
+        best, best_cost = None, None
+        for i, (c, z, static, moving) in enumerate(cands):
+            if i in used or (static and track.person):
+                continue
+            d = float(np.hypot(*(z - pred)))
+            if d > gate:
+                continue
+            cost = d + (LEG_ONLY_PENALTY_M if c.kind == LEG else 0.0) + \
+                (STATIC_PENALTY_M if static else 0.0)
+            if best_cost is None or cost < best_cost:
+                best, best_cost = i, cost
+        track.matched = best
+        if best is None:
+            if track.looked_for_s(time_s) > self.coast_s:
+                return False
+            track.coast(dt, track.looked_for_s(time_s), time_s - track.last_seen_s)
+            track.kind = COAST
+            return True
+        c, z, static, moving = cands[best]
+        track.correct(z, dt, self.alpha, self.beta)
+        track.last_seen_s = time_s
+        track.seen_p = track.p.copy()
+        track.outage_s = 0.0
+        track.kind = c.kind
+        track.matches += 1
+        # moving: seen through, or walked a step from where it started on things that are
+        # not background
+        walked = not static and float(np.hypot(*(track.p - track.start_p))) >= STEP_M
+        track.strong_matches += 1 if c.strong or moving else 0
+        track.moving_matches += 1 if moving or walked else 0
+        used.add(best)
+        return True
+
+    def _startable(self, c, z, static, moving, pose, time_s):
+        if static or not (c.strong or moving):
+            return False
+        r, b = math.hypot(c.x_m, c.y_m), math.atan2(c.y_m, c.x_m)
+        if abs(wrap_angle(b)) <= self.acquire_bearing_rad and r <= self.acquire_range_m:
+            return True
+        lost = self.lost
+        return lost is not None and time_s - lost[2] <= REACQUIRE_S and \
+            float(np.hypot(*(z - lost[0]))) <= min(
+                REACQUIRE_MAX_M, REACQUIRE_M + REACQUIRE_WALK_MPS * (time_s - lost[1]))
+
+    def _acquire(self, cands, pose, time_s, dt, used):
+        """Carry the tentative tracks on; start one on each new candidate that may start one,
+        nearest first; confirm one seen in confirm_scans scans, CONFIRM_STRONG times strong
+        or moving: a moving one first, then the nearest. A confirmed moving one replaces a
+        track that has not shown itself a person."""
+        self.tentative = [t for t in self.tentative if self._step(t, cands, time_s, dt, used)]
+        order = sorted(range(len(cands)), key=lambda i: math.hypot(cands[i][0].x_m,
+                                                                   cands[i][0].y_m))
+        for i in order:
+            c, z, static, moving = cands[i]
+            if i in used or len(self.tentative) >= MAX_TENTATIVE or \
+                    not self._startable(c, z, static, moving, pose, time_s):
+                continue
+            if self.track is not None and float(np.hypot(*(z - self.track.p))) <= self.gate_m:
+                continue
+            if any(float(np.hypot(*(z - t.p))) <= self.gate_m for t in self.tentative):
+                continue
+            self.tentative.append(_Track(z, time_s, c.kind, c.strong, moving))
+            used.add(i)
+        ready = [t for t in self.tentative if t.matches >= self.confirm_scans
+                 and t.strong_matches >= CONFIRM_STRONG]
+        if self.track is not None:
+            ready = [t for t in ready if t.person]
+        if ready:
+            here = np.array(pose[:2])
+            self.track = min(ready, key=lambda t: (not t.person,
+                                                   float(np.hypot(*(t.p - here)))))
+            self.tentative = [t for t in self.tentative if t is not self.track]
+            if self.track.person:
+                self.tentative = []
+            self.lost = None
+
+    def _local(self, p_odom, pose, time_s):
+        t = self.track
+        local = to_local(pose, p_odom)
+        c, s = math.cos(pose[2]), math.sin(pose[2])
+        vx, vy = c * t.v[0] + s * t.v[1], -s * t.v[0] + c * t.v[1]
+        unseen = max(0.0, time_s - t.last_seen_s)
+        seen = t.last_seen_s == self.last_time_s
+        return PersonEstimate(float(local[0]), float(local[1]), float(vx), float(vy), seen,
+                              float(unseen), t.kind if seen else COAST)
