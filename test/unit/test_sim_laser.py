@@ -159,3 +159,21 @@ def test_close_legs_give_about_half_their_beams():
 def test_bad_keyword_arguments_are_refused(kwargs):
     with pytest.raises(ValueError):
         Laser(**kwargs)
+
+
+def test_gazebo_profile_laser_returns_every_beam_in_range_and_inf_beyond():
+    from warmup_project.sim import profiles
+    gazebo = profiles.profile('gazebo')
+    laser = profiles.make_laser(gazebo, np.random.default_rng(9))
+    world = World([(-2, -2, 2, -2), (2, -2, 2, 2), (2, 2, -2, 2)])     # open on the -x side
+    ranges = laser.scan(world, Pose2D(0.0, 0.0, 0.0))
+    truth = exact().scan(world, Pose2D(0.0, 0.0, 0.0))
+    hit = truth > 0
+    assert np.all(np.isfinite(ranges[hit]))                 # a return on every beam that hits
+    assert np.all(np.isinf(ranges[~hit]))                   # +inf where nothing is in range
+    assert np.std(ranges[hit] - truth[hit]) == pytest.approx(profiles.GAZEBO_RANGE_NOISE_SIGMA_M,
+                                                             rel=0.3)
+    neato_laser = profiles.make_laser(profiles.profile('neato'), np.random.default_rng(9))
+    assert np.mean(neato_laser.scan(world, Pose2D(0.0, 0.0, 0.0))[hit] > 0) < 0.7
+    with pytest.raises(ValueError):
+        profiles.profile('stage')

@@ -335,3 +335,23 @@ def test_the_body_never_penetrates_anything(commands, ramped):
         for _ in range(int(round(seconds / DT))):
             robot.step(DT, legs)
             assert gap_to_everything(robot, legs) >= -PENETRATION_TOLERANCE_M
+
+
+def test_profiles_scale_commands_as_their_driver_does():
+    from warmup_project.sim import profiles
+    robot_profile, gazebo = profiles.profile('neato'), profiles.profile('gazebo')
+    # a missing beam read as 1000 m gave w = -1998 rad/s: the robot spins at -2.4 rad/s
+    left, right = profiles.wheel_speeds(robot_profile, 0.1, -1998.0)
+    assert neato.body_twist(left, right)[1] == pytest.approx(-neato.MAX_ANGULAR_RADPS, rel=1e-3)
+    assert (left, right) == neato.wheel_speeds(0.1, -1998.0)
+    assert profiles.wheel_speeds(gazebo, 1.0, 0.0) == (1.0, 1.0)          # Gazebo: no cap
+    assert profiles.wheel_speeds(gazebo, float('inf'), 0.0) == (0.0, 0.0)
+    robot = profiles.make_robot(gazebo, World(ROOM), noise=False, wheel_accel_mps2=math.inf)
+    robot.command_wheels(*profiles.wheel_speeds(gazebo, 0.6, 0.0))
+    for _ in range(100):
+        robot.step(DT)
+    assert robot.pose.x == pytest.approx(0.6, abs=1e-9)
+    robot.reset(Pose2D(TOUCHING_X - 1e-4, 0.0, 0.0))
+    robot.step(DT)
+    assert robot.bump == Bump(True, True, True, True)      # any contact presses all four
+    assert gazebo.laser_frame == 'laser_link' and gazebo.odom_child_frame == 'base_footprint'
