@@ -68,3 +68,21 @@ def test_stops_against_the_robot_and_the_switches_close():
     assert 0.0 <= gap < 0.002
     assert robot.bump.left_front and robot.bump.right_front
     assert robot.pose[:2] == pytest.approx((0.0, 0.0))   # the person did not push the robot
+
+
+def test_a_close_person_gives_as_many_returns_as_the_labelled_recordings():
+    """The labelled person of ../shared/bags/labels at 0.3 to 0.6 m from the laser: 12 to 21
+    returns within 0.3 m of the centre (median per recording; 10th to 90th pct 8 to 25)."""
+    from warmup_project.geometry import Pose2D
+    from warmup_project.sim.laser import Laser
+    person = Person(config([[0.45, 0.0]], speed=0.0, loop=False))
+    person.heading_rad = math.pi / 2            # side on to the robot: both legs in view
+    laser = Laser(np.random.default_rng(2))
+    counts = []
+    for _ in range(60):
+        ranges = laser.scan(World(), Pose2D(0.0, 0.0, 0.0), person.legs())
+        points = neato.scan_to_points(ranges, neato.SCAN_ANGLE_MIN_RAD, neato.SCAN_INCREMENT_RAD)
+        xy = points.xy
+        counts.append(int(np.count_nonzero(np.hypot(xy[:, 0] - 0.45, xy[:, 1]) < 0.3)))
+    assert 8 <= np.median(counts) <= 25
+    assert min(counts) >= 1

@@ -124,3 +124,65 @@ def test_distance_to_nearest():
     assert math.isinf(World().distance_to_nearest(0.0, 0.0))
     # beyond a segment's end: distance to the end point
     assert World([(0, 0, 1, 0)]).distance_to_nearest(2.0, 1.0) == pytest.approx(math.sqrt(2))
+
+
+# --- furniture -----------------------------------------------------------------------------------
+
+START = {'x': 0, 'y': 0, 'yaw': 0}
+
+
+def test_furniture_is_groups_of_round_legs_the_laser_and_the_body_meet():
+    from warmup_project import neato
+    from warmup_project.sim.laser import Laser
+    from warmup_project.sim.robot import Robot
+    world = world_from_dict({'robot': START, 'walls': [[[-3, -3], [3, -3], [3, 3], [-3, 3],
+                                                        [-3, -3]]],
+                             'obstacles': [{'x': -2, 'y': -2, 'r': 0.1}],
+                             'furniture': [{'type': 'table', 'x': 1.5, 'y': 0.0},
+                                           {'type': 'chair', 'x': -1.5, 'y': 1.0,
+                                            'yaw': math.pi / 2}]})
+    assert len(world.furniture) == 2
+    assert world.obstacles.shape == (1 + 4 + 4, 3)
+    table = world.furniture[0]
+    # legs leg_radius inside the corners of 1.2 x 0.8 m about (1.5, 0)
+    np.testing.assert_allclose(sorted(map(tuple, table.legs[:, :2].round(6))),
+                               sorted([(2.07, 0.37), (0.93, 0.37), (0.93, -0.37), (2.07, -0.37)]))
+    assert np.all(world.furniture[1].legs[:, 2] == pytest.approx(0.015))
+    # the laser sees the table's near legs and between them the far ones and the wall
+    ranges = Laser(noise=False).scan(world, Pose2D(0.0, 0.0, 0.0))
+    assert ranges[0] > 2.0                     # straight ahead between the legs: the far wall
+    near_leg = math.degrees(math.atan2(0.37, 0.93 - neato.LASER_X_M))
+    index = int(round(near_leg))
+    assert ranges[index] == pytest.approx(math.hypot(0.93 - neato.LASER_X_M, 0.37) - 0.03,
+                                          abs=0.02)
+    # driving at a leg: the body stops against it
+    robot = Robot(world, noise=False, wheel_accel_mps2=math.inf)
+    robot.reset(Pose2D(0.0, 0.37, 0.0))
+    robot.command_wheels(*neato.wheel_speeds(0.2, 0.0))
+    for _ in range(500):
+        robot.step(0.01)
+    assert robot.pose.x == pytest.approx(0.93 - 0.03 - robot.radius_m, abs=1e-3)
+    assert neato.front_pressed(robot.bump)
+
+
+def test_worlds_without_furniture_are_unchanged():
+    world = load_world('room')
+    assert world.furniture == []
+    assert world_from_dict({'robot': START, 'furniture': []}).obstacles.shape == (0, 3)
+
+
+@pytest.mark.parametrize('furniture, key', [
+    ([{'type': 'sofa', 'x': 1, 'y': 1}], 'furniture[0].type'),
+    ([{'x': 1, 'y': 1}], 'furniture[0].type'),
+    ([{'type': 'table', 'x': 1}], 'furniture[0].y'),
+    ([{'type': 'table', 'x': 2, 'y': 2, 'colour': 'red'}], 'furniture[0].colour'),
+    ([{'type': 'table', 'x': 2, 'y': 2, 'width': -1}], 'furniture[0].width'),
+    ([{'type': 'chair', 'x': 2, 'y': 2, 'leg_radius': 0.3}], 'furniture[0].leg_radius'),
+    ([{'type': 'chair', 'x': 2, 'y': 2, 'yaw': 'north'}], 'furniture[0].yaw'),
+    ({'type': 'chair', 'x': 2, 'y': 2}, 'furniture'),
+    ([{'type': 'chair', 'x': 0.1, 'y': 0.1}], 'robot'),       # the robot starts on a chair leg
+])
+def test_bad_furniture_is_refused_naming_the_key(furniture, key):
+    with pytest.raises(WorldError) as err:
+        world_from_dict({'robot': START, 'furniture': furniture}, source='test.yaml')
+    assert str(err.value).startswith('test.yaml: %s:' % key), str(err.value)

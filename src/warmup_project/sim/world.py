@@ -19,6 +19,16 @@ The YAML format (every length in metres, every angle in radians):
       loop: true                                # back to the first waypoint (default true)
       leg_radius: 0.06                          # default 0.06
       leg_separation: 0.25                      # centre to centre, default 0.25
+    furniture:                                  # optional: tables and chairs, as their legs
+      - {type: table, x: 1.0, y: 0.5, yaw: 0.3} # a group of four round legs at the corners
+      - {type: chair, x: -1.0, y: 1.2}          #   of a width x depth rectangle about (x, y),
+      - {type: table, x: 0, y: 2, width: 1.6,   #   turned by yaw (default 0); width, depth
+         depth: 0.9, leg_radius: 0.04}          #   and leg_radius default to the type's
+
+Furniture types (FURNITURE_TYPES): table 1.2 x 0.8 m with legs of radius 0.03 m,
+chair 0.45 x 0.45 m with legs of radius 0.015 m. The legs are round obstacles (they
+are appended to `obstacles`, so the laser sees them and the robot bumps into
+them); `furniture` keeps which obstacles belong to which piece.
 
 No rospy here.
 """
@@ -40,7 +50,7 @@ WORLDS_DIR = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__fil
 PACKAGE_NAME = 'warmup_project'
 WORLD_SUFFIX = '.yaml'
 
-TOP_KEYS = ('robot', 'walls', 'obstacles', 'person')
+TOP_KEYS = ('robot', 'walls', 'obstacles', 'person', 'furniture')
 ROBOT_KEYS = ('x', 'y', 'yaw')
 OBSTACLE_KEYS = ('x', 'y', 'r')
 PERSON_KEYS = ('path', 'speed', 'loop', 'leg_radius', 'leg_separation')
@@ -48,11 +58,22 @@ DEFAULT_LOOP = True
 DEFAULT_LEG_RADIUS_M = 0.06
 DEFAULT_LEG_SEPARATION_M = 0.25
 MAX_PERSON_SPEED_MPS = 3.0      # a walking person; anything faster is a typo
+FURNITURE_KEYS = ('type', 'x', 'y', 'yaw', 'width', 'depth', 'leg_radius')
+FurnitureType = namedtuple('FurnitureType', 'width_m depth_m leg_radius_m')
+FURNITURE_TYPES = {
+    'table': FurnitureType(1.2, 0.8, 0.03),
+    'chair': FurnitureType(0.45, 0.45, 0.015),
+}
+MAX_FURNITURE_SIZE_M = 5.0      # a table wider than a room is a typo
 MAX_COORDINATE_M = 1000.0       # a world bigger than a kilometre is a typo
 
 # Below this a ray is taken as parallel to a segment
 PARALLEL_EPS = 1e-12
 NO_SURFACE = -1         # cast_rays(detail=True)'s surface of a ray that hits nothing
+
+Furniture = namedtuple('Furniture', 'type x y yaw width_m depth_m leg_radius_m legs')
+Furniture.__doc__ = """A piece of furniture: its type, centre and yaw in world, size, and legs
+(numpy (4, 3) x, y, r of its legs in world, the same circles as in World.obstacles)."""
 
 PersonConfig = namedtuple('PersonConfig',
                           'path pauses_s speed_mps loop leg_radius_m leg_separation_m')
@@ -74,10 +95,14 @@ class World(object):
       obstacles    numpy (K, 3): x, y, r of every round obstacle, m
       robot_start  geometry.Pose2D of the robot's start in the world frame
       person       PersonConfig or None
+      furniture    list of Furniture (their legs are in obstacles too)
     """
 
     def __init__(self, segments=(), obstacles=(), robot_start=Pose2D(0.0, 0.0, 0.0),
-                 person=None, name='world', source='<memory>'):
+                 person=None, name='world', source='<memory>', furniture=()):
+        self.furniture = list(furniture)
+        legs = [f.legs for f in self.furniture]
+        obstacles = np.vstack([np.asarray(obstacles, dtype=float).reshape(-1, 3)] + legs)
         self.name = name
         self.source = source
         self.segments = np.asarray(segments, dtype=float).reshape(-1, 4)
@@ -304,7 +329,13 @@ def world_from_dict(data, source='<memory>', name='world'):
     if 'person' in data:
         person = _person(check, data['person'])
 
-    world = World(segments, obstacles, start, person, name=name, source=source)
+    furniture = []
+    items = data.get('furniture', [])
+    for i, item in enumerate(check.sequence('furniture', items if items is not None else None)):
+        furniture.append(_furniture(check, 'furniture[%d]' % i, item))
+
+    world = World(segments, obstacles, start, person, name=name, source=source,
+                  furniture=furniture)
     clearance = world.distance_to_nearest(start.x, start.y)
     if clearance < ROBOT_RADIUS_M:
         check.fail('robot', 'the robot (radius %.3f m) at (%.2f, %.2f) starts inside or touching '
@@ -350,6 +381,38 @@ def _person(check, value):
                    % (2.0 * leg_r, leg_sep))
     return PersonConfig(np.array(path, dtype=float), np.array(pauses, dtype=float),
                         speed, loop, leg_r, leg_sep)
+
+
+def furniture_legs(x, y, yaw, width_m, depth_m, leg_radius_m):
+    """(4, 3) x, y, r of the legs at the corners of a width x depth rectangle about (x, y),
+    its width along yaw; each leg's centre is leg_radius_m inside the corner."""
+    half_w, half_d = 0.5 * width_m - leg_radius_m, 0.5 * depth_m - leg_radius_m
+    c, s = math.cos(yaw), math.sin(yaw)
+    corners = [(half_w, half_d), (-half_w, half_d), (-half_w, -half_d), (half_w, -half_d)]
+    return np.array([[x + c * a - s * b, y + s * a + c * b, leg_radius_m] for a, b in corners])
+
+
+def _furniture(check, key, value):
+    f = check.mapping(key, value, FURNITURE_KEYS, required=('type', 'x', 'y'))
+    kind = f['type']
+    if kind not in FURNITURE_TYPES:
+        check.fail(key + '.type', 'unknown furniture type %r (known: %s)'
+                   % (kind, ', '.join(sorted(FURNITURE_TYPES))))
+    default = FURNITURE_TYPES[kind]
+    x, y = check.number(key + '.x', f['x']), check.number(key + '.y', f['y'])
+    yaw = check.number(key + '.yaw', f.get('yaw', 0.0))
+    width = check.number(key + '.width', f.get('width', default.width_m))
+    depth = check.number(key + '.depth', f.get('depth', default.depth_m))
+    leg_r = check.number(key + '.leg_radius', f.get('leg_radius', default.leg_radius_m))
+    for name, size in (('width', width), ('depth', depth)):
+        if not 0.0 < size <= MAX_FURNITURE_SIZE_M:
+            check.fail('%s.%s' % (key, name), 'must be in (0, %g] m, got %r'
+                       % (MAX_FURNITURE_SIZE_M, size))
+    if not 0.0 < leg_r < 0.25 * min(width, depth):
+        check.fail(key + '.leg_radius', 'must be > 0 and below a quarter of the smaller side '
+                   '(%g m) so that the legs stand apart, got %r' % (0.25 * min(width, depth), leg_r))
+    return Furniture(kind, x, y, yaw, width, depth, leg_r,
+                     furniture_legs(x, y, yaw, width, depth, leg_r))
 
 
 class _Checker(object):
