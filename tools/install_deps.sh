@@ -5,6 +5,7 @@
 # Debian package (see debian_name below), so there is no second list to keep in step.
 # TOOLS holds only what package.xml cannot say: the build's toolchain and the programs the
 # tests and the CI drive. Safe to run twice: it only installs what is missing.
+# `install_deps.sh --list` prints the Debian packages, one a line, and installs nothing.
 set -euo pipefail
 
 PY=/usr/bin/python3
@@ -47,6 +48,11 @@ while read -r key; do
   deb="$(debian_name "$key")"
   [ -n "$deb" ] && APT_PACKAGES+=("$deb")
 done < <(package_keys | sort -u)
+
+if [ "${1:-}" = "--list" ]; then
+  printf '%s\n' "${APT_PACKAGES[@]}" | sort -u
+  exit 0
+fi
 
 missing=()
 for p in "${APT_PACKAGES[@]}"; do
