@@ -5,8 +5,9 @@ With cmd_guard: drive_square (remapped to publish cmd_vel_in) is SIGKILLed while
 side at full speed; by ground truth the robot is at rest (|v| < STOPPED_MPS) no later than
 ~timeout_s after the kill, plus the guard's check period, the wheels' ramp down and one
 ground-truth period. Without it: drive_square publishes cmd_vel itself, is SIGKILLed, and the
-robot is still driving DRIVES_ON_S later. Commands into the simulator: NaN, inf and absurd
-ones are refused (the robot keeps its last valid command), the true state stays finite.
+robot is still driving DRIVES_ON_S later. Commands into the simulator: NaN and inf are refused
+(the robot keeps its last valid command), the true state stays finite (a huge finite command
+is the driver's to scale: sim_motion.py tests that).
 """
 import math
 import os
@@ -34,7 +35,7 @@ RAMP_S = neato.MAX_LINEAR_MPS / WHEEL_ACCEL_MPS2
 SLACK_S = 0.1                 # the kill's sim instant is read from a clock message
 DRIVES_ON_S = 3.0
 START_WALL_S = 40.0
-BAD_COMMANDS = ((math.nan, 0.0), (0.0, math.inf), (-math.inf, 0.0), (1e9, 0.0), (0.1, 1e6))
+BAD_COMMANDS = ((math.nan, 0.0), (0.0, math.inf), (-math.inf, 0.0), (math.nan, math.nan))
 
 
 def start_drive_square(name, cmd_topic):

@@ -16,6 +16,8 @@ from std_msgs.msg import Int8MultiArray
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import simtest  # noqa: E402
 
+from warmup_project import neato  # noqa: E402
+
 ROBOT_RADIUS_M = 0.165
 POST_RADIUS_M = 0.05
 FRONT_POST_X_M = 0.8984
@@ -117,16 +119,24 @@ class TestMotion(unittest.TestCase):
         self.assertEqual(simtest.pose_of(self.odom.wait_for(self.odom.count() + 1))[:2],
                          (0.0, 0.0))
 
-    def test_refuses_non_finite_and_absurd_commands(self):
+    def test_refuses_non_finite_and_scales_huge_commands(self):
         self.cmd.publish(simtest.twist(0.1, 0.0))
         simtest.sleep_sim(0.3)
-        for bad in (simtest.twist(float('nan'), 0.0), simtest.twist(0.0, float('inf')),
-                    simtest.twist(1e6, 0.0)):
+        for bad in (simtest.twist(float('nan'), 0.0), simtest.twist(0.0, float('inf'))):
             self.cmd.publish(bad)
         simtest.sleep_sim(0.5)
         x, y, yaw = self.truth.pose()
         self.assertTrue(all(math.isfinite(v) for v in (x, y, yaw)))
         self.assertAlmostEqual(self.truth.twist()[0], 0.1, places=6)   # still the last good one
+        # a finite command, however large, is the driver's: wheel speeds scaled down together
+        self.cmd.publish(simtest.twist(1e6, 0.0))
+        simtest.sleep_sim(1.0)
+        self.assertAlmostEqual(self.truth.twist()[0], neato.MAX_LINEAR_MPS, places=6)
+        self.cmd.publish(simtest.twist(0.0, 1e6))
+        simtest.sleep_sim(1.0)
+        v, w = self.truth.twist()
+        self.assertAlmostEqual(v, 0.0, places=6)
+        self.assertAlmostEqual(w, neato.limit_twist(0.0, 1e6)[1], places=4)
         self.cmd.publish(simtest.twist())
 
 

@@ -47,9 +47,12 @@ WALL_HEIGHT_M = 0.4
 NOSE_WIDTH_M = 0.03
 FLOAT32_BYTES = 4
 
-Defaults = namedtuple('Defaults', 'seed noise no_return cmd_timeout_s tick_s faults')
+Defaults = namedtuple('Defaults', 'seed noise no_return cmd_timeout_s tick_s faults dropouts')
+# dropouts 'per_scan': missing beams drawn afresh each scan in runs like the recordings';
+# 'surface' (sim/laser.py): they belong to stretches of the surfaces and persist, as on the
+# robot, but a whole wall may be dark, which the behaviours do not cope with yet: opt-in
 DEFAULTS = Defaults(seed=0, noise=True, no_return='zero', cmd_timeout_s=0.0, tick_s=0.01,
-                    faults=())
+                    faults=(), dropouts='per_scan')
 
 
 def every(period_s, tick_s):
@@ -73,7 +76,7 @@ class SimCore(object):
         robot_seed, laser_seed, fault_seed = np.random.SeedSequence(p['seed']).spawn(3)
         self.robot = Robot(world, np.random.default_rng(robot_seed), noise=p['noise'])
         self.laser = Laser(np.random.default_rng(laser_seed), noise=p['noise'],
-                           no_return=NO_RETURN_VALUES[p['no_return']])
+                           no_return=NO_RETURN_VALUES[p['no_return']], dropouts=p['dropouts'])
         self.person = Person(world.person) if world.person is not None else None
         self.ticks = 0
         self.odom_every = every(ODOM_PERIOD_S, self.tick_s)

@@ -17,6 +17,9 @@ Parameters (private, read once at start; a bad one is fatal, named in the log):
                            a clock that covers its stamp). Every node on sim time takes
                            each /clock message, and rospy carries only a few thousand a
                            second: fewer of them let fast runs go faster
+  ~dropouts       'per_scan'  how missing beams fall: 'per_scan' (afresh each scan, in runs like
+                           the recordings'), 'surface' (on dark stretches of the surfaces, so
+                           they persist as on the robot), 'none'
   ~faults         []       faults on a schedule: a list of {at_s, fault, duration_s, arg}
                            (sim/faults.py lists the faults, their defaults and what each does)
 
@@ -82,6 +85,7 @@ from visualization_msgs.msg import Marker, MarkerArray
 
 from warmup_project.sim import faults as sim_faults
 from warmup_project.sim.core import NO_RETURN_VALUES, ODOM_PERIOD_S, SimCore, every
+from warmup_project.sim.laser import DROPOUT_MODELS
 from warmup_project.sim.world import WorldError, load_world
 
 MAX_TICK_S = 0.05               # beyond this odometry would fall under 20 Hz
@@ -143,6 +147,8 @@ def read_params():
         tick_s=_param('tick_s', 0.01, float, lambda v: 0.0 < v <= MAX_TICK_S,
                       'seconds in (0, %g]' % MAX_TICK_S),
         clock_every=_param('clock_every', 1, _to_int, lambda v: v >= 1, 'an integer >= 1'),
+        dropouts=_param('dropouts', 'per_scan', str, lambda v: v in DROPOUT_MODELS,
+                        ' or '.join(repr(m) for m in DROPOUT_MODELS)),
         faults=_faults_param(),
     )
     odom_every = every(ODOM_PERIOD_S, p['tick_s'])

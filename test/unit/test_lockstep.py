@@ -1,0 +1,124 @@
+"""The lockstep runner: the real controllers against the simulator's core, no master."""
+import math
+
+import pytest
+from geometry_msgs.msg import Twist
+
+from warmup_project import neato, score
+from warmup_project.controllers.base import Controller, DONE
+from warmup_project.controllers.drive_square import DriveSquare
+from warmup_project.evaluate.episode import run_scene
+from warmup_project.evaluate.families import generate
+from warmup_project.evaluate.lockstep import Lockstep, quiet_ros_logging
+from warmup_project.sim.world import load_world, world_from_dict
+
+quiet_ros_logging()
+
+OPEN_ROOM = {'robot': {'x': 0.0, 'y': 0.0, 'yaw': 0.0},
+             'walls': [[[-3, -3], [3, -3], [3, 3], [-3, 3], [-3, -3]]]}
+
+
+class Constant(Controller):
+    """Drives a fixed command for a while, then says done."""
+    NAME = 'constant'
+    NEEDS = ('odom',)
+
+    def __init__(self, command, until_s, **kwargs):
+        super(Constant, self).__init__(**kwargs)
+        self.command, self.until_s = command, until_s
+
+    def step(self, now_s):
+        return DONE if now_s >= self.until_s else self.command
+
+
+def test_a_controller_drives_the_simulated_robot_by_ground_truth():
+    runner = Lockstep(world_from_dict(OPEN_ROOM), {'noise': False}, duration_s=5.0)
+    ctl = Constant((0.2, 0.0), until_s=2.0, io=runner.io)
+    assert runner.run(ctl.run) == DONE
+    runner.advance_to(3.0)
+    x, y, _ = runner.core.robot.pose
+    # 2 s at 0.2 m/s, less the wheels' ramp up and down
+    assert x == pytest.approx(0.4, abs=0.03) and abs(y) < 1e-6
+    assert runner.now_s() == pytest.approx(3.0)
+
+
+def test_time_is_sim_time_and_the_loop_runs_at_its_rate():
+    runner = Lockstep(world_from_dict(OPEN_ROOM), {'noise': False}, duration_s=2.0)
+    stamps = []
+
+    class Clocked(Constant):
+        def step(self, now_s):
+            stamps.append(now_s)
+            return (0.0, 0.0)
+
+    ctl = Clocked((0.0, 0.0), until_s=99.0, io=runner.io, overrides={'rate_hz': 10.0})
+    runner.run(ctl.run)
+    gaps = [b - a for a, b in zip(stamps[:-1], stamps[1:])]
+    assert gaps and all(g == pytest.approx(0.1, abs=1e-6) for g in gaps)
+    assert stamps[-1] <= 2.0
+
+
+def test_commands_go_through_the_guard():
+    """A controller that falls silent is stopped by cmd_guard's timeout, as in ROS."""
+    runner = Lockstep(world_from_dict(OPEN_ROOM), {'noise': False}, duration_s=4.0)
+    pub = runner.io.publisher('cmd_vel', Twist)
+    msg = Twist()
+    msg.linear.x = 0.2
+    runner.advance_to(0.5)
+    pub.publish(msg)                # one command, then nothing
+    runner.advance_to(1.0)
+    assert runner.core.robot.twist_mps_radps[0] == pytest.approx(0.2)
+    runner.advance_to(2.0)          # past the guard's 0.5 s timeout
+    assert runner.core.robot.twist_mps_radps[0] == pytest.approx(0.0)
+    msg.linear.x = math.nan
+    pub.publish(msg)
+    runner.advance_to(2.5)
+    assert runner.core.robot.twist_mps_radps[0] == 0.0
+
+
+def test_the_scorer_sees_the_ground_truth():
+    runner = Lockstep(world_from_dict(OPEN_ROOM), {'noise': False}, duration_s=3.0,
+                      score_config=score.ScoreConfig(task='any', segments=[], obstacles=[]))
+    ctl = Constant((0.2, 0.0), until_s=2.0, io=runner.io)
+    runner.run(ctl.run)
+    runner.run_out()
+    f = runner.scorer.figures()
+    assert f['path_length_m'] == pytest.approx(runner.core.robot.pose.x, abs=1e-3)
+    assert f['touches'] == 0 and f['bumps'] == 0
+
+
+def test_a_scene_and_a_seed_give_the_same_figures_every_time():
+    scene = generate('square', 'clutter', 3, 1)[0]
+    a, b = run_scene(scene, seed=4), run_scene(scene, seed=4)
+    assert a['figures'] == b['figures'] and a['path'] == b['path']
+    c = run_scene(scene, seed=5)
+    assert c['figures'] != a['figures']       # the seed draws the noise
+
+
+def test_the_square_in_lockstep_is_the_square_of_the_rostest():
+    """drive_square.test's figures, in lockstep: the same controller, the same world."""
+    runner = Lockstep(load_world('empty'), {'seed': 1}, duration_s=40.0,
+                      score_config=score.ScoreConfig(task='square', side_m=1.0))
+    assert runner.run(DriveSquare(io=runner.io).run) == DONE
+    runner.advance_to(runner.now_s() + 1.0)
+    f = runner.scorer.figures()
+    assert f['closure_error_m'] < 0.05
+    assert all(abs(c - 90.0) < 3.0 for c in f['corners_deg'])
+    assert all(abs(s - 1.0) < 0.05 for s in f['sides_m'])
+
+
+def test_a_blind_laser_stops_a_controller_in_lockstep_too():
+    """Faults act in lockstep as in ROS: a laser that goes blind stops the wall follower."""
+    from warmup_project.controllers.wall_follow import WallFollow
+    from warmup_project.sim import faults
+    world = load_world('corridor')
+    runner = Lockstep(world, {'seed': 1, 'faults': [faults.make_fault('laser_blind', 3.0, 3.0)]},
+                      duration_s=6.0)
+    speeds = []
+    runner.probes.append(lambda r: speeds.append((r.core.now_s, r.core.robot.twist_mps_radps[0])))
+    runner.run(WallFollow(io=runner.io).run)
+    # stale_s (1 s) after the last scan plus the wheels' ramp: at rest
+    late = [abs(v) for t, v in speeds if 4.6 <= t <= 6.0]
+    assert late and max(late) < 1e-6
+    assert any(abs(v) > 0.05 for t, v in speeds if t < 3.0)
+    assert neato.LASER_FRAME          # the static transform the lockstep io answers

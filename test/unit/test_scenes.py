@@ -1,0 +1,115 @@
+"""The evaluator's scene generators, free-space grid and summary (no simulation run here)."""
+import json
+import math
+import os
+
+import pytest
+
+from warmup_project.evaluate import cli, report
+from warmup_project.evaluate.families import FAMILIES, generate
+from warmup_project.evaluate.families.common import path_clearance, segments_of
+from warmup_project.evaluate.families.obstacles import PASS_MARGIN_M
+from warmup_project.evaluate.families.square import SWEEP_MARGIN_M
+from warmup_project.evaluate.grid import FreeGrid
+from warmup_project.evaluate.scene import load_scene
+from warmup_project.neato import ROBOT_RADIUS_M
+from warmup_project.sim.world import load_world
+
+EVERY_FAMILY = [(b, f) for b in sorted(FAMILIES) for f in sorted(FAMILIES[b])]
+
+
+@pytest.mark.parametrize('behaviour,family', EVERY_FAMILY)
+def test_scenes_are_worlds_the_simulator_opens_and_the_same_for_a_seed(tmp_path, behaviour,
+                                                                       family):
+    scenes = generate(behaviour, family, 7, 3)
+    again = generate(behaviour, family, 7, 3)
+    for s, t in zip(scenes, again):
+        path = s.write(str(tmp_path / 'a'))
+        t.write(str(tmp_path / 'b'))
+        with open(path) as f, open(str(tmp_path / 'b' / os.path.basename(path))) as g:
+            assert f.read() == g.read()
+        world = load_world(path)            # what `sim.launch world:=PATH` does
+        loaded = load_scene(path)
+        assert loaded.behaviour == behaviour and loaded.family == family
+        assert loaded.duration_s == s.duration_s and loaded.params == s.params
+        assert len(world.segments) == len(s.world().segments)
+    other = generate(behaviour, family, 8, 3)       # another seed, other scenes
+    assert [(s.world_data, s.events) for s in other] != [(s.world_data, s.events)
+                                                         for s in scenes]
+
+
+@pytest.mark.parametrize('family', sorted(FAMILIES['obstacles']))
+def test_every_obstacle_scene_is_passable_for_the_robot(family):
+    for s in generate('obstacles', family, 2, 5):
+        world = s.world()
+        goal = (s.params['goal_x'], s.params['goal_y'])
+        grid = FreeGrid(world.segments, world.obstacles, inflate_m=ROBOT_RADIUS_M + PASS_MARGIN_M,
+                        include=[(0, 0), goal])
+        length = grid.shortest_path_m((0.0, 0.0), goal)
+        assert length is not None
+        assert length >= math.hypot(*goal) - 0.1
+        assert s.extra['shortest_path_m'] == pytest.approx(length, rel=0.05)
+
+
+@pytest.mark.parametrize('family', sorted(FAMILIES['square']))
+def test_every_square_clears_the_walls_and_the_clutter(family):
+    for s in generate('square', family, 2, 10):
+        world = s.world()
+        sweep = path_clearance(s.extra['square_path'], world.segments, world.obstacles)
+        assert sweep >= ROBOT_RADIUS_M + SWEEP_MARGIN_M - 1e-3
+
+
+def test_wall_rooms_have_the_features_the_issue_asks_for():
+    scenes = generate('wall', 'rooms', 1, 40)
+    walls = [len(s.world().segments) for s in scenes]
+    assert min(walls) >= 6 and max(walls) >= 11
+    assert any('gap' in s.comment for s in scenes)
+    assert any('fits between' in s.comment for s in scenes)
+    assert any('too narrow' in s.comment for s in scenes)
+    distances = [s.params['distance_m'] for s in scenes]
+    assert min(distances) >= 0.3 and max(distances) <= 1.0
+
+
+def test_the_grid_finds_the_way_round_and_knows_a_closed_room():
+    wall = [(1.0, -1.0, 1.0, 1.0)]          # a wall across, 2 m long
+    grid = FreeGrid(wall, [], bounds=(-1.0, -3.0, 3.0, 3.0))
+    around = grid.shortest_path_m((0.0, 0.0), (2.0, 0.0))
+    assert around is not None and around > 2.0 + 1.0
+    closed = segments_of([[[-1, -1], [1, -1], [1, 1], [-1, 1], [-1, -1]]])
+    grid = FreeGrid(closed, [], bounds=(-2.0, -2.0, 3.0, 2.0))
+    assert grid.shortest_path_m((0.0, 0.0), (2.0, 0.0)) is None
+
+
+def test_wilson_interval():
+    lo, hi = report.wilson_interval(200, 200)
+    assert hi == 1.0 and 0.98 < lo < 0.985
+    lo, hi = report.wilson_interval(0, 10)
+    assert lo == 0.0 and 0.25 < hi < 0.35
+    lo, hi = report.wilson_interval(50, 100)
+    assert lo == pytest.approx(1.0 - hi)
+
+
+def _result(name, ok, closure):
+    return {'name': name, 'behaviour': 'square', 'family': 'open', 'method': 'default',
+            'seed': 1, 'success': ok, 'why': [] if ok else ['closure'], 'figures':
+            {'closure_error_m': closure, 'touches': 0}, 'extra': {}, 'path': [[0, 0, 0]],
+            'person': [], 'sim_s': 20.0, 'wall_s': 0.1, 'world': None}
+
+
+def test_the_summary_counts_rates_and_lists_every_failure(tmp_path):
+    results = [_result('a', True, 0.01), _result('b', True, 0.02), _result('c', False, 0.09)]
+    text = report.write_summary(str(tmp_path), 'square', results, 'evaluate square')
+    data = json.load(open(str(tmp_path / 'summary.json')))
+    row = data['rows']['open/default']
+    assert row['n'] == 3 and row['successes'] == 2 and row['failures'] == ['c']
+    assert row['figures']['closure_error_m']['median'] == 0.02
+    assert '`c`' in text and '66.7 %' in text
+
+
+def test_bad_arguments_are_refused_with_a_message(capsys):
+    for argv in (['square', '--family', 'nope'], ['square', '--n', '0'],
+                 ['wall', '--method', 'baseline'], ['nope']):
+        with pytest.raises(SystemExit) as err:
+            cli.parse_args(argv)
+        assert err.value.code == 2
+    assert 'error' in capsys.readouterr().err
