@@ -30,6 +30,10 @@ With noise (measured on the recordings in ../shared/bags, tools/sim_vs_bags.py):
     also a property of the surface (each stretch has a fixed uniform, its grain, held
     against the probability: a far lit stretch goes dark as a whole), so they
     persist too;
+  - a dark stretch is dim: seen from nearer than its own reach (DIM_REACH_MIN_M to
+    DIM_REACH_M) it returns, so near surfaces return more of their beams, and an
+    obstacle hidden in a dark stretch turns up as the robot closes in; and on a
+    round obstacle no dark stretch is longer than ROUND_DARK_MAX_SHARE of it;
   - scan to scan, a few beams flicker: a beam at the edge of a dark stretch flips
     with FLICKER_EDGE (the recordings' persistence is 0.99, not 1);
   - the person's legs (the moving circles) are cloth, not walls: each of their
@@ -76,15 +80,26 @@ MISS_RUN_MAX_BEAMS = 285    # the longest missing run in a recorded scan that ha
 # returned range REFERENCE_RANGE_M covers REFERENCE_RANGE_M * SCAN_INCREMENT_RAD (2.3 cm) of a
 # surface seen head on; surfaces are mostly seen at an angle, where a beam covers more of
 # them, so the stretches are longer than the beam runs times that: fitted with
-# tools/sim_vs_bags.py over seeds 3, 5 and 11 (dark 0.26 m and lit 0.23 m give the recordings'
+# tools/sim_vs_bags.py over seeds 3, 5 and 11 (dark 0.26 m and lit 0.20 m give the recordings
 # median runs of 8 and 5 beams).
 REFERENCE_RANGE_M = 1.3
 MISS_RUN_MEDIAN_M = 0.26
 MISS_RUN_SIGMA_M = MISS_RUN_SIGMA
 MISS_RUN_MAX_M = 10.0       # a whole wall of a room can be dark
-HIT_RUN_MEDIAN_M = 0.23
+HIT_RUN_MEDIAN_M = 0.20
 HIT_RUN_SIGMA_M = HIT_RUN_SIGMA
 HIT_RUN_MAX_M = 2.0         # the recordings' light tail of returns (45 beams at 2.6 cm)
+# A dark stretch is dim, not black: seen from nearer than its reach (uniform in
+# [DIM_REACH_MIN_M, DIM_REACH_M), drawn once per stretch) it returns. So a close surface
+# returns more of its beams (the recordings' still scenes: near things return, the room
+# beyond 1.2 m does not; a wall followed at 0.46 m gives runs of returns of median 10 beams),
+# and nothing stays hidden within DIM_REACH_MIN_M of the laser (0.18 m ahead of the bumper).
+DIM_REACH_MIN_M = 0.45
+DIM_REACH_M = 0.6
+# A round obstacle's dark stretches are at most this share of its circumference: the half
+# of it facing the laser always holds a lit part (round things return best where they face
+# the beam head on), so no post stays invisible on a whole approach
+ROUND_DARK_MAX_SHARE = 0.25
 FLICKER_EDGE = 0.1          # a beam at the edge of a dark stretch flips in one scan
 LEG_RETURN_P = 0.5          # a leg's beam returns (cloth, moving)
 # Far beams: of the recordings' returns only 10 % lie beyond 3 m and 4 % beyond 4 m (median
@@ -186,7 +201,7 @@ class Laser(object):
         for sid in np.unique(surface[static]):
             beams = surface == sid
             pattern = self._pattern(world, int(sid))
-            lost[beams], grain[beams] = pattern.at(along[beams])
+            lost[beams], grain[beams] = pattern.at(along[beams], ranges[beams])
         lost |= static & (grain < loss_p)
         # flickers happen at the edges of the dark stretches (marginal returns)
         edge = (lost != np.roll(lost, 1)) | (lost != np.roll(lost, -1))
@@ -202,7 +217,9 @@ class Laser(object):
         if pattern is None:
             length = _surface_length(world, sid)
             rng = np.random.default_rng([self._pattern_seed, sid])
-            pattern = self._patterns[key] = SurfacePattern(rng, length)
+            round_thing = sid >= len(world.segments)
+            longest_dark = ROUND_DARK_MAX_SHARE * length if round_thing else MISS_RUN_MAX_M
+            pattern = self._patterns[key] = SurfacePattern(rng, length, longest_dark)
         return pattern
 
     # --- the per-scan model --------------------------------------------------------------------
@@ -239,18 +256,19 @@ class Laser(object):
 class SurfacePattern(object):
     """One surface's fixed dropout pattern over [0, length_m] of it.
 
-    at(along_m) -> (dark (bool array), grain (uniforms in [0, 1))): whether each point lies
-    on a dark stretch, and the surface's fixed uniform there (one per stretch).
+    at(along_m, range_m) -> (dark (bool array), grain (uniforms in [0, 1))): whether each
+    point, seen from range_m, lies on a dark stretch (nearer than the stretch's reach it
+    returns), and the surface's fixed uniform there (one per stretch).
     """
 
-    def __init__(self, rng, length_m):
+    def __init__(self, rng, length_m, longest_dark_m=MISS_RUN_MAX_M):
         # alternate dark and lit stretches from a random phase before the surface's start
         miss_median, hit_median = math.log(MISS_RUN_MEDIAN_M), math.log(HIT_RUN_MEDIAN_M)
         offset = rng.uniform(0.0, MISS_RUN_MEDIAN_M + HIT_RUN_MEDIAN_M)
         edges, total = [], 0.0
         while total < length_m + offset:
             miss = np.minimum(rng.lognormal(miss_median, MISS_RUN_SIGMA_M, RUNS_PER_DRAW),
-                              MISS_RUN_MAX_M)
+                              longest_dark_m)
             hit = np.minimum(rng.lognormal(hit_median, HIT_RUN_SIGMA_M, RUNS_PER_DRAW),
                              HIT_RUN_MAX_M)
             pair = np.cumsum(np.column_stack((miss, hit)).ravel()) + total
@@ -258,10 +276,12 @@ class SurfacePattern(object):
             total = float(pair[-1])
         self.edges_m = np.concatenate(edges) - offset       # stretch k ends at edges_m[k]
         self.grain = rng.random(len(self.edges_m) + 1)
+        self.reach_m = DIM_REACH_MIN_M + rng.random(len(self.edges_m) + 1) * (
+            DIM_REACH_M - DIM_REACH_MIN_M)
 
-    def at(self, along_m):
+    def at(self, along_m, range_m):
         k = np.searchsorted(self.edges_m, along_m, side='right')
-        dark = k % 2 == 0           # even stretches are dark
+        dark = (k % 2 == 0) & (range_m >= self.reach_m[k])      # even stretches are dark
         return dark, self.grain[k]
 
 
