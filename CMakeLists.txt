@@ -26,14 +26,11 @@ catkin_install_python(PROGRAMS
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # Launch files, the rviz config and the worlds: found through the package's share directory
-# (rospkg) in the devel space (the source folder) and the install space alike. From each
-# folder's real path: in a workspace made of links to a checkout (the Makefile's) CMake would
-# install the link itself, an install space pointing back into the checkout.
+# (rospkg) in the devel space (the source folder) and the install space alike. "launch/./":
+# its contents, also when launch is a link (the Makefile's workspace is made of links to the
+# checkout), which "launch" or "launch/" would install as a link back into the checkout.
 foreach(D launch rviz worlds)
-  get_filename_component(WARMUP_SHARE_DIR ${PROJECT_SOURCE_DIR}/${D} REALPATH)
-  # catkin_lint cannot evaluate REALPATH: the folder is the package's own
-  #catkin_lint: ignore_once external_directory
-  install(DIRECTORY ${WARMUP_SHARE_DIR}/ DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/${D})
+  install(DIRECTORY ${D}/./ DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/${D})
 endforeach()
 
 # tools/ holds the developer's programs (run_tests.py, bench.py, soak.py, ...), run from the
