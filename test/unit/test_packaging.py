@@ -39,9 +39,9 @@ def test_every_node_script_is_installed_by_name():
         if os.path.isfile(path) and os.stat(path).st_mode & stat.S_IXUSR:
             scripts.add('scripts/' + name)
     listed = installed_programs()
-    assert not scripts - listed, \
-        'add to catkin_install_python(PROGRAMS ...) in CMakeLists.txt: %s' % sorted(scripts - listed)
-    assert not listed - scripts, 'listed but not an executable script: %s' % sorted(listed - scripts)
+    assert not scripts - listed, 'add to catkin_install_python(PROGRAMS ...) in ' \
+        'CMakeLists.txt: %s' % sorted(scripts - listed)
+    assert not listed - scripts, 'listed, not an executable script: %s' % sorted(listed - scripts)
 
 
 def copy_package(dest):

@@ -8,7 +8,9 @@ scans' points in odom with the robot's path, the wall fits by side and the perso
 time; the estimates against time; the summary) and prints the summary. DIR is checked before
 the bag is read, and the two files are written to a temporary folder inside DIR and moved
 into place together: a run that fails leaves the previous report whole (or none). Any error,
-of the bag or of DIR, is one line on stderr and exit status 2. The perception is the very code the nodes run: neato.scan_from_msg,
+of the bag or of DIR, is one line on stderr and exit status 2.
+
+The perception is the very code the nodes run: neato.scan_from_msg,
 perception.wall.WallFinder, perception.person.PersonTracker, perception.field.PotentialField,
 and neato.bump_from_msg for both bump types (neato_node/Bump of the 2017-2018 recordings,
 std_msgs/Int8MultiArray of the Noetic robot).
