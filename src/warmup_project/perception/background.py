@@ -35,9 +35,9 @@ FREE_MARGIN_M = 0.15         # a return this far beyond a point on its beam saw 
                              # (more than a leg's depth plus range noise and odometry drift)
 OCCUPIED_MARGIN_M = 0.06     # a return this near a point's range on its beam was at it
 REGISTRATION_RAD = math.radians(2.0)  # how far a scan's bearings may be off the odometry's
-                             # (the robot turns up to 0.6 rad/s in a 0.2 s sweep)...
+                             # (plus blur_rad, when a caller knows the sweep was smeared)...
 REGISTRATION_M = 0.04        # ...and its position (odometry at 7 to 20 Hz, 0.3 m/s)
-MAX_SIDE_BINS = 8            # the beams beside a point looked at, at most
+MAX_SIDE_BINS = 16           # the beams beside a point looked at, at most
 FREE_MIN_SCANS = 2           # a point is moving when at least this many scans saw through it
 MIN_AGE_S = 1e-3             # a scan is judged against scans older than itself only
 
@@ -53,6 +53,7 @@ class StaticBackground(object):
         self.times = []              # per scan kept: time (s)
         self.origins = []            # laser position in odom (x, y)
         self.ranges = []             # (BINS,) range by odom bearing from the laser, 0 = none
+        self.blurs = []              # how much the robot turned in the sweep (rad)
         self.last_pts = None         # the points of the last scan added
 
     def __len__(self):
@@ -65,9 +66,10 @@ class StaticBackground(object):
         b = np.round(np.arctan2(d[:, 1], d[:, 0]) / BIN_RAD).astype(int) % BINS
         return r, b
 
-    def add(self, time_s, laser_xy, pts_odom, exclude=None):
+    def add(self, time_s, laser_xy, pts_odom, exclude=None, blur_rad=0.0):
         """Remember a scan: its points in odom, seen from the laser at laser_xy (odom); the
-        beams of points where exclude is true are kept as 'no return'."""
+        beams of points where exclude is true are kept as 'no return'. blur_rad: how much the
+        robot turned during the sweep (its bearings are that uncertain)."""
         if self.times and time_s < self.times[-1]:
             self.reset()             # time went backwards: another timeline
         pts = np.asarray(pts_odom, dtype=float).reshape(-1, 2)
@@ -86,12 +88,14 @@ class StaticBackground(object):
         self.times.append(float(time_s))
         self.origins.append((float(laser_xy[0]), float(laser_xy[1])))
         self.ranges.append(ranges)
+        self.blurs.append(float(blur_rad))
         keep = next((i for i, t in enumerate(self.times) if time_s - t <= self.memory_s),
                     len(self.times))
-        del self.times[:keep], self.origins[:keep], self.ranges[:keep]
+        del self.times[:keep], self.origins[:keep], self.ranges[:keep], self.blurs[:keep]
 
-    def evidence(self, time_s, pts_odom):
-        """(static, moving): bool arrays over pts_odom (odom points of a scan at time_s)."""
+    def evidence(self, time_s, pts_odom, blur_rad=0.0):
+        """(static, moving): bool arrays over pts_odom (odom points of a scan at time_s, in
+        whose sweep the robot turned blur_rad)."""
         pts = np.asarray(pts_odom, dtype=float).reshape(-1, 2)
         n = len(pts)
         old = [k for k, t in enumerate(self.times) if t < time_s - MIN_AGE_S]
@@ -105,8 +109,10 @@ class StaticBackground(object):
         rows = np.arange(len(old))[:, None]
         centre = ranges[rows, b]
         # the beams beside, as far as the registration may be off at this range
+        blur = np.asarray([self.blurs[k] for k in old])[:, None] + blur_rad
         reach = np.minimum(MAX_SIDE_BINS, np.ceil(
-            (REGISTRATION_RAD + np.arctan2(REGISTRATION_M, np.maximum(r, 1e-6))) / BIN_RAD))
+            (REGISTRATION_RAD + blur + np.arctan2(REGISTRATION_M, np.maximum(r, 1e-6)))
+            / BIN_RAD))
         near = np.zeros(r.shape, dtype=bool)       # a return at the point's range beside
         short = np.zeros(r.shape, dtype=bool)      # a return short of seeing through, beside
         for k in range(-MAX_SIDE_BINS, MAX_SIDE_BINS + 1):

@@ -48,7 +48,7 @@ from warmup_project.perception.legs import (COAST, CLUSTER_GAP_M, LEG, MAX_PERSO
 from warmup_project.perception.wall_runs import SENSOR_XY
 
 GATE_M = 0.35                       # a candidate this close to the prediction continues the track
-GATE_GROWTH_MPS = 0.3               # the gate grows by this per second unseen
+GATE_GROWTH_MPS = MAX_PERSON_SPEED_MPS  # the gate grows per second unseen as far as a person walks
 COAST_S = 1.0                       # keep the track this long with no match, then lose it
 ODOM_JUMP_M = 0.5                   # the odometry moved this far between two scans: it was
 ODOM_JUMP_RAD = 1.0                 # reset (or it jumped), and the track cannot be trusted
@@ -77,8 +77,6 @@ STATIC_PENALTY_M = 0.30             # a static candidate counts as this much fur
 STATIC_SHARE = 0.5                  # a candidate is static when this share of its points is...
 MOVING_SHARE = 0.25                 # ...and moving when this share was seen through
 PERSON_RADIUS_M = 0.3              # a person's legs lie this near their centre (legs apart)
-STEP_M = 0.3                        # a track that has gone this far from where it started, on
-                                    # things that are not background, has walked
 LEG_GATE_M = PAIR_MAX_M / 2.0       # a track last seen on a lone leg: its gate grows by this
 MOVING_MATCHES = 2                  # a track matched to moving candidates this often is a person
 REACQUIRE_M = 1.0                   # a lost person is looked for this near where last seen,
@@ -104,7 +102,6 @@ class _Track(object):
         self.moving_matches = 1 if moving else 0
         self.kind = kind
         self.matched = None         # index of the candidate matched in the last scan
-        self.start_p = self.p.copy()  # where it started
 
     @property
     def person(self):
@@ -196,8 +193,8 @@ class PersonTracker(object):
                 or abs(wrap_angle(pose[2] - self.last_pose[2])) > ODOM_JUMP_RAD):
             self.reset_track()      # the odometry was reset or jumped: the track is lost
             self.background.reset()
-        self.last_pose = pose
         dt = 0.0 if self.last_time_s is None else time_s - self.last_time_s
+        self.last_pose = pose
         self.last_time_s = time_s
         outage_s = max(0.0, dt - OUTAGE_GAP_S)
         for t in ([self.track] if self.track is not None else []) + self.tentative:
@@ -215,6 +212,8 @@ class PersonTracker(object):
                 self.track = None
         if self.track is None or not self.track.person:
             self._acquire(odom, pose, time_s, dt, used)
+        else:
+            self.tentative = []     # a person is tracked: nothing else is looked for
         self._remember(xy, pose, time_s)
         if self.track is None:
             self.estimate = None
@@ -289,11 +288,8 @@ class PersonTracker(object):
         track.outage_s = 0.0
         track.kind = c.kind
         track.matches += 1
-        # moving: seen through, or walked a step from where it started on things that are
-        # not background
-        walked = not static and float(np.hypot(*(track.p - track.start_p))) >= STEP_M
         track.strong_matches += 1 if c.strong or moving else 0
-        track.moving_matches += 1 if moving or walked else 0
+        track.moving_matches += 1 if moving else 0
         used.add(best)
         return True
 
