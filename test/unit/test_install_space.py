@@ -31,10 +31,12 @@ pytestmark = pytest.mark.skipif(
     reason='catkin_make or roslaunch not installed (tools/install_deps.sh installs them)')
 
 # The environment a sourced workspace leaves behind: cleared so that only the install
-# space is seen (make test runs this tier with ws/devel sourced).
+# space is seen (make test runs this tier with ws/devel sourced); and an outer make's
+# (`catkin_make run_tests` runs this tier from make).
 ROS_VARIABLES = ('ROS_PACKAGE_PATH', 'CMAKE_PREFIX_PATH', 'PYTHONPATH', 'LD_LIBRARY_PATH',
                  'PKG_CONFIG_PATH', 'ROS_MASTER_URI', 'ROS_ROOT', 'ROS_ETC_DIR',
-                 'ROSLISP_PACKAGE_DIRECTORIES', 'ROS_HOME', 'ROS_LOG_DIR', 'ROS_TEST_RESULTS_DIR')
+                 'ROSLISP_PACKAGE_DIRECTORIES', 'ROS_HOME', 'ROS_LOG_DIR', 'ROS_TEST_RESULTS_DIR',
+                 'MAKEFLAGS', 'MAKELEVEL', 'MFLAGS')
 
 # Listens to the launched nodes from a process of its own (rospy once per process):
 # prints {"odom": n, "scan": n, "state": "..."} after LISTEN_S s of messages.

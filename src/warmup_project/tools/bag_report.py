@@ -406,7 +406,10 @@ def draw_map(analysis, ax, fig):
     ax.set_title('map in %s: points within %.0f m of the robot' % (frame, PLOT_RANGE_M)
                  if have_odom else 'no /odom in the bag: seen from the robot (base_link)')
     ax.grid(True, alpha=0.3)
-    ax.legend(loc='best', fontsize='small', framealpha=0.8)
+    # the map's key below the figure, beside the summary: on the map it would hide points
+    handles, labels = ax.get_legend_handles_labels()
+    fig.legend(handles, labels, loc='lower right', bbox_to_anchor=(0.97, 0.01), ncol=3,
+               fontsize='small', title='map')
 
 
 def draw_time(analysis, dist, beams):
