@@ -15,6 +15,7 @@ catkin_install_python(PROGRAMS
   scripts/bag_report
   scripts/cmd_guard
   scripts/drive_square
+  scripts/evaluate
   scripts/fsm
   scripts/neato_sim
   scripts/obstacle_avoid

@@ -10,11 +10,11 @@ always kills its roslaunch (and so the master it started). About a minute on thi
 import json
 import os
 import re
+import shlex
 import shutil
 import signal
 import socket
 import subprocess
-import sys
 import time
 
 import pytest
@@ -157,7 +157,7 @@ def launch_and_listen(ws, env, launch, want_state, tmp):
     try:
         listen = subprocess.run(
             in_install_space(ws, '%s -c %s %s %s %s' % (
-                PYTHON, shlex_quote(LISTENER), START_TIMEOUT_S, LISTEN_S,
+                PYTHON, shlex.quote(LISTENER), START_TIMEOUT_S, LISTEN_S,
                 '1' if want_state else '0')),
             env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, universal_newlines=True,
             timeout=START_TIMEOUT_S + LISTEN_S + 60)
@@ -199,11 +199,6 @@ def stop_group(proc):
                 break
             time.sleep(0.2)
     proc.poll()
-
-
-def shlex_quote(text):
-    import shlex
-    return shlex.quote(text)
 
 
 @pytest.mark.parametrize('launch, want_state', [('sim.launch', False), ('fsm.launch', True)])
