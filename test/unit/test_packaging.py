@@ -115,3 +115,16 @@ def test_every_apt_package_is_installed_or_known_to_apt():
             unknown.append(deb)
     assert not unknown, 'Debian has no package %s: see debian_name in tools/install_deps.sh' \
         % unknown
+
+
+def test_every_python_package_is_in_setup_py():
+    """catkin_python_setup() installs only the packages setup.py names: one left out is
+    missing from the install space (its scripts fail there with ModuleNotFoundError)."""
+    src = os.path.join(ROOT, 'src')
+    found = set()
+    for dirpath, dirnames, filenames in os.walk(os.path.join(src, 'warmup_project')):
+        dirnames[:] = [d for d in dirnames if d != '__pycache__']
+        if '__init__.py' in filenames:
+            found.add(os.path.relpath(dirpath, src).replace(os.sep, '.'))
+    listed = set(re.findall(r"'(warmup_project(?:\.\w+)*)'", read('setup.py')))
+    assert not found - listed, 'add to packages=[...] in setup.py: %s' % sorted(found - listed)
