@@ -155,14 +155,18 @@ def launch_and_listen(ws, env, launch, want_state, tmp):
                             start_new_session=True)
     result, rc = None, None
     try:
-        listen = subprocess.run(
-            in_install_space(ws, '%s -c %s %s %s %s' % (
-                PYTHON, shlex.quote(LISTENER), START_TIMEOUT_S, LISTEN_S,
-                '1' if want_state else '0')),
-            env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, universal_newlines=True,
-            timeout=START_TIMEOUT_S + LISTEN_S + 60)
-        lines = [line for line in listen.stdout.splitlines() if line.startswith('{')]
-        result = json.loads(lines[-1]) if lines else {'listener_failed': listen.stderr[-2000:]}
+        try:
+            listen = subprocess.run(
+                in_install_space(ws, 'exec %s -c %s %s %s %s' % (
+                    PYTHON, shlex.quote(LISTENER), START_TIMEOUT_S, LISTEN_S,
+                    '1' if want_state else '0')),
+                env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                universal_newlines=True, timeout=START_TIMEOUT_S + LISTEN_S + 60)
+            lines = [line for line in listen.stdout.splitlines() if line.startswith('{')]
+            result = json.loads(lines[-1]) if lines else \
+                {'listener_failed': listen.stderr[-2000:]}
+        except subprocess.TimeoutExpired:   # e.g. no master ever came up: rospy waits
+            result = {'listener_timed_out': True}
         if proc.poll() is None:
             os.killpg(proc.pid, signal.SIGINT)
             try:
