@@ -2,7 +2,7 @@
 """The simulator's laser beside the real Neato's: how close does neato_sim's model come?
 
     PYTHONPATH=src /usr/bin/python3 tools/sim_vs_bags.py [--bags DIR] [--out FILE]
-                                                         [--scans N] [--seed N]
+                                                         [--scans N] [--seed N] [--no-stale]
 
 No ROS master: the recordings are read with the rosbag Python API, and the simulator's
 scans come straight from its pure classes (sim.world, sim.laser, sim.person) in the
@@ -23,6 +23,11 @@ room, corridor and person worlds. Both go through the same statistics
   stale          share of a still robot's returns equal to the same beam's previous
                  return (the 2017 driver re-sends readings the laser has not refreshed)
   persistence    share of a still robot's missing beams still missing in the next scan
+
+The still recordings are the 2017 driver's, which re-sends readings the laser has not
+refreshed; the simulator's still robot is measured with the laser's stale_repeat mode at
+STALE_REPEAT_2017 (off by default in neato_sim), unless --no-stale. The spread poses are
+independent of each other, so they are scanned without stale repeats.
 
 Prints a markdown report (per-recording and per-world figures, then the pooled figures
 side by side with a verdict) and writes it to --out (default artifacts/sim_vs_bags.md).
@@ -328,6 +333,8 @@ def main(argv=None):
     parser.add_argument('--still-scans', type=int, default=DEFAULT_STILL_SCANS,
                         help='simulated scans per world from the start pose')
     parser.add_argument('--seed', type=int, default=DEFAULT_SEED)
+    parser.add_argument('--no-stale', action='store_true',
+                        help='the still robot without the 2017 driver\'s stale repeats')
     args = parser.parse_args(argv)
     bags_dir = os.path.abspath(args.bags)
     if not glob.glob(os.path.join(bags_dir, '*.bag')):
@@ -343,7 +350,8 @@ def main(argv=None):
     bags, bag_pool = bag_figures(bags_dir)
     sims, pool, still_runs = [], [], []
     for i, name in enumerate(SIM_WORLDS):
-        spread, still = sim_figures(name, args.scans, args.still_scans, args.seed + 2 * i)
+        spread, still = sim_figures(name, args.scans, args.still_scans, args.seed + 2 * i,
+                                    stale=not args.no_stale)
         sims.append(Figures('sim: ' + name, spread, still))
         pool += spread
         still_runs.append(still)

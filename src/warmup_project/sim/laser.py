@@ -80,13 +80,13 @@ MISS_RUN_MAX_BEAMS = 285    # the longest missing run in a recorded scan that ha
 # returned range REFERENCE_RANGE_M covers REFERENCE_RANGE_M * SCAN_INCREMENT_RAD (2.3 cm) of a
 # surface seen head on; surfaces are mostly seen at an angle, where a beam covers more of
 # them, so the stretches are longer than the beam runs times that: fitted with
-# tools/sim_vs_bags.py over seeds 3, 5 and 11 (dark 0.26 m and lit 0.20 m give the recordings
+# tools/sim_vs_bags.py over seeds 3, 5 and 11 (dark 0.26 m and lit 0.19 m give the recordings
 # median runs of 8 and 5 beams).
 REFERENCE_RANGE_M = 1.3
 MISS_RUN_MEDIAN_M = 0.26
 MISS_RUN_SIGMA_M = MISS_RUN_SIGMA
 MISS_RUN_MAX_M = 10.0       # a whole wall of a room can be dark
-HIT_RUN_MEDIAN_M = 0.20
+HIT_RUN_MEDIAN_M = 0.19
 HIT_RUN_SIGMA_M = HIT_RUN_SIGMA
 HIT_RUN_MAX_M = 2.0         # the recordings' light tail of returns (45 beams at 2.6 cm)
 # A dark stretch is dim, not black: seen from nearer than its reach (uniform in
@@ -106,7 +106,7 @@ LEG_RETURN_P = 0.5          # a leg's beam returns (cloth, moving)
 # 1.3 m); losses from 2 m on, rising to FAR_DROP_MAX at range_max, give the sim's worlds that
 # fall-off (tools/sim_vs_bags.py; from 3.5 m on the sim's returns had a median of 1.8 m)
 FAR_START_M = 2.0
-FAR_DROP_MAX = 0.8
+FAR_DROP_MAX = 0.9
 GRAZING_COS = 0.2           # incidence beyond about 78 degrees from the normal
 GRAZING_DROP = 0.7
 RUNS_PER_DRAW = 64          # run lengths drawn at once; more are drawn if they fall short
