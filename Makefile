@@ -10,7 +10,13 @@ RVIZ ?= $(if $(DISPLAY),true,false)
 SPEED ?= 1
 PACKAGE_PARTS := package.xml CMakeLists.txt setup.py src scripts launch rviz worlds test tools
 
-.PHONY: demo test unit deps build bench clean
+.PHONY: demo test unit deps build bench eval clean
+# make eval: every behaviour on EVAL_N fresh scenes of each family (seed EVAL_SEED: the tests
+# use seed 1, so these are scenes nothing was tuned on), figures into doc/results.md
+EVAL_N ?= 200
+EVAL_SEED ?= 2
+EVAL_JOBS ?= 2
+RESULTS := $(CURDIR)/doc/results.md
 
 deps:
 	@bash tools/install_deps.sh
@@ -34,7 +40,14 @@ unit:
 	@$(PY) tools/run_tests.py --unit-only
 
 bench: build
-	@$(SOURCE) && $(PY) tools/bench.py
+	@$(SOURCE) && $(PY) tools/bench.py --results $(RESULTS)
+
+eval: build
+	@$(SOURCE) && for b in square wall person obstacles fsm; do \
+	  m=""; case $$b in person|obstacles) m="--method baseline";; esac; \
+	  $(PY) scripts/evaluate $$b --n $(EVAL_N) --seed $(EVAL_SEED) --jobs $(EVAL_JOBS) \
+	    --out artifacts/eval/$$b --results $(RESULTS) $$m > artifacts/eval_$$b.md || exit 1; \
+	  echo "eval $$b: artifacts/eval/$$b/summary.md"; done
 
 clean:
 	rm -rf $(WS) artifacts

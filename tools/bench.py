@@ -15,6 +15,9 @@
 4. speed: the simulator with one controller and the scorer at speed 1, 10, 20 and as fast as
    it goes: the real-time factor achieved and the square's figures at each (they should not
    change with the speed).
+5. lockstep: the evaluator's lockstep runner (no ROS): one episode of each behaviour's first
+   family on one core (real-time factor), and a family's scenes with 2 jobs (s per 200).
+--results FILE writes the whole output into FILE's 'bench' section (doc/results.md).
 Each simulated run is a roslaunch on a private port plus a small client process; the
 figures come back as JSON on the client's stdout.
 """
@@ -32,6 +35,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, 'src'))
 BAGS = os.environ.get('WARMUP_BAGS') or os.path.join(ROOT, '..', 'shared', 'bags')
 SEEDS = (1, 2, 3, 4, 5)
+LOCKSTEP_SCENES = 20
 START_WALL_S = 60.0
 
 
@@ -320,22 +324,56 @@ def bench_sim():
     return out.stdout.strip()
 
 
+def bench_lockstep():
+    from warmup_project.evaluate.episode import run_scene
+    from warmup_project.evaluate.families import FAMILIES, generate
+    lines = ['| behaviour, family | episode sim s | real-time factor, one core | '
+             '%d scenes with 2 jobs, wall s | projected for 200, s |' % LOCKSTEP_SCENES,
+             '|---|---|---|---|---|']
+    for behaviour in ('square', 'wall', 'person', 'obstacles', 'fsm'):
+        family = sorted(FAMILIES[behaviour])[0]
+        r = run_scene(generate(behaviour, family, 1, 1)[0], seed=1)
+        t0 = time.time()
+        out = subprocess.run([sys.executable, os.path.join(ROOT, 'scripts', 'evaluate'),
+                              behaviour, '--family', family, '--n', str(LOCKSTEP_SCENES),
+                              '--jobs', '2', '--out', os.path.join(ROOT, 'artifacts',
+                                                                   'bench_eval', behaviour)],
+                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                             env=dict(os.environ, PYTHONPATH=os.path.join(ROOT, 'src')))
+        wall_s = time.time() - t0
+        lines.append('| %s, %s | %.0f | %.0f | %.0f%s | %.0f |' % (
+            behaviour, family, r['sim_s'], r['sim_s'] / r['wall_s'], wall_s,
+            '' if out.returncode == 0 else ' (failed)', wall_s * 200.0 / LOCKSTEP_SCENES))
+    return '\n'.join(lines)
+
+
 def main():
     if '--client' in sys.argv:
         return client(sys.argv[1:])
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument('--only', choices=('sim', 'perception', 'latency', 'behaviours', 'speed'))
+    p.add_argument('--only', choices=('sim', 'perception', 'latency', 'behaviours', 'speed',
+                                      'lockstep'))
+    p.add_argument('--results', help="write the output into this file's 'bench' section")
     p.add_argument('--speed', type=float, default=10.0, help='speed factor of the behaviour runs')
     a = p.parse_args()
     random.seed(0)
     parts = [('sim', bench_sim), ('perception', bench_perception), ('latency', bench_latency),
-             ('behaviours', lambda: bench_behaviours(a.speed)), ('speed', bench_speed)]
+             ('behaviours', lambda: bench_behaviours(a.speed)), ('speed', bench_speed),
+             ('lockstep', bench_lockstep)]
     print('# warmup_project benchmark (%s, %d cores)\n' % (os.uname().nodename, os.cpu_count()))
+    report = []
     for name, fn in parts:
         if a.only and a.only != name:
             continue
         t0 = time.time()
-        print('## %s\n\n%s\n\n(%.0f s)\n' % (name, fn(), time.time() - t0), flush=True)
+        part = '### %s\n\n%s\n\n(%.0f s)\n' % (name, fn(), time.time() - t0)
+        report.append(part)
+        print(part, flush=True)
+    if a.results:
+        from warmup_project.tools.results_doc import write_section
+        write_section(a.results, 'bench' + ('-' + a.only if a.only else ''),
+                      '## Benchmark%s\n\n%s' % (' (%s)' % a.only if a.only else '',
+                                                 '\n'.join(report)))
 
 
 if __name__ == '__main__':

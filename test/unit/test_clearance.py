@@ -55,3 +55,13 @@ def test_limit_is_within_zero_and_max(points):
 def test_refuses_a_zero_ramp():
     with pytest.raises(ValueError):
         ClearanceLimit(R, side_ramp_m=0.0)
+
+
+def test_what_lies_past_the_end_of_the_side_does_not_block():
+    from warmup_project.control.clearance import ClearanceLimit
+    limit = ClearanceLimit(0.165)
+    wall_ahead = [(0.3, y) for y in (-0.1, 0.0, 0.1)]
+    assert limit.compute(wall_ahead, 0.3)[1]                        # in the way
+    assert limit.compute(wall_ahead, 0.3, remaining_m=0.5)[1]       # still in the way
+    speed, blocked = limit.compute(wall_ahead, 0.3, remaining_m=0.05)
+    assert not blocked and speed > 0.0                              # the turn comes first

@@ -38,7 +38,11 @@ DEFAULT_CRAWL_MPS = 0.05
 
 
 class ClearanceLimit(object):
-    """compute(points_xy, max_linear_mps) -> (speed limit in m/s, blocked)."""
+    """compute(points_xy, max_linear_mps, remaining_m=inf) -> (speed limit in m/s, blocked).
+
+    remaining_m: how far the centre still drives straight ahead (to the end of a square's
+    side). What lies beyond that, plus the body and the sweep margin, is not in the way:
+    the robot turns before it gets there."""
 
     def __init__(self, body_radius_m, stop_ahead_m=DEFAULT_STOP_AHEAD_M,
                  sweep_margin_m=DEFAULT_SWEEP_MARGIN_M, slow_gain_per_s=DEFAULT_SLOW_GAIN_PER_S,
@@ -54,10 +58,12 @@ class ClearanceLimit(object):
         self.side_ramp_m = side_ramp_m
         self.crawl_mps = crawl_mps
 
-    def compute(self, points_xy, max_linear_mps):
+    def compute(self, points_xy, max_linear_mps, remaining_m=math.inf):
         xy = np.asarray(points_xy, dtype=float).reshape(-1, 2)
         xy = xy[np.all(np.isfinite(xy), axis=1)]
         ahead = free_ahead_m(xy, self.half_width_m)
+        if ahead > max(0.0, remaining_m) + self.half_width_m:
+            ahead = math.inf        # beyond the end of the run: the robot turns before it
         if ahead < self.stop_ahead_m:
             return 0.0, True
         crawl = min(self.crawl_mps, max_linear_mps)

@@ -41,6 +41,7 @@ from warmup_project import markers, neato
 from warmup_project.control import square
 from warmup_project.control.clearance import DEFAULT_STOP_AHEAD_M, ClearanceLimit
 from warmup_project.controllers.base import Controller, DONE, WARN_PERIOD_S, run_node
+from warmup_project.geometry import to_local
 from warmup_project.params import Param
 from warmup_project.perception.scan_memory import ScanMemory
 
@@ -114,7 +115,15 @@ class DriveSquare(Controller):
         if p.stop_ahead_m <= 0.0 or self.scan is None or self.scan_time_s is None or \
                 now_s - self.scan_time_s > p.stale_s:
             return linear_mps, False
-        return self.clearance.compute(self.points_now(now_s, self.memory), linear_mps)
+        return self.clearance.compute(self.points_now(now_s, self.memory), linear_mps,
+                                      self.remaining_m())
+
+    def remaining_m(self):
+        """How far the robot still drives straight ahead on this side (inf when turning)."""
+        t = self.sequencer.target
+        if t is None or t.kind != 'point' or self.pose is None:
+            return math.inf
+        return max(0.0, to_local(self.pose, (t.x, t.y))[0])
 
     def step(self, now_s):
         self.state, linear, angular = self.sequencer.step(self.pose)

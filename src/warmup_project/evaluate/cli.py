@@ -10,7 +10,8 @@ the simulator's noise on, seed --seed. --method M adds a row of the behaviour ru
 its `method` param set to M (e.g. 'baseline', the original 2017 method). --scenes DIR
 runs the scenes found there (NAME.yaml with NAME.task.yaml) instead of drawing new ones.
 Writes DIR/summary.md, DIR/summary.json and DIR/failures/*.png; prints progress to stderr
-and the summary to stdout. Exit status 0 when it ran (whatever the success rate), 2 on
+and the summary to stdout; --results FILE also puts the table into FILE (doc/results.md,
+section eval-BEHAVIOUR). Exit status 0 when it ran (whatever the success rate), 2 on
 bad arguments.
 """
 import argparse
@@ -63,6 +64,9 @@ def parse_args(argv):
     parser.add_argument('--out', default=None, help='default: artifacts/eval/BEHAVIOUR')
     parser.add_argument('--method', default=None, help='also run with this method param')
     parser.add_argument('--scenes', default=None, help='run the scene files in this folder')
+    parser.add_argument('--results', default=None,
+                        help="also write the summary table into this results document's "
+                             "section 'eval-BEHAVIOUR' (doc/results.md)")
     args = parser.parse_args(argv)
     families = FAMILIES[args.behaviour]
     if args.family != 'all' and args.family not in families:
@@ -124,6 +128,14 @@ def main(argv=None):
             report.draw_failure(args.out, r, load_world(r['world']))
     text = report.write_summary(args.out, args.behaviour, results, command)
     sys.stdout.write(text)
+    if args.results:
+        from warmup_project.tools.results_doc import write_section
+        table = text.split('\n## Failures')[0].split('\n', 1)[1]
+        failures = sum(1 for r in results if not r['success'])
+        write_section(args.results, 'eval-' + args.behaviour,
+                      '## %s\n%s\n%d failures; each is listed with its scene file in `%s`.\n'
+                      % (args.behaviour, table, failures,
+                         os.path.join(args.out, 'summary.md')))
     return 0
 
 

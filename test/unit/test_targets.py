@@ -1,0 +1,111 @@
+"""The behaviours judged in lockstep on many scenes: the statistics that used to take the
+rostests five seeds each, and more (the evaluator issue's targets).
+
+Each behaviour runs on scenes drawn by the evaluator's generators with TEST_SEED (fixed, so a
+failure here is a regression, not bad luck), on the worlds of its rostest over five noise
+seeds, and ObstacleAvoid on the 20 committed fields of worlds/fields/. Two jobs at a time.
+
+Where a behaviour meets the issue's target, the test asserts the target. Where it does not
+yet, it asserts the floor it reaches today (FLOOR), so that nothing gets worse, and the
+evaluator's summary (`make eval`, doc/results.md) says what still fails.
+"""
+import multiprocessing
+import os
+
+import pytest
+import yaml
+
+from warmup_project.evaluate.episode import run_scene
+from warmup_project.evaluate.families import generate
+from warmup_project.evaluate.scene import Scene
+from warmup_project.sim.world import resolve_world_path
+
+TEST_SEED = 11
+NOISE_SEEDS = (1, 2, 3, 4, 5)
+FIELDS = 20
+JOBS = 2
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+
+
+def _run(job):
+    scene, seed = job
+    return run_scene(scene, seed=seed)
+
+
+def run_all(jobs):
+    with multiprocessing.get_context('fork').Pool(JOBS) as pool:
+        return pool.map(_run, jobs)
+
+
+def share(results):
+    return sum(1 for r in results if r['success']) / float(len(results))
+
+
+def report(results):
+    return '; '.join('%s seed %d: %s' % (r['name'], r['seed'], ', '.join(r['why']))
+                     for r in results if not r['success'])
+
+
+def world_scene(name, behaviour, duration_s, params=None, score=None):
+    with open(resolve_world_path(name)) as f:
+        world = yaml.safe_load(f)
+    return Scene(name, behaviour, 'rostest', world, duration_s, params, score)
+
+
+def test_square_closes_in_every_scene_and_on_every_seed():
+    scenes = [s for f in ('open', 'near_wall', 'clutter')
+              for s in generate('square', f, TEST_SEED, 3)]
+    empty = world_scene('empty', 'square', 40.0, {'side_m': 1.0},
+                        {'task': 'square', 'side_m': 1.0})
+    results = run_all([(s, TEST_SEED) for s in scenes] + [(empty, n) for n in NOISE_SEEDS])
+    assert share(results) == 1.0, report(results)
+
+
+WALL_FLOOR = 0.3            # rooms passed today (target 0.95: the wall follower loses walls
+                            # followed at 0.8 to 1 m and in acute corners, see doc/results.md)
+CORRIDOR_BAND_FLOOR = 0.9   # the corridor's samples within 5 cm: 0.92 to 0.93 over five seeds
+                            # today (target 0.95; the rostest's own judge, the error on the
+                            # settled straights, passes)
+
+
+def test_wall_following_in_rooms_and_in_the_corridor():
+    rooms = generate('wall', 'rooms', TEST_SEED, 6)
+    corridor = world_scene('corridor', 'wall', 60.0, {'distance_m': 0.5},
+                           {'task': 'wall', 'distance_m': 0.5})
+    results = run_all([(s, TEST_SEED) for s in rooms] + [(corridor, n) for n in NOISE_SEEDS])
+    assert all(r['figures']['touches'] == 0 for r in results), report(results)
+    bands = [r['figures']['wall_within_band_fraction'] for r in results[len(rooms):]]
+    assert min(bands) >= CORRIDOR_BAND_FLOOR, bands
+    assert share(results[:len(rooms)]) >= WALL_FLOOR, report(results[:len(rooms)])
+
+
+def test_person_following_keeps_the_band():
+    scenes = [s for f in ('walk', 'close', 'furniture') for s in generate('person', f,
+                                                                          TEST_SEED, 2)]
+    person = world_scene('person', 'person', 60.0, score={'task': 'person'})
+    results = run_all([(s, TEST_SEED) for s in scenes] + [(person, n) for n in NOISE_SEEDS])
+    assert all(r['figures']['touches'] == 0 for r in results), report(results)
+    assert share(results) == 1.0, report(results)
+
+
+FIELD_SHARE = 0.95          # the committed fields' acceptance (it was 19 of 20 in ROS)
+
+
+def test_obstacle_avoidance_on_the_committed_fields():
+    jobs = []
+    for i in range(1, FIELDS + 1):
+        name = 'field_%02d' % i
+        with open(os.path.join(ROOT, 'worlds', 'fields', name + '.yaml')) as f:
+            world = yaml.safe_load(f)
+        with open(os.path.join(ROOT, 'worlds', 'fields', 'goals', name + '.yaml')) as f:
+            goal = yaml.safe_load(f)
+        jobs.append((Scene(name, 'obstacles', 'committed', world, 60.0,
+                           dict(goal, goal_tolerance_m=0.1), dict(goal, task='goal')), i))
+    results = run_all(jobs)
+    assert share(results) >= FIELD_SHARE, report(results)
+
+
+def test_the_state_machine_completes_every_cycle():
+    results = run_all([(s, TEST_SEED) for s in generate('fsm', 'bumps', TEST_SEED, 3)])
+    assert share(results) == 1.0, report(results)
+    assert sum(r['extra']['cycles'] for r in results) >= len(results)
