@@ -1,9 +1,12 @@
 #!/usr/bin/python3
-"""neato_sim's start-up: the speed factor (launched at 10) really shortens wall time, and a bad
-parameter or a broken world ends the node with a non-zero exit and a message naming it."""
+"""neato_sim's start-up and shutdown: the speed factor (launched at 10) really shortens wall
+time; a bad parameter or a broken world ends the node with a non-zero exit and a message
+naming it; SIGINT ends a running node promptly and cleanly, every time (SHUTDOWNS starts)."""
 import os
+import signal
 import subprocess
 import sys
+import time
 import unittest
 
 import rospy
@@ -20,6 +23,11 @@ SIM_S = 3.0
 MIN_ACHIEVED = 0.5 * SPEED
 RUN_SIM = 'from warmup_project.sim.node import main; main()'
 START_WALL_S = 30
+SHUTDOWNS = 8             # (100 in a row, by hand with the machine loaded: see the note in git log)
+# the loop stops at its next tick; what takes the time is rospy's own shutdown, one XML-RPC
+# call to the master per topic and service (about 0.5 s idle, 1.5 s with the 2 cores loaded)
+SIGINT_EXIT_S = 3.0
+POLL_S = 0.02
 
 
 def run_sim(*args):
@@ -70,6 +78,37 @@ class TestStart(unittest.TestCase):
         self.check_refused(['_world:=' + os.path.join(BROKEN, 'robot_in_wall.yaml')],
                            'robot_in_wall.yaml', 'robot')
         self.check_refused(['_world:=no_such_world'], 'no_such_world.yaml')
+
+    def test_sigint_always_ends_the_node(self):
+        """Each run in its own namespace, its /clock remapped: the running simulator's tests
+        see none of it. The node is interrupted once it publishes, at a random moment of its
+        loop, flat out (speed 0: it is always in the middle of a tick)."""
+        slow = []
+        for k in range(SHUTDOWNS):
+            ns = 'shutdown_%d' % k
+            cmd = [sys.executable, '-c', RUN_SIM, '__name:=neato_sim', '__ns:=' + ns,
+                   '/clock:=/%s/clock' % ns, '_speed:=0', '_world:=room']
+            proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+            try:
+                odom = simtest.Recorder('/%s/odom' % ns, simtest.Odometry)
+                odom.wait_for(1, timeout_wall_s=START_WALL_S)
+                odom.unregister()
+                time.sleep(POLL_S * (k % 5))
+                proc.send_signal(signal.SIGINT)
+                start = time.time()
+                try:
+                    proc.wait(timeout=10.0 * SIGINT_EXIT_S)
+                except subprocess.TimeoutExpired:
+                    pass
+                took = time.time() - start
+                if proc.poll() is None or took > SIGINT_EXIT_S:
+                    slow.append((k, round(took, 2), proc.poll()))
+            finally:
+                if proc.poll() is None:
+                    proc.kill()
+                    proc.wait()
+        self.assertEqual(slow, [], 'runs that took longer than %g s to end (run, s, exit)'
+                         % SIGINT_EXIT_S)
 
 
 if __name__ == '__main__':
