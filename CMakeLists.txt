@@ -13,6 +13,7 @@ catkin_package(
 # Every node script, listed by name so that catkin_lint (and a reader) can see it installed.
 catkin_install_python(PROGRAMS
   scripts/bag_report
+  scripts/bump_key
   scripts/cmd_guard
   scripts/drive_square
   scripts/evaluate
