@@ -177,3 +177,21 @@ def test_gazebo_profile_laser_returns_every_beam_in_range_and_inf_beyond():
     assert np.mean(neato_laser.scan(world, Pose2D(0.0, 0.0, 0.0))[hit] > 0) < 0.7
     with pytest.raises(ValueError):
         profiles.profile('stage')
+
+
+def test_a_post_is_never_hidden_on_a_whole_approach():
+    """Dark stretches persist, but a round post shows a lit part and nothing near stays dark:
+    driving at a post from any side, the laser sees it before the bumper is 0.2 m from it."""
+    from warmup_project.sim.laser import DIM_REACH_MIN_M
+    post = (0.0, 0.0, 0.15)
+    world = World([], [post])
+    for seed in range(5):
+        laser = Laser(np.random.default_rng(seed))
+        for side in np.linspace(0.0, 2.0 * math.pi, 16, endpoint=False):
+            seen = False
+            for gap in np.arange(1.5, 0.2, -0.05):       # bumper to post surface, m
+                centre = post[2] + neato.ROBOT_RADIUS_M + gap
+                pose = Pose2D(centre * math.cos(side), centre * math.sin(side), side + math.pi)
+                seen = seen or np.any(laser.scan(world, pose)[:360] > 0)
+            assert seen, 'seed %d, side %.2f rad' % (seed, side)
+    assert DIM_REACH_MIN_M - LASER_BACK_M - neato.ROBOT_RADIUS_M > 0.15

@@ -222,10 +222,11 @@ def _rays_vs_circles(ox, oy, dx, dy, circles, best, cos_inc, surface=None, along
     if not closer.any():
         return
     best[closer] = s_min[closer]
-    # normal at the hit point: (o + s*d - centre) / r; cos = |d . normal|
-    hx = fx[j] + s_min * dx
-    hy = fy[j] + s_min * dy
+    # normal at the hit point: (o + s*d - centre) / r; cos = |d . normal| (rays that hit
+    # nothing give inf * 0 here, unused)
     with np.errstate(invalid='ignore', divide='ignore'):
+        hx = fx[j] + s_min * dx
+        hy = fy[j] + s_min * dy
         cos = np.abs(dx * hx + dy * hy) / r[j]
     cos_inc[closer] = np.clip(cos[closer], 0.0, 1.0)
     if surface is not None:
