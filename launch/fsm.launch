@@ -47,6 +47,10 @@
     <param name="square/side_m" value="$(arg side_m)"/>
   </node>
 
+  <!-- the bumper from the keyboard of this terminal (b or space); in rviz, the Publish Point
+       tool clicked on the robot; or `rosservice call /sim/press_bump` -->
+  <node if="$(arg sim)" pkg="warmup_project" type="bump_key" name="bump_key" output="screen"/>
+
   <node if="$(eval record != '')" pkg="rosbag" type="record" name="record_run"
         args="-O $(arg record) /sim/ground_truth /odom /sim/person /fsm/state /bump"/>
 </launch>

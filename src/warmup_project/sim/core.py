@@ -29,7 +29,8 @@ from sensor_msgs.msg import LaserScan, PointCloud2, PointField
 from std_msgs.msg import Float32MultiArray, Int8MultiArray, String
 
 from warmup_project import markers, neato
-from warmup_project.geometry import Pose2D, compose, inverse, quaternion_from_yaw, to_parent_array
+from warmup_project.geometry import (Pose2D, compose, inverse, quaternion_from_yaw, to_parent,
+                                     to_parent_array)
 from warmup_project.sim import faults as sim_faults
 from warmup_project.sim.laser import Laser
 from warmup_project.sim.person import Person
@@ -40,6 +41,7 @@ NS_PER_S = 1000000000
 ODOM_PERIOD_S = 0.05            # odom, tf, bump, accel, encoders, ground truth: 20 Hz
 SCAN_PERIOD_S = neato.SCAN_TIME_S
 PRESS_BUMP_S = 0.2
+CLICK_REACH_M = 0.15            # a click this near the body counts as on it
 SCAN_INTENSITY = 10.0
 POSE_COVARIANCE = 0.1           # the driver's, on x, y and z
 NO_RETURN_VALUES = {'zero': 0.0, 'inf': math.inf}
@@ -151,6 +153,24 @@ class SimCore(object):
     def press_bump(self):
         self.robot.press_front(PRESS_BUMP_S)
         return 'front switches closed for %.1f s' % PRESS_BUMP_S
+
+    def press_bump_at(self, frame_id, x, y):
+        """A point clicked in rviz (its Publish Point tool): on the robot's body (within
+        CLICK_REACH_M of it), the bumper is pressed. Returns what happened, for the log."""
+        if frame_id.lstrip('/') == WORLD_FRAME:
+            point = (x, y)
+        elif frame_id.lstrip('/') == neato.ODOM_FRAME:
+            point = to_parent(self.world_to_odom, (x, y))
+        elif frame_id.lstrip('/') == neato.BASE_FRAME:
+            point = to_parent(self.robot.pose, (x, y))
+        else:
+            return 'clicked point in frame %r ignored (want %s, %s or %s)' % (
+                frame_id, WORLD_FRAME, neato.ODOM_FRAME, neato.BASE_FRAME)
+        gap = math.hypot(point[0] - self.robot.pose.x, point[1] - self.robot.pose.y) - \
+            self.robot.radius_m
+        if gap > CLICK_REACH_M:
+            return 'clicked point %.2f m off the robot: not a press' % gap
+        return 'clicked on the robot: ' + self.press_bump()
 
     # --- one tick --------------------------------------------------------------------------
 

@@ -30,6 +30,8 @@ Subscribed (relative names, so remappable):
                                          and inf are refused with a throttled warning
   raw_vel  std_msgs/Float32MultiArray    [left, right] wheel speeds, m/s, scaled down together
                                          to the wheels' 0.3 m/s like cmd_vel
+  /clicked_point  geometry_msgs/PointStamped  rviz's Publish Point tool: a click on the robot
+                                         (world, odom or base_link) presses the bumper
   sim/fault  std_msgs/String             a fault to inject now: "NAME [DURATION_S] [ARG]", or
                                          "clear" (grammar and faults: sim/faults.py); a command
                                          that cannot be read is logged and ignored
@@ -75,7 +77,7 @@ import time
 
 import rospy
 import tf2_ros
-from geometry_msgs.msg import PoseStamped, Twist
+from geometry_msgs.msg import PointStamped, PoseStamped, Twist
 from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import LaserScan, PointCloud2
@@ -197,6 +199,7 @@ class NeatoSim(object):
         rospy.Subscriber('cmd_vel', Twist, self.on_cmd_vel, queue_size=QUEUE_SIZE)
         rospy.Subscriber('raw_vel', Float32MultiArray, self.on_raw_vel, queue_size=QUEUE_SIZE)
         rospy.Subscriber('sim/fault', String, self.on_fault, queue_size=20)
+        rospy.Subscriber('/clicked_point', PointStamped, self.on_clicked_point, queue_size=2)
         rospy.Service('reset_odom', Empty, self.on_reset_odom)
         rospy.Service('sim/reset', Empty, self.on_reset)
         rospy.Service('sim/press_bump', Trigger, self.on_press_bump)
@@ -234,6 +237,11 @@ class NeatoSim(object):
                 self.core.fault_command(msg.data)
         except sim_faults.FaultError as err:
             rospy.logwarn('neato_sim: fault command %r refused: %s' % (msg.data, err))
+
+    def on_clicked_point(self, msg):
+        with self.lock:
+            what = self.core.press_bump_at(msg.header.frame_id, msg.point.x, msg.point.y)
+        rospy.loginfo('neato_sim: ' + what)
 
     def on_reset_odom(self, _req):
         with self.lock:
