@@ -1,6 +1,9 @@
 #!/usr/bin/python3
 """The state machine's edges: a real contact triggers the square like sim/press_bump does,
-and a shutdown in either state stops the robot and ends the machine as 'preempted'.
+and so do the demo's two ways of pressing the bumper: rviz's Publish Point tool clicked on
+the robot (a PointStamped on /clicked_point, what the tool sends) and the `b` key in the
+terminal of bump_key (run in tmux, the key sent with send-keys); a shutdown in either state
+stops the robot and ends the machine as 'preempted'.
 
 The machine under test is started by this script (rosrun, a unique node name each), so that
 it can be sent SIGINT as roslaunch or Ctrl-C would.
@@ -9,10 +12,12 @@ import os
 import signal
 import subprocess
 import sys
+import time
 import unittest
 
 import rospy
 import rostest
+from geometry_msgs.msg import PointStamped
 from std_msgs.msg import Int8MultiArray, String
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -21,6 +26,9 @@ import simtest  # noqa: E402
 STILL_MPS = 0.01
 MOVING_MPS = 0.05
 STOP_WITHIN_SIM_S = 0.5
+PRESSED = [1, 0, 1, 0]          # sim/press_bump: both front switches (a contact closes one side)
+PRESS_SEEN_WALL_S = 10.0
+TMUX_WAIT_S = 30.0
 
 
 class Machine(object):
@@ -95,6 +103,10 @@ class FsmEventsTest(unittest.TestCase):
         m = Machine('fsm_contact', status_period_s=0)
         try:
             self.wait_state('PERSON_FOLLOW')
+            # the person walks from the start again now that the machine runs: a node slow to
+            # start must not find them already pressing against the robot (a switch closed
+            # when a run begins is not taken as a press)
+            simtest.reset_sim()
             self.wait_state('DRIVE_SQUARE', 120)
             pressed = [msg.data for _, msg in self.bumps.snapshot() if any(msg.data)]
             self.assertTrue(pressed, 'DRIVE_SQUARE without a bump switch closing')
@@ -104,6 +116,58 @@ class FsmEventsTest(unittest.TestCase):
         finally:
             m.interrupt()
             m.kill()
+
+    def press_starts_the_square(self, name, press):
+        """Start a machine, press the bumper with press(), and see the square begin on a
+        both-front-switches press (not the world's contact, which closes one side)."""
+        simtest.reset_sim()
+        self.states.clear()
+        self.bumps.clear()
+        m = Machine(name, status_period_s=0)
+        try:
+            self.wait_state('PERSON_FOLLOW')
+            simtest.reset_sim()         # the person back at the start, 2 m away
+            press()
+            self.wait_state('DRIVE_SQUARE', PRESS_SEEN_WALL_S)
+            pressed = [list(msg.data) for _, msg in self.bumps.snapshot() if any(msg.data)]
+            self.assertIn(PRESSED, pressed)
+        finally:
+            m.interrupt()
+            m.kill()
+
+    def test_a_click_on_the_robot_starts_the_square(self):
+        def click():
+            x, y, _ = self.truth.pose()
+            pub = rospy.Publisher('/clicked_point', PointStamped, queue_size=1, latch=True)
+            msg = PointStamped()
+            msg.header.frame_id, msg.header.stamp = 'world', rospy.Time.now()
+            msg.point.x, msg.point.y = x, y
+            simtest.wait_until(lambda: pub.get_num_connections() > 0, 10, 'neato_sim to listen')
+            pub.publish(msg)
+        self.press_starts_the_square('fsm_click', click)
+
+    def test_b_in_the_demo_terminal_starts_the_square(self):
+        socket = 'warmup_test_%d' % os.getpid()
+        tmux = ['tmux', '-L', socket]
+        env = dict(os.environ)
+        subprocess.check_call(tmux + ['new-session', '-d', '-s', 'demo', '-x', '120', '-y', '20',
+                                      'rosrun warmup_project bump_key __name:=bump_key_test'],
+                              env=env)
+        try:
+            def screen():
+                return subprocess.run(tmux + ['capture-pane', '-p', '-t', 'demo'],
+                                      stdout=subprocess.PIPE, universal_newlines=True).stdout
+
+            simtest.wait_until(lambda: 'press b' in screen(), TMUX_WAIT_S,
+                               'bump_key to say it listens')
+
+            def key():
+                subprocess.check_call(tmux + ['send-keys', '-t', 'demo', 'b'])
+                time.sleep(0.2)
+            self.press_starts_the_square('fsm_key', key)
+            self.assertIn('front switches closed', screen())
+        finally:
+            subprocess.call(tmux + ['kill-server'], stderr=subprocess.DEVNULL)
 
 
 if __name__ == '__main__':
