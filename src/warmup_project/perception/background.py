@@ -115,7 +115,8 @@ class StaticBackground(object):
             / BIN_RAD))
         near = np.zeros(r.shape, dtype=bool)       # a return at the point's range beside
         short = np.zeros(r.shape, dtype=bool)      # a return short of seeing through, beside
-        for k in range(-MAX_SIDE_BINS, MAX_SIDE_BINS + 1):
+        widest = int(np.max(reach))
+        for k in range(-widest, widest + 1):
             side = ranges[rows, (b + k) % BINS]
             beside = (abs(k) <= reach) & (side > 0.0)
             near |= beside & (np.abs(side - r) <= OCCUPIED_MARGIN_M)

@@ -49,6 +49,8 @@ from warmup_project.perception.wall_runs import SENSOR_XY
 
 GATE_M = 0.35                       # a candidate this close to the prediction continues the track
 GATE_GROWTH_MPS = MAX_PERSON_SPEED_MPS  # the gate grows per second unseen as far as a person walks
+GATE_GROWTH_MAX_M = 0.3             # ...up to this much (further, clutter in the gate is likelier
+                                    # than the person: the recordings hold jumps to it)
 COAST_S = 1.0                       # keep the track this long with no match, then lose it
 ODOM_JUMP_M = 0.5                   # the odometry moved this far between two scans: it was
 ODOM_JUMP_RAD = 1.0                 # reset (or it jumped), and the track cannot be trusted
@@ -78,6 +80,8 @@ STATIC_SHARE = 0.5                  # a candidate is static when this share of i
 MOVING_SHARE = 0.25                 # ...and moving when this share was seen through
 PERSON_RADIUS_M = 0.3              # a person's legs lie this near their centre (legs apart)
 LEG_GATE_M = PAIR_MAX_M / 2.0       # a track last seen on a lone leg: its gate grows by this
+STATIC_RUN = 3                      # a track matched to static things this many times in a row
+                                    # is on furniture, and gives way to a person
 MOVING_MATCHES = 2                  # a track matched to moving candidates this often is a person
 REACQUIRE_M = 1.0                   # a lost person is looked for this near where last seen,
 REACQUIRE_WALK_MPS = 0.3            # ...plus as far as they can have walked since (a walk),
@@ -102,6 +106,7 @@ class _Track(object):
         self.moving_matches = 1 if moving else 0
         self.kind = kind
         self.matched = None         # index of the candidate matched in the last scan
+        self.static_run = 0         # its last matches in a row that were static (background)
 
     @property
     def person(self):
@@ -260,7 +265,7 @@ class PersonTracker(object):
         """Match track to the cheapest candidate in its gate (and correct it), or coast it.
         Returns False once it has gone unseen longer than coast_s."""
         pred = track.predicted(dt)
-        gate = self.gate_m + GATE_GROWTH_MPS * (time_s - track.last_seen_s)
+        gate = self.gate_m + min(GATE_GROWTH_MPS * (time_s - track.last_seen_s), GATE_GROWTH_MAX_M)
         if track.kind == LEG:
             gate += LEG_GATE_M      # on one leg, the person's centre may be half a stride off
         best, best_cost = None, None
@@ -290,6 +295,7 @@ class PersonTracker(object):
         track.matches += 1
         track.strong_matches += 1 if c.strong or moving else 0
         track.moving_matches += 1 if moving else 0
+        track.static_run = track.static_run + 1 if static else 0
         used.add(best)
         return True
 
@@ -326,7 +332,9 @@ class PersonTracker(object):
         ready = [t for t in self.tentative if t.matches >= self.confirm_scans
                  and t.strong_matches >= CONFIRM_STRONG]
         if self.track is not None:
-            ready = [t for t in ready if t.person]
+            # only a track on something static gives way, and only to a person
+            ready = [t for t in ready if t.person] \
+                if self.track.static_run >= STATIC_RUN else []
         if ready:
             here = np.array(pose[:2])
             self.track = min(ready, key=lambda t: (not t.person,

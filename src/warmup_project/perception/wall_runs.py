@@ -31,6 +31,7 @@ PIECE_GAP_M = 0.10                  # a run's points further apart than this are
 PIECE_MAX_M = 0.20                  # ...and a run of LEGS_IN_LINE pieces no longer than this
 LEGS_IN_LINE = 2                    # (a leg, seen obliquely) is a person's two legs in line
                                     # (a stride spans up to 0.7 m), not a wall
+WALL_REFITS = 6                     # of those that pass the cheap test, at most this many refitted
 SPAN_SLACK_M = 0.05                 # a hypothesis whose inliers span less than a wall's length
                                     # by more than this is not checked
 # Where the beams start, in base_link: points are ordered by their bearing from here, so that
@@ -104,6 +105,8 @@ def find_walls(xy, tol_m=WALL_TOL_M, min_length_m=WALL_MIN_LENGTH_M,
             key = inlier[:, h].tobytes()
             if key in tried:
                 continue            # the same inliers as a line already tried
+            if len(tried) >= WALL_REFITS:
+                break
             tried.add(key)
             found = _wall_run(pts, inlier[:, h], tol_m, min_length_m, min_points, max_gap_m)
             if found is not None:
