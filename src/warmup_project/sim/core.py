@@ -92,6 +92,7 @@ class SimCore(object):
         self.pause_wall_s = 0.0         # a clock_stop fault waiting to pause the loop
         self.statics_changed = True     # tf_static is due (world -> odom moved)
         self.legs = None
+        self.tap_armed = None           # the tap waypoint the person waits at (-1: done)
 
     @property
     def now_s(self):
@@ -147,6 +148,7 @@ class SimCore(object):
         self.wheels_cmd = (0.0, 0.0)
         if self.person is not None:
             self.person.reset()
+        self.tap_armed = None
         self.world_to_odom = self.world.robot_start
         self.statics_changed = True
 
@@ -172,6 +174,27 @@ class SimCore(object):
             return 'clicked point %.2f m off the robot: not a press' % gap
         return 'clicked on the robot: ' + self.press_bump()
 
+    def person_taps(self):
+        """The demo's story: while the person pauses at one of the world's tap waypoints, the
+        first moment the robot is within reach, the person taps its bumper (once a visit)."""
+        person = self.person
+        if not person.config.taps:
+            return
+        if not person.waiting:
+            self.tap_armed = None
+            return
+        arrived = (person.target if person.finished else person.target - 1) % len(
+            person.config.path)
+        if self.tap_armed is None:
+            self.tap_armed = arrived if arrived in person.config.taps else -1
+        if self.tap_armed < 0:
+            return
+        reach = math.hypot(person.x - self.robot.pose.x, person.y - self.robot.pose.y)
+        if reach <= person.config.tap_reach_m:
+            self.tap_armed = -1
+            self.log('info', 'neato_sim: the person taps the bumper at %.1f s' % self.now_s)
+            self.press_bump()
+
     # --- one tick --------------------------------------------------------------------------
 
     def step(self, wanted=None):
@@ -185,6 +208,7 @@ class SimCore(object):
         if self.person is not None:
             self.person.step(self.tick_s, self.robot.pose[:2], self.robot.radius_m)
             legs = self.person.legs()
+            self.person_taps()
         self.legs = legs
         self.robot.step(self.tick_s, legs)
         self.ticks += 1

@@ -19,6 +19,9 @@ The YAML format (every length in metres, every angle in radians):
       loop: true                                # back to the first waypoint (default true)
       leg_radius: 0.06                          # default 0.06
       leg_separation: 0.25                      # centre to centre, default 0.25
+      taps: [2]                                 # optional: arriving at these waypoints the
+      tap_reach: 1.0                            # person taps the bumper if the robot's centre
+                                                # is this near (default 1.0 m): the demo's story
     furniture:                                  # optional: tables and chairs, as their legs
       - {type: table, x: 1.0, y: 0.5, yaw: 0.3} # a group of four round legs at the corners
       - {type: chair, x: -1.0, y: 1.2}          #   of a width x depth rectangle about (x, y),
@@ -53,7 +56,8 @@ WORLD_SUFFIX = '.yaml'
 TOP_KEYS = ('robot', 'walls', 'obstacles', 'person', 'furniture')
 ROBOT_KEYS = ('x', 'y', 'yaw')
 OBSTACLE_KEYS = ('x', 'y', 'r')
-PERSON_KEYS = ('path', 'speed', 'loop', 'leg_radius', 'leg_separation')
+PERSON_KEYS = ('path', 'speed', 'loop', 'leg_radius', 'leg_separation', 'taps', 'tap_reach')
+DEFAULT_TAP_REACH_M = 1.0       # the robot's centre this near the person's: a foot reaches it
 DEFAULT_LOOP = True
 DEFAULT_LEG_RADIUS_M = 0.06
 DEFAULT_LEG_SEPARATION_M = 0.25
@@ -76,9 +80,13 @@ Furniture.__doc__ = """A piece of furniture: its type, centre and yaw in world, 
 (numpy (4, 3) x, y, r of its legs in world, the same circles as in World.obstacles)."""
 
 PersonConfig = namedtuple('PersonConfig',
-                          'path pauses_s speed_mps loop leg_radius_m leg_separation_m')
+                          'path pauses_s speed_mps loop leg_radius_m leg_separation_m taps '
+                          'tap_reach_m')
+PersonConfig.__new__.__defaults__ = ((), DEFAULT_TAP_REACH_M)
 PersonConfig.__doc__ = """A person's walk: path (K, 2) waypoints in world, pauses_s (K,) wait
-at each waypoint, speed_mps, loop, leg_radius_m, leg_separation_m (centre to centre)."""
+at each waypoint, speed_mps, loop, leg_radius_m, leg_separation_m (centre to centre); taps,
+the waypoints (indices) where, on arriving, the person taps the robot's bumper with a foot if
+the robot's centre is within tap_reach_m (a scripted event for the demo)."""
 
 
 class WorldError(ValueError):
@@ -380,8 +388,17 @@ def _person(check, value):
     if leg_sep < 2.0 * leg_r:
         check.fail('person.leg_separation', 'must be at least twice leg_radius (%g), got %r'
                    % (2.0 * leg_r, leg_sep))
+    taps = []
+    for k, index in enumerate(check.sequence('person.taps', p.get('taps', []))):
+        if isinstance(index, bool) or not isinstance(index, int) or not 0 <= index < len(path):
+            check.fail('person.taps[%d]' % k, 'must be a waypoint index in [0, %d], got %r'
+                       % (len(path) - 1, index))
+        taps.append(index)
+    reach = check.number('person.tap_reach', p.get('tap_reach', DEFAULT_TAP_REACH_M))
+    if reach <= 0.0:
+        check.fail('person.tap_reach', 'must be > 0 m, got %r' % reach)
     return PersonConfig(np.array(path, dtype=float), np.array(pauses, dtype=float),
-                        speed, loop, leg_r, leg_sep)
+                        speed, loop, leg_r, leg_sep, tuple(taps), reach)
 
 
 def furniture_legs(x, y, yaw, width_m, depth_m, leg_radius_m):

@@ -20,7 +20,7 @@ DURATION_S = 120.0
 
 
 def _scene(rng, index):
-    with open(resolve_world_path('fsm')) as f:
+    with open(resolve_world_path('fsm_walk')) as f:
         world = yaml.safe_load(f)
     t = rng.uniform(*FIRST_S)
     presses = []
@@ -32,7 +32,7 @@ def _scene(rng, index):
     return Scene('fsm_bumps_%03d' % index, 'fsm', 'bumps', world, DURATION_S,
                  events=[{'at_s': p, 'press_bump': True} for p in presses],
                  comment='The demo world (%s), the bumper pressed at %s s.' % (
-                     os.path.basename(resolve_world_path('fsm')),
+                     os.path.basename(resolve_world_path('fsm_walk')),
                      ', '.join('%.1f' % p for p in presses)))
 
 
