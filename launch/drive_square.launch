@@ -9,6 +9,7 @@
   <arg name="speed" default="1" doc="simulator real-time factor"/>
   <arg name="seed" default="1" doc="simulator noise seed"/>
   <arg name="noise" default="true" doc="simulator sensor noise"/>
+  <arg name="profile" default="neato" doc="simulator: neato (the real robot) or gazebo (the course\'s Gazebo Neato)"/>
   <arg name="tick_s" default="0.01" doc="simulator step, sim s"/>
   <arg name="clock_every" default="1" doc="simulator: /clock every this many ticks (5: faster fast runs)"/>
   <arg name="guard" default="true" doc="put cmd_guard between the controller and the robot"/>
@@ -29,6 +30,7 @@
     <arg name="speed" value="$(arg speed)"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="noise" value="$(arg noise)"/>
+    <arg name="profile" value="$(arg profile)"/>
     <arg name="tick_s" value="$(arg tick_s)"/>
     <arg name="clock_every" value="$(arg clock_every)"/>
     <arg name="rviz" value="$(arg rviz)"/>

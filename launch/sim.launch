@@ -5,7 +5,9 @@
   <arg name="speed" default="1.0" doc="real-time factor; 0 or negative = as fast as possible"/>
   <arg name="seed" default="0" doc="seed of every random draw"/>
   <arg name="noise" default="true" doc="false: exact sensors"/>
-  <arg name="no_return" default="zero" doc="a missing beam reads 0.0 ('zero', the robot) or inf ('inf')"/>
+  <arg name="profile" default="neato" doc="what to imitate: neato (the real robot) or gazebo (the course's Gazebo Neato)"/>
+  <arg name="no_return" default="" doc="a missing beam reads 0.0 ('zero', the robot) or inf ('inf'); '' = the profile's"/>
+  <arg name="dropouts" default="" doc="missing beams: per_scan, surface (persistent, as on the robot) or none; '' = the profile's"/>
   <arg name="cmd_timeout_s" default="0.0" doc="stop after this long without a command; 0 = never, like the driver"/>
   <arg name="tick_s" default="0.01" doc="simulation step, sim seconds"/>
   <arg name="clock_every" default="1" doc="publish /clock every this many ticks (5: fast runs go faster)"/>
@@ -18,7 +20,9 @@
     <param name="speed" value="$(arg speed)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="noise" value="$(arg noise)"/>
+    <param name="profile" value="$(arg profile)"/>
     <param name="no_return" value="$(arg no_return)"/>
+    <param name="dropouts" value="$(arg dropouts)"/>
     <param name="cmd_timeout_s" value="$(arg cmd_timeout_s)"/>
     <param name="tick_s" value="$(arg tick_s)"/>
     <param name="clock_every" value="$(arg clock_every)"/>

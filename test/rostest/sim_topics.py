@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""Every topic of neato_sim: its type, frames, rate (in sim time) and the scan's layout."""
+"""Every topic of neato_sim: its type, frames, rate (in sim time) and the scan's layout, in
+the profile the .test file names (~profile: neato, the real robot; gazebo, the course's)."""
 import math
 import os
 import sys
@@ -42,6 +43,9 @@ class TestTopics(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         rospy.init_node('test_sim_topics')
+        cls.gazebo = rospy.get_param('~profile', 'neato') == 'gazebo'
+        cls.laser_frame = 'laser_link' if cls.gazebo else 'base_laser_link'
+        cls.child_frame = 'base_footprint' if cls.gazebo else 'base_link'
         simtest.wait_for_sim()
         cls.recorders = {t: simtest.Recorder(t, ty, queue_size=1000) for t, (ty, _) in TOPICS.items()}
         for recorder in cls.recorders.values():      # every subscription connected
@@ -71,7 +75,7 @@ class TestTopics(unittest.TestCase):
 
     def test_scan_layout(self):
         scan = self.recorders['/scan'].latest()
-        self.assertEqual(scan.header.frame_id, 'base_laser_link')
+        self.assertEqual(scan.header.frame_id, self.laser_frame)
         self.assertEqual(len(scan.ranges), 361)
         self.assertEqual(len(scan.intensities), 361)
         self.assertTrue(all(i == 10.0 for i in scan.intensities))
@@ -82,12 +86,18 @@ class TestTopics(unittest.TestCase):
         self.assertAlmostEqual(scan.range_min, 0.02, places=5)
         self.assertAlmostEqual(scan.range_max, 5.0, places=5)
         self.assertEqual(scan.ranges[360], scan.ranges[0])
-        self.assertTrue(all(r == 0.0 or 0.2 <= r <= 5.0 for r in scan.ranges))
-        self.assertGreater(sum(1 for r in scan.ranges if r == 0.0), 100, 'noise drops beams')
+        if self.gazebo:     # every beam that hits returns; nothing hit within range is +inf
+            self.assertTrue(all(r == math.inf or 0.2 <= r <= 5.0 for r in scan.ranges))
+            self.assertFalse(any(r == 0.0 for r in scan.ranges))
+            self.assertGreater(sum(1 for r in scan.ranges if r != math.inf), 300,
+                               'the person world is 6 m across: nearly every beam hits')
+        else:
+            self.assertTrue(all(r == 0.0 or 0.2 <= r <= 5.0 for r in scan.ranges))
+            self.assertGreater(sum(1 for r in scan.ranges if r == 0.0), 100, 'noise drops beams')
 
     def test_frames_and_odometry(self):
         odom = self.recorders['/odom'].latest()
-        self.assertEqual((odom.header.frame_id, odom.child_frame_id), ('odom', 'base_link'))
+        self.assertEqual((odom.header.frame_id, odom.child_frame_id), ('odom', self.child_frame))
         self.assertEqual(odom.pose.covariance[0], 0.1)
         truth = self.recorders['/sim/ground_truth'].latest()
         self.assertEqual((truth.header.frame_id, truth.child_frame_id), ('world', 'base_link'))
@@ -105,12 +115,13 @@ class TestTopics(unittest.TestCase):
         buf = tf2_ros.Buffer()
         tf2_ros.TransformListener(buf)
         timeout = rospy.Duration(5.0)
-        laser = buf.lookup_transform('base_link', 'base_laser_link', rospy.Time(0), timeout)
+        laser = buf.lookup_transform('base_link', self.laser_frame, rospy.Time(0), timeout)
         self.assertAlmostEqual(laser.transform.translation.x, -0.1016, places=4)
         self.assertAlmostEqual(laser.transform.translation.z, 0.0889, places=4)
         self.assertAlmostEqual(abs(laser.transform.rotation.z), 1.0, places=4)   # yaw pi
         start = buf.lookup_transform('world', 'odom', rospy.Time(0), timeout)
         self.assertAlmostEqual(start.transform.translation.x, -1.5, places=4)   # person world
+        buf.lookup_transform('odom', self.child_frame, rospy.Time(0), timeout)
         buf.lookup_transform('odom', 'base_link', rospy.Time(0), timeout)
 
 

@@ -111,8 +111,8 @@ class LockstepIO(object):
         pass
 
     def transform(self, target_frame, source_frame):
-        """The simulator's static tree: base_link -> base_laser_link, nothing else."""
-        if target_frame == neato.BASE_FRAME and source_frame == neato.LASER_FRAME:
+        """The simulator's static tree: base_link -> its laser frame, nothing else."""
+        if target_frame == neato.BASE_FRAME and source_frame == self.runner.core.laser_frame:
             return neato.LASER_POSE
         return None
 
@@ -192,7 +192,7 @@ class Lockstep(object):
             self.scorer.add_person(msg.header.stamp.to_sec(), msg.pose.position.x,
                                    msg.pose.position.y)
         elif topic == 'sim/contact':
-            self.scorer.add_contact(self.now_s(), any(msg.data))
+            self.scorer.add_contact(self.now_s(), any(msg.data))     # the whole body, rear too
         elif topic == 'bump':
             bump = neato.bump_from_msg(msg)
             self.scorer.add_bump(self.now_s(), neato.any_pressed(bump))

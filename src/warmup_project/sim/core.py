@@ -8,7 +8,9 @@ evaluator's lockstep runner (evaluate/lockstep.py) hands them straight to contro
 callbacks. What one does, the other does, to the message.
 
 Topics of step() (relative, as the node publishes them): odom, tf (a TransformStamped),
-sim/ground_truth, sim/contact, bump, accel, encoders, sim/person (with odometry, 20 Hz);
+sim/ground_truth, sim/contact ([leftFront, leftSide, rightFront, rightSide, rear]: where the
+body touches something, rear included), bump, accel, encoders, sim/person (with odometry,
+20 Hz);
 scan, stable_scan, projected_stable_scan, sim/person_marker (with each scan, 5 Hz);
 sim/faults (on a change). `wanted`, a set of topic names, limits what is built (a
 PointCloud2 or a marker nobody reads costs time); None builds everything.
@@ -32,9 +34,9 @@ from warmup_project import markers, neato
 from warmup_project.geometry import (Pose2D, compose, inverse, quaternion_from_yaw, to_parent,
                                      to_parent_array)
 from warmup_project.sim import faults as sim_faults
-from warmup_project.sim.laser import Laser
+from warmup_project.sim import profiles
 from warmup_project.sim.person import Person
-from warmup_project.sim.robot import Robot, switches_for_bearing
+from warmup_project.sim.robot import contact_sectors
 
 WORLD_FRAME = 'world'
 NS_PER_S = 1000000000
@@ -49,12 +51,20 @@ WALL_HEIGHT_M = 0.4
 NOSE_WIDTH_M = 0.03
 FLOAT32_BYTES = 4
 
-Defaults = namedtuple('Defaults', 'seed noise no_return cmd_timeout_s tick_s faults dropouts')
-# dropouts 'per_scan': missing beams drawn afresh each scan in runs like the recordings';
-# 'surface' (sim/laser.py): they belong to stretches of the surfaces and persist, as on the
-# robot, but a whole wall may be dark, which the behaviours do not cope with yet: opt-in
-DEFAULTS = Defaults(seed=0, noise=True, no_return='zero', cmd_timeout_s=0.0, tick_s=0.01,
-                    faults=(), dropouts='per_scan')
+Defaults = namedtuple('Defaults', 'seed noise no_return cmd_timeout_s tick_s faults dropouts '
+                                   'profile odom_start stale_repeat')
+# profile: 'neato' (the real robot) or 'gazebo' (the course's Gazebo Neato), sim/profiles.py.
+# no_return and dropouts None: the profile's. dropouts 'per_scan': missing beams drawn afresh
+# each scan in runs like the recordings'; 'surface' (sim/laser.py): they belong to stretches
+# of the surfaces and persist, as on the robot, but a whole wall may stay dark, which the
+# behaviours do not cope with yet, so the neato profile's default here is per_scan.
+# odom_start: the odometry pose (x, y, yaw) at the start, as on a robot that has driven
+# before the node starts. stale_repeat: the share of a still robot's readings the 2017
+# driver repeated (0: the Noetic driver).
+DEFAULTS = Defaults(seed=0, noise=True, no_return=None, cmd_timeout_s=0.0, tick_s=0.01,
+                    faults=(), dropouts=None, profile=profiles.DEFAULT_PROFILE,
+                    odom_start=(0.0, 0.0, 0.0), stale_repeat=0.0)
+NEATO_DROPOUTS = 'per_scan'
 
 
 def every(period_s, tick_s):
@@ -76,9 +86,22 @@ class SimCore(object):
         self.tick_ns = int(round(self.tick_s * NS_PER_S))   # stamps from integers: no float drift
         # spawn(3)'s first two children are spawn(2)'s: adding the fault stream changes no run
         robot_seed, laser_seed, fault_seed = np.random.SeedSequence(p['seed']).spawn(3)
-        self.robot = Robot(world, np.random.default_rng(robot_seed), noise=p['noise'])
-        self.laser = Laser(np.random.default_rng(laser_seed), noise=p['noise'],
-                           no_return=NO_RETURN_VALUES[p['no_return']], dropouts=p['dropouts'])
+        self.profile = profiles.profile(p['profile'])
+        laser_overrides = {'stale_repeat': p['stale_repeat']}
+        if p['no_return'] is not None:
+            laser_overrides['no_return'] = NO_RETURN_VALUES[p['no_return']]
+        dropouts = p['dropouts']
+        if dropouts is None and self.profile.name == profiles.DEFAULT_PROFILE:
+            dropouts = NEATO_DROPOUTS
+        if dropouts is not None:
+            laser_overrides['dropouts'] = dropouts
+        self.robot = profiles.make_robot(self.profile, world, np.random.default_rng(robot_seed),
+                                         noise=p['noise'])
+        self.laser = profiles.make_laser(self.profile, np.random.default_rng(laser_seed),
+                                         noise=p['noise'], **laser_overrides)
+        self.laser_frame = self.profile.laser_frame
+        self.odom_child_frame = self.profile.odom_child_frame
+        self.odom_start = Pose2D(*p['odom_start'])
         self.person = Person(world.person) if world.person is not None else None
         self.ticks = 0
         self.odom_every = every(ODOM_PERIOD_S, self.tick_s)
@@ -93,6 +116,7 @@ class SimCore(object):
         self.statics_changed = True     # tf_static is due (world -> odom moved)
         self.legs = None
         self.tap_armed = None           # the tap waypoint the person waits at (-1: done)
+        self.set_odom(self.odom_start)
 
     @property
     def now_s(self):
@@ -113,13 +137,13 @@ class SimCore(object):
         if not (math.isfinite(linear_mps) and math.isfinite(angular_radps)):
             return ('refused cmd_vel linear.x=%r angular.z=%r (want finite values)'
                     % (linear_mps, angular_radps))
-        self.set_wheels(*neato.wheel_speeds(linear_mps, angular_radps))
+        self.set_wheels(*profiles.wheel_speeds(self.profile, linear_mps, angular_radps))
         return None
 
     def raw_vel(self, wheels):
         if len(wheels) != 2 or not all(math.isfinite(x) for x in wheels):
             return 'refused raw_vel %r (want 2 finite wheel speeds, m/s)' % (list(wheels),)
-        self.set_wheels(*neato.wheel_speeds(*neato.body_twist(*wheels)))
+        self.set_wheels(*profiles.wheel_speeds(self.profile, *neato.body_twist(*wheels)))
         return None
 
     def set_wheels(self, left_mps, right_mps):
@@ -149,8 +173,7 @@ class SimCore(object):
         if self.person is not None:
             self.person.reset()
         self.tap_armed = None
-        self.world_to_odom = self.world.robot_start
-        self.statics_changed = True
+        self.set_odom(self.odom_start)
 
     def press_bump(self):
         self.robot.press_front(PRESS_BUMP_S)
@@ -246,19 +269,20 @@ class SimCore(object):
         (x, y, q), _ = sim_faults.odom_message_fields(self.faults, self.now_s, r.odom_pose)
         if want('odom'):
             odom = odometry_msg(stamp, neato.ODOM_FRAME, (x, y, r.odom_pose.yaw),
-                                r.odom_twist_mps_radps, POSE_COVARIANCE)
+                                r.odom_twist_mps_radps, POSE_COVARIANCE, self.odom_child_frame)
             o = odom.pose.pose.orientation
             o.x, o.y, o.z, o.w = q
             out.append(('odom', odom))
         # a bad quaternion goes out on odom only: tf2 would refuse it (TF carries the pose)
         if want('tf'):
-            out.append(('tf', transform_msg(stamp, neato.ODOM_FRAME, neato.BASE_FRAME,
+            out.append(('tf', transform_msg(stamp, neato.ODOM_FRAME, self.odom_child_frame,
                                             (x, y, r.odom_pose.yaw))))
         if want('sim/ground_truth'):
             out.append(('sim/ground_truth', odometry_msg(stamp, WORLD_FRAME, r.pose,
                                                          r.twist_mps_radps, 0.0)))
         if want('sim/contact'):
-            out.append(('sim/contact', Int8MultiArray(data=touching_switches(r.contacts))))
+            out.append(('sim/contact', Int8MultiArray(
+                data=[int(f) for f in contact_sectors(r.contacts)])))
         if want('bump'):
             bump = sim_faults.corrupt_bump(self.faults, self.now_s, r.bump)
             out.append(('bump', Int8MultiArray(data=[int(s) for s in bump])))
@@ -280,7 +304,7 @@ class SimCore(object):
             true_ranges = self.laser.scan(self.world, self.robot.pose, legs)
             scan_out = sim_faults.corrupt_scan(self.faults, true_ranges,
                                                neato.SCAN_ANGLE_MIN_RAD, neato.SCAN_INCREMENT_RAD,
-                                               neato.LASER_FRAME, self.laser.no_return,
+                                               self.laser_frame, self.laser.no_return,
                                                self.fault_rng)
             if scan_out is not None:        # None: laser_frozen, nothing goes out
                 scan = LaserScan()
@@ -318,12 +342,17 @@ class SimCore(object):
         return cloud
 
     def static_transforms(self):
-        """base_link -> base_laser_link and world -> odom (tf_static keeps one message)."""
+        """base_link -> the laser frame and world -> odom (tf_static keeps one message); in the
+        gazebo profile also base_footprint -> base_link (the same pose)."""
         self.statics_changed = False
         stamp = self.stamp()
-        laser = transform_msg(stamp, neato.BASE_FRAME, neato.LASER_FRAME, neato.LASER_POSE)
+        laser = transform_msg(stamp, neato.BASE_FRAME, self.laser_frame, neato.LASER_POSE)
         laser.transform.translation.z = neato.LASER_Z_M
-        return [laser, transform_msg(stamp, WORLD_FRAME, neato.ODOM_FRAME, self.world_to_odom)]
+        out = [laser, transform_msg(stamp, WORLD_FRAME, neato.ODOM_FRAME, self.world_to_odom)]
+        if self.odom_child_frame != neato.BASE_FRAME:
+            out.append(transform_msg(stamp, self.odom_child_frame, neato.BASE_FRAME,
+                                     (0.0, 0.0, 0.0)))
+        return out
 
     # --- markers -----------------------------------------------------------------------------
 
@@ -351,24 +380,14 @@ class SimCore(object):
                               stamp=stamp)
 
 
-def touching_switches(contact_bearings):
-    """[leftFront, leftSide, rightFront, rightSide] closed by the body touching something (no
-    injected fault, no sim/press_bump tap)."""
-    closed = [0, 0, 0, 0]
-    for bearing in contact_bearings:
-        for i, s in enumerate(switches_for_bearing(bearing)):
-            closed[i] = closed[i] or int(s)
-    return closed
-
-
 def set_quaternion(q, yaw_rad):
     q.x, q.y, q.z, q.w = quaternion_from_yaw(yaw_rad)
 
 
-def odometry_msg(stamp, frame, pose, twist, covariance):
+def odometry_msg(stamp, frame, pose, twist, covariance, child_frame=neato.BASE_FRAME):
     msg = Odometry()
     msg.header.stamp, msg.header.frame_id = stamp, frame
-    msg.child_frame_id = neato.BASE_FRAME
+    msg.child_frame_id = child_frame
     msg.pose.pose.position.x, msg.pose.pose.position.y = pose[0], pose[1]
     set_quaternion(msg.pose.pose.orientation, pose[2])
     if covariance:

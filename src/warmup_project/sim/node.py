@@ -8,8 +8,17 @@ Parameters (private, read once at start; a bad one is fatal, named in the log):
   ~world          'room'   a name from the package's worlds/ or a path to a YAML world
   ~speed          1.0      real-time factor; 0 or negative = as fast as possible
   ~seed           0        seed of every random draw (laser noise, dropouts, odometry)
+  ~profile        'neato'  what to imitate: 'neato' (the real robot and its Noetic driver) or
+                           'gazebo' (the course's Gazebo Neato: inf for no return, a return on
+                           every beam that hits, 10 mm noise, frames laser_link and
+                           base_footprint, no speed cap, any contact presses all four switches)
   ~noise          true     false: exact ranges, every beam in range returns, exact odometry
-  ~no_return      'zero'   what a missing beam reads: 'zero' (0.0, the robot) or 'inf' (Gazebo)
+  ~no_return      ''       what a missing beam reads: 'zero' (0.0, the robot), 'inf' (Gazebo);
+                           '' the profile's
+  ~odom_start     [0,0,0]  the odometry pose [x, y, yaw] at the start (and after sim/reset), as
+                           on a robot that has driven before the node starts
+  ~stale_repeat   0.0      the share of a still robot's readings repeated from the last scan, as
+                           the 2017 driver did (0.66 in the recordings); 0 = the Noetic driver
   ~cmd_timeout_s  0.0      stop when no command came for this long (sim s); 0 = never (the driver)
   ~tick_s         0.01     simulation step, sim s, in (0, 0.05]
   ~clock_every    1        publish /clock every this many ticks (it must divide the ticks
@@ -17,9 +26,11 @@ Parameters (private, read once at start; a bad one is fatal, named in the log):
                            a clock that covers its stamp). Every node on sim time takes
                            each /clock message, and rospy carries only a few thousand a
                            second: fewer of them let fast runs go faster
-  ~dropouts       'per_scan'  how missing beams fall: 'per_scan' (afresh each scan, in runs like
-                           the recordings'), 'surface' (on dark stretches of the surfaces, so
-                           they persist as on the robot), 'none'
+  ~dropouts       ''       how missing beams fall: 'per_scan' (afresh each scan, in runs like
+                           the recordings'; the neato profile's default here), 'surface' (on
+                           dark stretches of the surfaces, so they persist as on the robot; a
+                           wall may stay dark for seconds, which the behaviours do not cope
+                           with yet), 'none'; '' the profile's
   ~faults         []       faults on a schedule: a list of {at_s, fault, duration_s, arg}
                            (sim/faults.py lists the faults, their defaults and what each does)
 
@@ -51,9 +62,10 @@ Published:
   sim/person             geometry_msgs/PoseStamped  the person's centre in world (if any), with odom
   sim/world              visualization_msgs/MarkerArray  latched: walls, obstacles, the robot body
   sim/person_marker      visualization_msgs/Marker  the legs, with each scan
-  sim/contact            std_msgs/Int8MultiArray  the switches closed by the body touching something
-                         (no injected fault, no sim/press_bump tap), with odom: what a test
-                         judges real contacts by
+  sim/contact            std_msgs/Int8MultiArray  where the body touches something: [leftFront,
+                         leftSide, rightFront, rightSide, rear] (no injected fault, no
+                         sim/press_bump tap; the rear, where the Neato has no switch,
+                         included), with odom: what a test judges real contacts by
   sim/faults             std_msgs/String, latched  the active faults ('none', or e.g.
                          'laser_blind 3 s'), on every change
 Faults (sim/fault, ~faults) act only where sensor data leaves: publish_odometry, publish_scan
@@ -86,6 +98,7 @@ from std_srvs.srv import Empty, EmptyResponse, Trigger, TriggerResponse
 from visualization_msgs.msg import Marker, MarkerArray
 
 from warmup_project.sim import faults as sim_faults
+from warmup_project.sim import profiles
 from warmup_project.sim.core import NO_RETURN_VALUES, ODOM_PERIOD_S, SimCore, every
 from warmup_project.sim.laser import DROPOUT_MODELS
 from warmup_project.sim.world import WorldError, load_world
@@ -128,6 +141,15 @@ def _to_bool(raw):
     raise ValueError(raw)
 
 
+def _to_pose(raw):
+    if isinstance(raw, str):
+        raw = raw.replace(',', ' ').split()
+    values = [float(v) for v in raw]
+    if len(values) != 3 or not all(math.isfinite(v) for v in values):
+        raise ValueError(raw)
+    return tuple(values)
+
+
 def _to_int(raw):
     if isinstance(raw, bool) or float(raw) != int(float(raw)):
         raise ValueError(raw)
@@ -142,15 +164,22 @@ def read_params():
                      'a finite real-time factor <= %g; <= 0 = as fast as possible' % MAX_SPEED),
         seed=_param('seed', 0, _to_int, lambda v: v >= 0, 'an integer >= 0'),
         noise=_param('noise', True, _to_bool, lambda v: True, 'true or false'),
-        no_return=_param('no_return', 'zero', str, lambda v: v in NO_RETURN_VALUES,
-                         "'zero' or 'inf'"),
+        profile=_param('profile', profiles.DEFAULT_PROFILE, str, lambda v: v in profiles.PROFILES,
+                       ' or '.join(repr(n) for n in sorted(profiles.PROFILES))),
+        no_return=_param('no_return', '', str, lambda v: v in NO_RETURN_VALUES or v == '',
+                         "'zero', 'inf' or '' (the profile's)") or None,
         cmd_timeout_s=_param('cmd_timeout_s', 0.0, float, lambda v: math.isfinite(v) and v >= 0,
                              'seconds >= 0, 0 = no timeout'),
         tick_s=_param('tick_s', 0.01, float, lambda v: 0.0 < v <= MAX_TICK_S,
                       'seconds in (0, %g]' % MAX_TICK_S),
         clock_every=_param('clock_every', 1, _to_int, lambda v: v >= 1, 'an integer >= 1'),
-        dropouts=_param('dropouts', 'per_scan', str, lambda v: v in DROPOUT_MODELS,
-                        ' or '.join(repr(m) for m in DROPOUT_MODELS)),
+        dropouts=_param('dropouts', '', str, lambda v: v in DROPOUT_MODELS or v == '',
+                        ' or '.join(repr(m) for m in DROPOUT_MODELS) + " or '' (the profile's)")
+        or None,
+        odom_start=_param('odom_start', [0.0, 0.0, 0.0], _to_pose, lambda v: True,
+                          'a list [x, y, yaw] of finite numbers'),
+        stale_repeat=_param('stale_repeat', 0.0, float, lambda v: 0.0 <= v <= 1.0,
+                            'a share in [0, 1]'),
         faults=_faults_param(),
     )
     odom_every = every(ODOM_PERIOD_S, p['tick_s'])
@@ -339,10 +368,12 @@ def main():
     sim = NeatoSim(params, world)
     for signum in (signal.SIGINT, signal.SIGTERM):
         signal.signal(signum, sim.stop)
-    rospy.loginfo('neato_sim: world %s (%s), speed %g, seed %d, noise %s, no_return %s, '
-                  'tick %g s, /clock every %d' % (
-                      world.name, world.source, params['speed'], params['seed'], params['noise'],
-                      params['no_return'], params['tick_s'], params['clock_every']))
+    rospy.loginfo('neato_sim: world %s (%s), profile %s, speed %g, seed %d, noise %s, '
+                  'no_return %s, dropouts %s, tick %g s, /clock every %d' % (
+                      world.name, world.source, params['profile'], params['speed'],
+                      params['seed'], params['noise'], params['no_return'] or "the profile's",
+                      params['dropouts'] or "the profile's", params['tick_s'],
+                      params['clock_every']))
     try:
         sim.run()
     finally:
