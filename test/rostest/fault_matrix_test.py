@@ -72,6 +72,8 @@ FAULTS = [
     ('clock_stop', 'clock_stop 2', 0.0, None),      # 2 s of wall time; sim time stands still
     ('bump_stuck', 'bump_stuck 10 0', 10.0, 'front'),
     ('bump_chatter', 'bump_chatter 3 0.1', 3.0, None),
+    # the course's Wi-Fi at its worst: everything both ways 150 ms late, 10 % lost in bursts
+    ('link', 'link_bad 10 0.15', 10.0, None),
 ]
 COLUMNS = [f[0] for f in FAULTS]
 CHECKS = ('alive', 'bump', 'stopped', 'goal', 'state')

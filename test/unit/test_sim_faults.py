@@ -222,3 +222,37 @@ def test_clock_back_never_reaches_zero():
     assert F.clock_back_ticks(f, 5000, 0.01) == 1000
     assert F.clock_back_ticks(f, 300, 0.01) == 299
     assert F.clock_back_ticks(f, 1, 0.01) == 0
+
+
+def test_a_late_and_lossy_link_delays_keeps_order_and_loses_in_bursts():
+    import numpy as np
+    from warmup_project.sim.link import Link, LinkError
+    link = Link(np.random.default_rng(3), delay_s=0.15, loss=0.1)
+    sent = [k for k in range(20000) if link.send(0.01 * k, k)]
+    assert link.due(0.01 * 14) == []                       # nothing before its delay
+    got = link.due(1e9)
+    assert got == sent                                      # in order, nothing invented
+    lost = 1.0 - len(sent) / 20000.0
+    assert 0.08 <= lost <= 0.12
+    gaps = np.diff(sent)
+    assert np.mean(gaps[gaps > 1] - 1) > 1.5                # lost in bursts, not one by one
+    with pytest.raises(LinkError):
+        Link(np.random.default_rng(), loss=1.0)
+
+
+def test_the_link_bad_fault_delays_what_the_controllers_see():
+    from warmup_project.sim.core import SimCore
+    from warmup_project.sim.world import world_from_dict
+    world = world_from_dict({'robot': {'x': 0, 'y': 0, 'yaw': 0},
+                             'walls': [[[-2, -2], [2, -2], [2, 2], [-2, 2], [-2, -2]]]})
+    core = SimCore({'faults': [F.make_fault('link_bad', 1.0, 2.0, 0.2)], 'seed': 1},
+                   world)
+    lag = []
+    for _ in range(300):
+        for topic, msg in core.step():
+            if topic == 'odom':
+                lag.append((round(core.now_s, 2), round(core.now_s - msg.header.stamp.to_sec(), 2)))
+    assert all(d == 0.0 for t, d in lag if t < 1.0)
+    late = [d for t, d in lag if 1.3 <= t <= 3.0]
+    assert late and all(abs(d - 0.2) < 0.011 for d in late)
+    assert all(d == 0.0 for t, d in lag if t >= 3.3)

@@ -35,6 +35,7 @@ from warmup_project.geometry import (Pose2D, compose, inverse, quaternion_from_y
                                      to_parent_array)
 from warmup_project.sim import faults as sim_faults
 from warmup_project.sim import profiles
+from warmup_project.sim.link import Link
 from warmup_project.sim.person import Person
 from warmup_project.sim.robot import contact_sectors
 
@@ -52,7 +53,7 @@ NOSE_WIDTH_M = 0.03
 FLOAT32_BYTES = 4
 
 Defaults = namedtuple('Defaults', 'seed noise no_return cmd_timeout_s tick_s faults dropouts '
-                                   'profile odom_start stale_repeat')
+                                   'profile odom_start stale_repeat link_delay_s link_loss')
 # profile: 'neato' (the real robot) or 'gazebo' (the course's Gazebo Neato), sim/profiles.py.
 # no_return and dropouts None: the profile's. dropouts 'per_scan': missing beams drawn afresh
 # each scan in runs like the recordings'; 'surface' (sim/laser.py): they belong to stretches
@@ -60,10 +61,15 @@ Defaults = namedtuple('Defaults', 'seed noise no_return cmd_timeout_s tick_s fau
 # behaviours do not cope with yet, so the neato profile's default here is per_scan.
 # odom_start: the odometry pose (x, y, yaw) at the start, as on a robot that has driven
 # before the node starts. stale_repeat: the share of a still robot's readings the 2017
-# driver repeated (0: the Noetic driver).
+# driver repeated (0: the Noetic driver). link_delay_s, link_loss: the Wi-Fi link between the
+# robot and the controllers (sim/link.py): what goes over it both ways (LINK_TOPICS, and the
+# commands) arrives this late, and this share of it is lost, in bursts.
 DEFAULTS = Defaults(seed=0, noise=True, no_return=None, cmd_timeout_s=0.0, tick_s=0.01,
                     faults=(), dropouts=None, profile=profiles.DEFAULT_PROFILE,
-                    odom_start=(0.0, 0.0, 0.0), stale_repeat=0.0)
+                    odom_start=(0.0, 0.0, 0.0), stale_repeat=0.0, link_delay_s=0.0,
+                    link_loss=0.0)
+LINK_TOPICS = frozenset(('odom', 'tf', 'scan', 'stable_scan', 'projected_stable_scan', 'bump',
+                         'accel', 'encoders'))
 NEATO_DROPOUTS = 'per_scan'
 
 
@@ -85,7 +91,11 @@ class SimCore(object):
         self.tick_s = p['tick_s']
         self.tick_ns = int(round(self.tick_s * NS_PER_S))   # stamps from integers: no float drift
         # spawn(3)'s first two children are spawn(2)'s: adding the fault stream changes no run
-        robot_seed, laser_seed, fault_seed = np.random.SeedSequence(p['seed']).spawn(3)
+        # spawn(5)'s first three children are spawn(3)'s: adding the link changes no run
+        robot_seed, laser_seed, fault_seed, up_seed, down_seed = \
+            np.random.SeedSequence(p['seed']).spawn(5)
+        self.uplink = Link(np.random.default_rng(up_seed))        # robot -> controllers
+        self.downlink = Link(np.random.default_rng(down_seed))    # controllers -> robot
         self.profile = profiles.profile(p['profile'])
         laser_overrides = {'stale_repeat': p['stale_repeat']}
         if p['no_return'] is not None:
@@ -147,8 +157,25 @@ class SimCore(object):
         return None
 
     def set_wheels(self, left_mps, right_mps):
+        if not self.downlink.perfect:
+            self.downlink.send(self.now_s, (left_mps, right_mps))     # applied when it arrives
+            return
         self.wheels_cmd = (left_mps, right_mps)
         self.last_cmd_s = self.now_s
+
+    def update_link(self):
+        """The link's delay and loss now: the params', or a link_bad fault's."""
+        fault = self.faults.active('link_bad')
+        if fault is not None:
+            delay, loss = fault.arg, sim_faults.LINK_FAULT_LOSS
+        else:
+            delay, loss = self.p['link_delay_s'], self.p['link_loss']
+        for link in (self.uplink, self.downlink):
+            if (link.delay_s, link.loss) != (delay, loss):
+                link.set(delay, loss)
+        for wheels in self.downlink.due(self.now_s):
+            self.wheels_cmd = wheels
+            self.last_cmd_s = self.now_s
 
     def fault_command(self, text):
         """A sim/fault command; raises sim_faults.FaultError for one it cannot read."""
@@ -223,6 +250,7 @@ class SimCore(object):
     def step(self, wanted=None):
         """One tick: command, person, robot; returns the (topic, message) pairs now due."""
         self.apply_fault_events(self.faults.update(self.now_s))
+        self.update_link()
         timeout = self.p['cmd_timeout_s']
         if timeout > 0.0 and self.now_s - self.last_cmd_s > timeout:
             self.wheels_cmd = (0.0, 0.0)
@@ -244,6 +272,12 @@ class SimCore(object):
         if self.faults.changed:
             self.faults.changed = False
             out.append(('sim/faults', String(data=self.faults.describe())))
+        if not self.uplink.perfect:
+            for item in out:
+                if item[0] in LINK_TOPICS:
+                    self.uplink.send(self.now_s, item)
+            out = [item for item in out if item[0] not in LINK_TOPICS] + \
+                self.uplink.due(self.now_s)
         return out
 
     def apply_fault_events(self, started):

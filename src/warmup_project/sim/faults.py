@@ -32,6 +32,9 @@ Times are the simulator's own monotonic sim time (its tick count), which is the 
     bump_stuck     10.0 / 0                    switch ARG (0 leftFront, 1 leftSide, 2 rightFront,
                                                3 rightSide) reads pressed
     bump_chatter   3.0 / 0.1                   both front switches toggle every ARG sim s
+    link_bad       10.0 / 0.15                 the Wi-Fi link: scans, odometry, bump and commands
+                                               arrive ARG s late, and LINK_FAULT_LOSS of them are
+                                               lost, in bursts (sim/link.py)
 
 Instant faults take no duration (a given one is ignored). A command that cannot be read
 raises FaultError (the node logs it and carries on).
@@ -52,7 +55,7 @@ class FaultError(ValueError):
 
 Spec = namedtuple('Spec', 'duration_s arg kind instant')
 
-_LASER, _ODOM, _CLOCK, _BUMP = 'laser', 'odom', 'clock', 'bump'
+_LASER, _ODOM, _CLOCK, _BUMP, _LINK = 'laser', 'odom', 'clock', 'bump', 'link'
 FAULTS = {
     'laser_blind': Spec(3.0, None, _LASER, False),
     'laser_nan': Spec(3.0, 0.5, _LASER, False),
@@ -68,7 +71,11 @@ FAULTS = {
     'clock_stop': Spec(2.0, None, _CLOCK, True),     # instant in sim time: the sim pauses
     'bump_stuck': Spec(10.0, 0, _BUMP, False),
     'bump_chatter': Spec(3.0, 0.1, _BUMP, False),
+    # the Wi-Fi link: every message both ways arg s late, LINK_FAULT_LOSS of them lost in bursts
+    'link_bad': Spec(10.0, 0.15, _LINK, False),
 }
+LINK_FAULT_LOSS = 0.1
+MAX_LINK_DELAY_S = 5.0
 CLEAR = 'clear'
 DEFAULT = '-'
 MAX_DURATION_S = 3600.0
@@ -143,6 +150,10 @@ def _check_arg(name, arg):
     if name == 'odom_bad_quat':
         if not 0.0 <= value <= MAX_QUAT_NORM:
             raise FaultError('odom_bad_quat: norm %r out of range [0, %g]' % (arg, MAX_QUAT_NORM))
+        return value
+    if name == 'link_bad':
+        if not 0.0 <= value <= MAX_LINK_DELAY_S:
+            raise FaultError('link_bad: delay %r s out of range [0, %g]' % (arg, MAX_LINK_DELAY_S))
         return value
     if name == 'bump_chatter':
         if not value > 0.0:

@@ -31,6 +31,10 @@ Parameters (private, read once at start; a bad one is fatal, named in the log):
                            dark stretches of the surfaces, so they persist as on the robot; a
                            wall may stay dark for seconds, which the behaviours do not cope
                            with yet), 'none'; '' the profile's
+  ~link_delay_s   0.0      the Wi-Fi link: scans, odometry, TF, bump, accel, encoders and the
+                           commands arrive this late (sim s)
+  ~link_loss      0.0      and this share of them is lost, in bursts of 3 on average
+                           (sim/link.py); ground truth is never delayed or lost
   ~faults         []       faults on a schedule: a list of {at_s, fault, duration_s, arg}
                            (sim/faults.py lists the faults, their defaults and what each does)
 
@@ -98,7 +102,7 @@ from std_srvs.srv import Empty, EmptyResponse, Trigger, TriggerResponse
 from visualization_msgs.msg import Marker, MarkerArray
 
 from warmup_project.sim import faults as sim_faults
-from warmup_project.sim import profiles
+from warmup_project.sim import link, profiles
 from warmup_project.sim.core import NO_RETURN_VALUES, ODOM_PERIOD_S, SimCore, every
 from warmup_project.sim.laser import DROPOUT_MODELS
 from warmup_project.sim.world import WorldError, load_world
@@ -180,6 +184,11 @@ def read_params():
                           'a list [x, y, yaw] of finite numbers'),
         stale_repeat=_param('stale_repeat', 0.0, float, lambda v: 0.0 <= v <= 1.0,
                             'a share in [0, 1]'),
+        link_delay_s=_param('link_delay_s', 0.0, float,
+                            lambda v: 0.0 <= v <= sim_faults.MAX_LINK_DELAY_S,
+                            'seconds in [0, %g]' % sim_faults.MAX_LINK_DELAY_S),
+        link_loss=_param('link_loss', 0.0, float, lambda v: 0.0 <= v <= link.MAX_LOSS,
+                         'a share in [0, %g]' % link.MAX_LOSS),
         faults=_faults_param(),
     )
     odom_every = every(ODOM_PERIOD_S, p['tick_s'])
