@@ -27,7 +27,7 @@ from std_msgs.msg import String
 from visualization_msgs.msg import MarkerArray
 
 from warmup_project import markers
-from warmup_project.controllers.base import BUMPED, DONE, PREEMPTED
+from warmup_project.controllers.base import ABORTED, BUMPED, DONE, PREEMPTED
 from warmup_project.controllers.drive_square import DriveSquare
 from warmup_project.controllers.io import RosIO
 from warmup_project.controllers.person_follow import PersonFollow
@@ -37,7 +37,6 @@ PERSON_FOLLOW = 'PERSON_FOLLOW'
 DRIVE_SQUARE = 'DRIVE_SQUARE'
 STATES = (PERSON_FOLLOW, DRIVE_SQUARE)
 SQUARE_DONE = 'square_done'
-ABORTED = 'aborted'
 
 PARAMS = (
     Param('initial_state', PERSON_FOLLOW, 'the state the machine starts in', choices=STATES),

@@ -56,9 +56,11 @@ COMMON_PARAMS = (
 )
 
 WARN_PERIOD_S = 2.0       # throttle for repeated warnings
+# every outcome a controller's run() (and the state machine) can end with: the one place
 DONE = 'done'
 PREEMPTED = 'preempted'
 BUMPED = 'bumped'
+ABORTED = 'aborted'         # the behaviour cannot run (no terminal, a controller's bug)
 
 
 class Controller(object):

@@ -17,7 +17,7 @@ import rospy
 
 from warmup_project import neato
 from warmup_project.control.teleop_keys import HELP, TeleopKeys
-from warmup_project.controllers.base import Controller, DONE, run_node
+from warmup_project.controllers.base import ABORTED, Controller, DONE, run_node
 from warmup_project.params import Param
 
 
@@ -70,7 +70,7 @@ class Teleop(Controller):
             rospy.logfatal('teleop: standard input is not a terminal; run it in a terminal '
                            '(roslaunch warmup_project teleop.launch opens one)')
             self.stop()
-            return 'aborted'
+            return ABORTED
         saved = termios.tcgetattr(self.stream)
         try:
             tty.setraw(self.stream.fileno())
@@ -84,4 +84,4 @@ class Teleop(Controller):
 
 def main():
     outcome = run_node(Teleop, 'teleop')
-    sys.exit(1 if outcome == 'aborted' else 0)
+    sys.exit(1 if outcome == ABORTED else 0)

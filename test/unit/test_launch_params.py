@@ -1,0 +1,77 @@
+"""The launch files and the Param tables agree: a param a launch file sets exists in the
+node's table, and the launch arg feeding it has the table's default (one source of truth:
+the table; a launch file that needs another value says so in ALLOWED_DIFFERENCES)."""
+import glob
+import os
+import xml.etree.ElementTree as ET
+
+import pytest
+
+from warmup_project import fsm, guard_node, score_node
+from warmup_project.controllers.base import COMMON_PARAMS
+from warmup_project.controllers.drive_square import DriveSquare
+from warmup_project.controllers.obstacle_avoid import ObstacleAvoid
+from warmup_project.controllers.person_follow import PersonFollow
+from warmup_project.controllers.teleop import Teleop
+from warmup_project.controllers.wall_follow import WallFollow
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+
+
+def table(params):
+    return {p.name: p for p in params}
+
+
+TABLES = {
+    'drive_square': table(COMMON_PARAMS + DriveSquare.PARAMS),
+    'wall_follow': table(COMMON_PARAMS + WallFollow.PARAMS),
+    'person_follow': table(COMMON_PARAMS + PersonFollow.PARAMS),
+    'obstacle_avoid': table(COMMON_PARAMS + ObstacleAvoid.PARAMS),
+    'teleop': table(COMMON_PARAMS + Teleop.PARAMS),
+    'cmd_guard': table(guard_node.PARAMS),
+    'score': table(score_node.PARAMS),
+    'fsm': dict(table(fsm.PARAMS),
+                **{'follow/' + k: v for k, v in table(COMMON_PARAMS + PersonFollow.PARAMS).items()},
+                **{'square/' + k: v for k, v in table(COMMON_PARAMS + DriveSquare.PARAMS).items()}),
+}
+# (launch file, param) -> why its launch default differs from the node's own
+ALLOWED_DIFFERENCES = {
+    ('obstacle_avoid.launch', 'goal_x'): "the obstacles world's goal, 3.5 m ahead",
+    ('obstacle_avoid.launch', 'goal_y'): "the scorer's goal is unset ('') unless given",
+    ('fsm.launch', 'follow/window_bearing_rad'): 'after a square the person may be anywhere',
+    ('fsm.launch', 'follow/window_range_m'): 'after a square the person may be anywhere',
+}
+LAUNCHES = sorted(glob.glob(os.path.join(ROOT, 'launch', '*.launch')))
+
+
+def same(a, b):
+    try:
+        return abs(float(a) - float(b)) <= 1e-4 * max(1.0, abs(float(b)))   # 0.7854 is pi/4
+    except (TypeError, ValueError):
+        return str(a).lower() == str(b).lower()
+
+
+@pytest.mark.parametrize('path', LAUNCHES, ids=os.path.basename)
+def test_launch_params_exist_and_take_the_tables_defaults(path):
+    root = ET.parse(path).getroot()
+    args = {a.get('name'): a.get('default') for a in root.iter('arg')}
+    problems = []
+    for node in root.iter('node'):
+        params = TABLES.get(node.get('type'))
+        if node.get('pkg') != 'warmup_project' or params is None:
+            continue
+        for param in node.iter('param'):
+            name, value = param.get('name'), param.get('value') or ''
+            if name not in params:
+                problems.append('%s sets ~%s, which %s does not have' % (
+                    os.path.basename(path), name, node.get('type')))
+                continue
+            if value.startswith('$(arg ') and value.endswith(')'):
+                arg = value[len('$(arg '):-1].strip()
+                default = args.get(arg)
+                key = (os.path.basename(path), name)
+                if default is not None and key not in ALLOWED_DIFFERENCES and \
+                        not same(default, params[name].default):
+                    problems.append('%s: arg %s defaults to %r, ~%s to %r' % (
+                        key[0], arg, default, name, params[name].default))
+    assert problems == []
