@@ -41,7 +41,8 @@ from warmup_project import neato
 from warmup_project.controllers.io import RosIO
 from warmup_project.geometry import Pose2D, yaw_from_quaternion, all_finite
 from warmup_project.params import Param, read_params
-from warmup_project.perception.odometry import OdomContinuity, PoseHistory
+from warmup_project.perception.odometry import (ODOM_CHILD_FRAMES, ODOM_PARENT_FRAMES,
+                                                OdomContinuity, PoseHistory)
 from warmup_project.perception.scan_memory import reframe_points
 
 COMMON_PARAMS = (
@@ -100,6 +101,16 @@ class Controller(object):
     # --- callbacks: store the latest data as plain numbers ---------------------------
 
     def on_odom(self, msg):
+        # a second robot's odometry on the same topic (seen in the recordings) names other
+        # frames: it is not ours (continuity is OdomContinuity's, below)
+        child = (msg.child_frame_id or '').lstrip('/') or ODOM_CHILD_FRAMES[0]
+        parent = (msg.header.frame_id or '').lstrip('/') or ODOM_PARENT_FRAMES[0]
+        if child not in ODOM_CHILD_FRAMES or parent not in ODOM_PARENT_FRAMES:
+            rospy.logwarn_throttle(WARN_PERIOD_S, '%s: odometry of %r in %r ignored: not this '
+                                   "robot's (want %s in %s)" % (
+                                       self.NAME, child, parent, '/'.join(ODOM_CHILD_FRAMES),
+                                       '/'.join(ODOM_PARENT_FRAMES)))
+            return
         p, q = msg.pose.pose.position, msg.pose.pose.orientation
         yaw = yaw_from_quaternion(q.x, q.y, q.z, q.w)
         if not all_finite(p.x, p.y, yaw):
