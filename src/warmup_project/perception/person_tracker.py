@@ -15,8 +15,9 @@ to stand still). The estimate is in base_link.
      place was empty a moment ago). A wall end, a table or a chair is static; a walking
      person is moving, and a person who stops while tracked stays out of the memory;
   3. the track: an alpha-beta filter in odom, continued by the candidate nearest its
-     prediction within gate_m (the gate grows with the time unseen; a lone leg counts
-     LEG_ONLY_PENALTY_M further, a static candidate STATIC_PENALTY_M further). A track that
+     prediction within gate_m (the gate grows with the time unseen at a person's walking
+     speed, by GATE_GROWTH_MAX_M at most, and by LEG_GATE_M more after a lone leg; a lone leg
+     counts LEG_ONLY_PENALTY_M further, a static candidate STATIC_PENALTY_M further). A track that
      has been matched to moving candidates MOVING_MATCHES times is a *person*: from then on
      a static candidate does not continue it, and its points are kept out of the memory.
      Unmatched, it coasts on its prediction for coast_s, keeping its velocity COAST_HOLD_S,
@@ -29,8 +30,9 @@ to stand still). The estimate is in base_link.
      (up to MAX_TENTATIVE); one seen in confirm_scans scans, CONFIRM_STRONG of them strong or
      moving, becomes the track: a moving one before a still one, then the nearest to the
      robot. While the track has not shown itself a person, tentative tracks are still
-     followed, and a moving one that is confirmed takes its place (furniture loses to a
-     person). For REACQUIRE_S after a loss, candidates near where the person was last seen
+     followed, and once the track has been matched to static things STATIC_RUN times in a
+     row, a person confirmed among them takes its place (furniture loses to a person).
+     For REACQUIRE_S after a loss, candidates near where the person was last seen
      (REACQUIRE_M plus a REACQUIRE_WALK_MPS walk since, at most REACQUIRE_MAX_M) may start
      one outside the window too. An odometry jump or time going backwards drops the track.
 
