@@ -439,3 +439,23 @@ def test_bump_presses_as_recorded(bag_path, name, presses):
 def test_every_other_recording_completes(bag_path, name, tmp_path):
     assert bag_report.main([bag_path(name), '--out', str(tmp_path)]) == 0
     assert os.path.getsize(tmp_path / 'report.csv') > 0
+
+
+def test_reference_option_scores_the_tracker_against_the_labels(bag_path, tmp_path, capsys):
+    bag = bag_path('person_follow_2017-02-04')
+    labels = os.path.join(os.path.dirname(bag), 'labels', 'person_follow_2017-02-04.person.csv')
+    if not os.path.isfile(labels):
+        pytest.skip('no labels beside the recordings')
+    assert bag_report.main([bag, '--out', str(tmp_path), '--reference', labels]) == 0
+    out = capsys.readouterr().out
+    assert '199 scans scored' in out
+    right = float(out.split('right ')[1].split(' %')[0])
+    assert right >= 94.0                # the floor for this recording
+
+
+def test_a_missing_reference_is_one_line_and_exit_2(bag_path, tmp_path, capsys):
+    bag = bag_path('person_follow_2017-02-04')
+    assert bag_report.main([bag, '--out', str(tmp_path), '--reference',
+                            str(tmp_path / 'none.csv')]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and 'none.csv' in err[0]

@@ -482,9 +482,14 @@ def main(argv=None):
                         '(created if missing; its parent must exist)')
     parser.add_argument('--scan-topic', choices=SCAN_TOPICS, default=None,
                         help='default: /scan if the bag has it, else /stable_scan')
+    parser.add_argument('--reference', default=None, metavar='CSV',
+                        help="a person reference (../shared/bags/labels/*.person.csv): print "
+                             "how often the tracker's person is right and wrong against it")
     args = parser.parse_args(argv)
     try:
         check_output_dir(args.out)          # before the bag: a bad --out costs no wait
+        if args.reference is not None and not os.path.isfile(args.reference):
+            raise ReportError('--reference %s: no such file' % args.reference)
         analysis, topic = analyse_bag(args.bag, args.scan_topic)
         if not analysis.rows:
             raise ReportError('%s has no usable scans on %s' % (args.bag, topic))
@@ -496,6 +501,14 @@ def main(argv=None):
             draw(analysis, os.path.join(folder, 'report.png'), '%s (%s)' % (name, topic),
                  text)
         write_report(args.out, write_files)
+        if args.reference is not None:
+            from warmup_project.tools import person_reference
+            try:
+                score = person_reference.score_report_rows(analysis.rows, args.reference)
+            except (ValueError, KeyError, OSError) as err:
+                raise ReportError('--reference %s: not a person reference: %s'
+                                  % (args.reference, err))
+            text += '\n' + person_reference.format_score(score, name)
     except ReportError as err:
         print('bag_report: %s' % err, file=sys.stderr)
         return 2
