@@ -18,9 +18,10 @@ robot that the scan before saw. Odometry is good to a few millimetres over a sec
 second of scans moved by odometry into the current base_link fills those holes, and the
 wall fit or the potential field changes smoothly from one scan to the next.
 """
-import math
 
 import numpy as np
+
+from warmup_project.geometry import to_local_array, to_parent_array
 
 MEMORY_S = 1.0                 # scans remembered for this long (about 5 Neato scans)
 MEMORY_SCANS = 8               # and at most this many
@@ -32,19 +33,13 @@ def _as_points(points_xy):
 
 
 def to_odom(points_xy, pose):
-    """Points in base_link at pose, in odom."""
-    pts = _as_points(points_xy)
-    c, s = math.cos(pose[2]), math.sin(pose[2])
-    return np.column_stack((pose[0] + c * pts[:, 0] - s * pts[:, 1],
-                            pose[1] + s * pts[:, 0] + c * pts[:, 1]))
+    """Points in base_link at pose, in odom (the non-finite ones dropped)."""
+    return to_parent_array(pose, _as_points(points_xy))
 
 
 def from_odom(points_xy, pose):
     """Points in odom, in base_link at pose."""
-    pts = np.asarray(points_xy, dtype=float).reshape(-1, 2)
-    dx, dy = pts[:, 0] - pose[0], pts[:, 1] - pose[1]
-    c, s = math.cos(pose[2]), math.sin(pose[2])
-    return np.column_stack((c * dx + s * dy, -s * dx + c * dy))
+    return to_local_array(pose, points_xy)
 
 
 def reframe_points(xy, seen_from, now_at):
