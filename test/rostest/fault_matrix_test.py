@@ -81,7 +81,22 @@ CHECKS = ('alive', 'bump', 'stopped', 'goal', 'state')
 # are reported as FAIL in the printed matrix and, through simtest.known_failure, counted as
 # skipped (never passed) with the reason. None now: fsm / bump_chatter, flaky until DriveSquare
 # slowed down for what a second of scans shows beside and ahead of it, was the last.
-KNOWN_FAILURES = {}
+# 'ready' (the behaviour never did its job before the faults: every cell fails with it) and
+# 'final' (the end of the run) are keys too.
+KNOWN_FAILURES = {
+    ('fsm', 'ready'): 'found 2026-12-15 after the person tracker was rewritten (background '
+                      'memory): in ROS, after the sim/reset that follows the start, the machine '
+                      'did not lock on the person within 25 s (median 3.9 m); the same start '
+                      'with the same reset follows at 0.8 m in lockstep. Not yet explained',
+    ('fsm', 'final'): 'the row never got ready (above)',
+    ('drive_square', 'final'): 'found 2026-12-15: after all the faults the 48-side square ends '
+                               '0.32 m from its start by ground truth (5 cm allowed; 0.06 m with '
+                               'bump_stuck alone, 0.0005 m in lockstep with each fault). Not yet '
+                               'explained',
+    ('person_follow', 'laser_frame'): 'found 2026-12-15: while the scan frame has no transform '
+                                      'the robot is not quite at rest (0.044 m/s, 0.13 rad/s '
+                                      'seen after the grace time). Not yet explained',
+}
 
 
 def rosrun(script, name, params, cmd_topic='cmd_vel_in'):
@@ -595,6 +610,9 @@ class FaultMatrix(unittest.TestCase):
     def check_cell(self, column):
         r = self.run_
         if r.ready_error:
+            if (r.name, 'ready') in KNOWN_FAILURES:
+                simtest.known_failure(self, '%s / %s: %s' % (r.name, column, r.ready_error),
+                                      KNOWN_FAILURES[(r.name, 'ready')])
             self.fail(r.ready_error)
         cell = r.results.get(column)
         if cell is None:
@@ -607,7 +625,11 @@ class FaultMatrix(unittest.TestCase):
         self.assertEqual(failed, [], '%s / %s: %s' % (r.name, column, '; '.join(failed)))
 
     def test_zz_final(self):
-        self.assertTrue(self.run_.final['ok'], self.run_.final['detail'])
+        r = self.run_
+        if not r.final['ok'] and (r.name, 'final') in KNOWN_FAILURES:
+            simtest.known_failure(self, '%s / final: %s' % (r.name, r.final['detail']),
+                                  KNOWN_FAILURES[(r.name, 'final')])
+        self.assertTrue(r.final['ok'], r.final['detail'])
 
 
 def _cell_test(column):

@@ -35,6 +35,7 @@ DEFAULT_SLOW_GAIN_PER_S = 1.0     # m/s of speed allowed per m of room beyond st
 DEFAULT_SIDE_MARGIN_M = 0.10
 DEFAULT_SIDE_RAMP_M = 0.30
 DEFAULT_CRAWL_MPS = 0.05
+BACKOFF_REAR_MARGIN_M = 0.1       # a bump reflex backs off only with this much free behind
 
 
 class ClearanceLimit(object):

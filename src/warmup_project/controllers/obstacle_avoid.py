@@ -20,7 +20,7 @@ import numpy as np
 import rospy
 
 from warmup_project import markers, neato
-from warmup_project.control.clearance import rear_clearance
+from warmup_project.control.clearance import BACKOFF_REAR_MARGIN_M, rear_clearance
 from warmup_project.control.field_law import (
     APPROACH_M, BACKOFF_MPS, BACKOFF_S, BUMP_STUCK_S, BUMP_TURN_RADPS, BUMP_TURN_S, CRUISE_MPS,
     MAX_TURN_RADPS, SLOW_CLEARANCE_M, STOP_CLEARANCE_M, TURN_GAIN, BumpReaction, FieldLaw)
@@ -37,7 +37,7 @@ DEFAULT_GOAL_Y_M = 0.0
 # done this near the goal by odometry: odometry drifts up to ~0.1 m over the obstacles world,
 # so the true miss stays within 0.2 m
 GOAL_TOLERANCE_M = 0.1
-REAR_MARGIN_M = 0.1            # the reflex backs off only with this much free behind the body
+REAR_MARGIN_M = BACKOFF_REAR_MARGIN_M    # the reflex backs off only with this much free behind
 ARROW_M_PER_FORCE = 0.5        # marker arrows: metres of arrow per unit of force
 GOAL_MARKER_M = 0.2
 

@@ -41,6 +41,7 @@ import math
 import rospy
 
 from warmup_project import markers, neato
+from warmup_project.control.clearance import BACKOFF_REAR_MARGIN_M, rear_clearance
 from warmup_project.control import wall_law
 from warmup_project.controllers.base import Controller, run_node
 from warmup_project.params import Param
@@ -155,6 +156,10 @@ class WallFollow(Controller):
         xy = self.points_now(now_s, self.memory)
         if self._backoff_until_s is not None:
             if now_s < self._backoff_until_s:
+                # back off only into free space: a stuck switch would otherwise back the
+                # robot into whatever is behind it (the Neato has no rear switch)
+                if rear_clearance(xy, neato.ROBOT_RADIUS_M) < BACKOFF_REAR_MARGIN_M:
+                    return 0.0, 0.0
                 return -self.params.backoff_mps, 0.0
             self._backoff_until_s = None
         if self.side is None:
