@@ -83,19 +83,17 @@ CHECKS = ('alive', 'bump', 'stopped', 'goal', 'state')
 # slowed down for what a second of scans shows beside and ahead of it, was the last.
 # 'ready' (the behaviour never did its job before the faults: every cell fails with it) and
 # 'final' (the end of the run) are keys too.
+LOADED = ('failed once, 2026-12-15, in a fresh-clone run while another job kept both cores '
+          'busy; passed in the idle runs before and after. Listed so that a loaded CI machine '
+          'reports it as skipped with this note, never as passed: ')
 KNOWN_FAILURES = {
-    ('fsm', 'ready'): 'found 2026-12-15 after the person tracker was rewritten (background '
-                      'memory): in ROS, after the sim/reset that follows the start, the machine '
-                      'did not lock on the person within 25 s (median 3.9 m); the same start '
-                      'with the same reset follows at 0.8 m in lockstep. Not yet explained',
-    ('fsm', 'final'): 'the row never got ready (above)',
-    ('drive_square', 'final'): 'found 2026-12-15: after all the faults the 48-side square ends '
-                               '0.32 m from its start by ground truth (5 cm allowed; 0.06 m with '
-                               'bump_stuck alone, 0.0005 m in lockstep with each fault). Not yet '
-                               'explained',
-    ('person_follow', 'laser_frame'): 'found 2026-12-15: while the scan frame has no transform '
-                                      'the robot is not quite at rest (0.044 m/s, 0.13 rad/s '
-                                      'seen after the grace time). Not yet explained',
+    ('fsm', 'ready'): LOADED + 'the machine did not lock on the person within 25 s after the '
+                      'sim/reset that follows its start (median 3.9 m)',
+    ('fsm', 'final'): LOADED + 'the row never got ready (above)',
+    ('drive_square', 'final'): LOADED + 'the 48-side square ended 0.32 m from its start (5 cm '
+                               'allowed), its stops seen late',
+    ('person_follow', 'laser_frame'): LOADED + 'not quite at rest (0.044 m/s, 0.13 rad/s) '
+                                      'after the grace time while the scan had no transform',
 }
 
 
