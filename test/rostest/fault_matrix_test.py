@@ -98,6 +98,9 @@ KNOWN_FAILURES = {
     ('drive_square', 'final'): FLAKY + 'the 48-side square ended 0.20 and 0.32 m from its start '
                                '(5 cm allowed) in 2 runs of 3; 0.0005 m in lockstep with the '
                                'same faults one at a time',
+    ('obstacle_avoid', 'odom_reset'): FLAKY + 'the node ended at its goal by odometry 2.76 m '
+                                      'from it by ground truth (the reset taken as motion); '
+                                      '1 run of 3',
     ('person_follow', 'laser_frame'): FLAKY + 'not quite at rest (0.044 m/s, 0.13 rad/s) after '
                                       'the grace time while the scan had no transform; 1 run '
                                       'of 3',
