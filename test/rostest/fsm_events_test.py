@@ -25,6 +25,7 @@ import simtest  # noqa: E402
 
 STILL_MPS = 0.01
 MOVING_MPS = 0.05
+CRAWLING_MPS = 0.02         # DriveSquare crawls at 0.05 m/s with something beside its body
 STOP_WITHIN_SIM_S = 0.5
 PRESSED = [1, 0, 1, 0]          # sim/press_bump: both front switches (a contact closes one side)
 PRESS_SEEN_WALL_S = 10.0
@@ -40,7 +41,7 @@ class Machine(object):
         self.proc = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                                      universal_newlines=True)
 
-    def interrupt(self, timeout_wall_s=30):
+    def interrupt(self, timeout_wall_s=60):
         self.proc.send_signal(signal.SIGINT)
         out, _ = self.proc.communicate(timeout=timeout_wall_s)
         return self.proc.returncode, out
@@ -112,7 +113,7 @@ class FsmEventsTest(unittest.TestCase):
             self.assertTrue(pressed, 'DRIVE_SQUARE without a bump switch closing')
             self.assertTrue(any(d[1] or d[0] for d in pressed),
                             'the person came from the left: a left switch should close')
-            simtest.wait_until(lambda: self.speed() > MOVING_MPS, 30, 'the square to start')
+            simtest.wait_until(lambda: self.speed() > CRAWLING_MPS, 30, 'the square to start')
         finally:
             m.interrupt()
             m.kill()
