@@ -28,7 +28,7 @@ MOVING_MPS = 0.05
 CRAWLING_MPS = 0.02         # DriveSquare crawls at 0.05 m/s with something beside its body
 STANDOFF = ('found 2026-12-15 with the new contact model: the person who walks into the '
             "robot's left closes the front-left switch too, so cmd_guard refuses forward motion, "
-            'and the person waits for the robot to move away: neither moves (in 1 run of 3)')
+            'and the person waits for the robot to move away: neither moves (2 runs of the last 4)')
 STOP_WITHIN_SIM_S = 0.5
 PRESSED = [1, 0, 1, 0]          # sim/press_bump: both front switches (a contact closes one side)
 PRESS_SEEN_WALL_S = 10.0
