@@ -32,10 +32,6 @@ WANTED = frozenset(('odom', 'scan', 'bump', 'sim/ground_truth', 'sim/person', 's
 TIME_EPS_S = 1e-9
 
 
-class EpisodeOver(Exception):
-    """Raised nowhere outside: the run's time is up (is_shutdown() turns true)."""
-
-
 class _Subscription(object):
     def __init__(self, registry, topic, callback):
         self.registry, self.topic, self.callback = registry, topic, callback

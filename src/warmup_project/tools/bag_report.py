@@ -62,6 +62,19 @@ def nearest_side_wall(finder, xy):
     return wall._replace(side=side)
 
 
+def laser_pose_from_tf(msg, current):
+    """The laser's mount (x, y, yaw) in base_link from a tf2_msgs/TFMessage (/tf or
+    /tf_static), or current when the message does not carry a usable one."""
+    for t in msg.transforms:
+        if t.child_frame_id.lstrip('/') == neato.LASER_FRAME and \
+                t.header.frame_id.lstrip('/') == neato.BASE_FRAME:
+            tr, q = t.transform.translation, t.transform.rotation
+            yaw = yaw_from_quaternion(q.x, q.y, q.z, q.w)
+            if all_finite(tr.x, tr.y, yaw):
+                return (tr.x, tr.y, yaw)
+    return current
+
+
 class Analysis(object):
     """Perception over a stream of (time, kind, message); rows come out as dicts."""
 
@@ -98,13 +111,7 @@ class Analysis(object):
             self.pose = Pose2D(p.x, p.y, yaw)
 
     def on_tf(self, msg):
-        for t in msg.transforms:
-            if t.child_frame_id.lstrip('/') == neato.LASER_FRAME and \
-                    t.header.frame_id.lstrip('/') == neato.BASE_FRAME:
-                tr, q = t.transform.translation, t.transform.rotation
-                yaw = yaw_from_quaternion(q.x, q.y, q.z, q.w)
-                if all_finite(tr.x, tr.y, yaw):
-                    self.laser_pose = (tr.x, tr.y, yaw)
+        self.laser_pose = laser_pose_from_tf(msg, self.laser_pose)
 
     def on_scan(self, t, msg):
         try:

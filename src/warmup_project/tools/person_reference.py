@@ -28,6 +28,7 @@ from collections import namedtuple
 from warmup_project import neato
 from warmup_project.geometry import Pose2D, all_finite, yaw_from_quaternion
 from warmup_project.perception.odometry import OdomSourceFilter
+from warmup_project.tools import bag_report
 
 HIT_M = 0.3                          # an estimate this near the reference is right
 FRONT_BEARING_RAD = math.radians(60.0)  # scored only where the person is within this of
@@ -180,14 +181,7 @@ def read_run(path, scan_topic=SCAN_TOPIC):
 
 
 def _laser_pose(msg, current):
-    for tf in msg.transforms:
-        if tf.child_frame_id.lstrip('/') == neato.LASER_FRAME and \
-                tf.header.frame_id.lstrip('/') == neato.BASE_FRAME:
-            tr, q = tf.transform.translation, tf.transform.rotation
-            yaw = yaw_from_quaternion(q.x, q.y, q.z, q.w)
-            if all_finite(tr.x, tr.y, yaw):
-                return (tr.x, tr.y, yaw)
-    return current
+    return bag_report.laser_pose_from_tf(msg, current)
 
 
 def run_tracker(frames, tracker=None, step_times=None):
