@@ -14,6 +14,7 @@
   <arg name="profile" default="neato" doc="simulator: neato (the real robot) or gazebo (the course\'s Gazebo Neato)"/>
   <arg name="tick_s" default="0.01" doc="simulator step, sim s"/>
   <arg name="clock_every" default="1" doc="simulator: /clock every this many ticks (5: faster fast runs)"/>
+  <arg name="pace_lag_s" default="0.0" doc="simulator: hold the clock for a driver this late, sim s (tests: 0.25); 0 = never"/>
   <arg name="guard" default="true" doc="put cmd_guard between the state machine and the robot"/>
   <arg name="record" default="" doc="a bag path: record the run for plot_run"/>
   <arg name="initial_state" default="PERSON_FOLLOW" doc="PERSON_FOLLOW or DRIVE_SQUARE"/>
@@ -32,6 +33,7 @@
     <arg name="profile" value="$(arg profile)"/>
     <arg name="tick_s" value="$(arg tick_s)"/>
     <arg name="clock_every" value="$(arg clock_every)"/>
+    <arg name="pace_lag_s" value="$(arg pace_lag_s)"/>
     <arg name="rviz" value="$(arg rviz)"/>
   </include>
   <node if="$(eval not sim and rviz)" pkg="rviz" type="rviz" name="rviz"

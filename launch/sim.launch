@@ -11,6 +11,7 @@
   <arg name="cmd_timeout_s" default="0.0" doc="stop after this long without a command; 0 = never, like the driver"/>
   <arg name="tick_s" default="0.01" doc="simulation step, sim seconds"/>
   <arg name="clock_every" default="1" doc="publish /clock every this many ticks (5: fast runs go faster)"/>
+  <arg name="pace_lag_s" default="0.0" doc="hold the clock when the latest command is older than this, sim s (tests: 0.25); 0 = never, like a real robot"/>
   <arg name="rviz" default="false" doc="start rviz with rviz/warmup.rviz"/>
 
   <param name="/use_sim_time" value="true"/>
@@ -26,6 +27,7 @@
     <param name="cmd_timeout_s" value="$(arg cmd_timeout_s)"/>
     <param name="tick_s" value="$(arg tick_s)"/>
     <param name="clock_every" value="$(arg clock_every)"/>
+    <param name="pace_lag_s" value="$(arg pace_lag_s)"/>
   </node>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"

@@ -11,6 +11,7 @@
   <arg name="profile" default="neato" doc="simulator: neato (the real robot) or gazebo (the course\'s Gazebo Neato)"/>
   <arg name="tick_s" default="0.01" doc="simulator step, sim s"/>
   <arg name="clock_every" default="1" doc="simulator: /clock every this many ticks (5: faster fast runs)"/>
+  <arg name="pace_lag_s" default="0.0" doc="simulator: hold the clock for a driver this late, sim s (tests: 0.25); 0 = never"/>
   <arg name="guard" default="true" doc="put cmd_guard between teleop and the robot"/>
   <arg name="linear_mps" default="0.2" doc="forward speed at start"/>
   <arg name="angular_radps" default="1.0" doc="turn rate at start"/>
@@ -24,6 +25,7 @@
     <arg name="profile" value="$(arg profile)"/>
     <arg name="tick_s" value="$(arg tick_s)"/>
     <arg name="clock_every" value="$(arg clock_every)"/>
+    <arg name="pace_lag_s" value="$(arg pace_lag_s)"/>
     <arg name="rviz" value="$(arg rviz)"/>
   </include>
   <!-- teleop sends its command at ~rate_hz whether or not a key comes, so the guard's

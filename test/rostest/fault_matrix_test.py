@@ -95,9 +95,10 @@ KNOWN_FAILURES = {
                            'in the band (70 % asked); 1 run of 3',
     ('fsm', 'bump_chatter'): FLAKY + 'the same re-lock after the square and the sim/reset as '
                              'bump_stuck',
-    ('drive_square', 'final'): FLAKY + 'the 48-side square ended 0.20 and 0.32 m from its start '
-                               '(5 cm allowed) in 2 runs of 3; 0.0005 m in lockstep with the '
-                               'same faults one at a time',
+    ('drive_square', 'final'): FLAKY + 'at speed 6 the 48-side square ended 0.001 to 0.42 m '
+                               'from its start (5 cm allowed; 3 runs of 8 failed, the drift '
+                               'first seen in different cells each time), at speed 3 (now) '
+                               '0.002 and 0.003 m in 2 runs; 0.0005 m in lockstep',
     ('obstacle_avoid', 'odom_reset'): FLAKY + 'the node ended at its goal by odometry 2.76 m '
                                       'from it by ground truth (the reset taken as motion); '
                                       '1 run of 3',
@@ -219,7 +220,20 @@ class DriveSquareB(Behaviour):
             return path_length(rows) >= self.MOVED_M or turned(rows) >= self.TURNED_RAD
         ok = self.t.wait_sim(moved, self.recover_sim_s)
         rows = self.t.truth.rows(since)
-        return ok, 'moved %.2f m, turned %.2f rad' % (path_length(rows), turned(rows))
+        return ok, 'moved %.2f m, turned %.2f rad; %.3f m off the square' % (
+            path_length(rows), turned(rows), max(self.off_square_m(r) for r in rows))
+
+    def off_square_m(self, row):
+        """How far a ground-truth row lies from the planned square's outline (a left-turning
+        square of side_m from the start pose): the drift the faults so far have cost."""
+        x0, y0, yaw0 = self.start_pose[1:4]
+        dx, dy = row[1] - x0, row[2] - y0
+        u = math.cos(yaw0) * dx + math.sin(yaw0) * dy
+        v = -math.sin(yaw0) * dx + math.cos(yaw0) * dy
+        side = self.params['side_m']
+        if 0.0 <= u <= side and 0.0 <= v <= side:
+            return min(u, side - u, v, side - v)
+        return math.hypot(u - min(max(u, 0.0), side), v - min(max(v, 0.0), side))
 
     def finish(self):
         try:

@@ -276,6 +276,7 @@ class TestPersonFollow(unittest.TestCase):
         th2.join(WALL_TIMEOUT_S)
         fig = rec.figures(t0, rospy.get_time())
         follower.close()
+        print_figures('again', fig)
         self.assertFalse(th2.is_alive(), 'the second run did not stop')
         self.assertIsNotNone(fig['lock_s'], 'no lock after reset(): %s' % fig)
         self.assertLess(abs(fig['median_distance_m'] - FOLLOW_M), BAND_M,

@@ -35,6 +35,13 @@ Parameters (private, read once at start; a bad one is fatal, named in the log):
                            commands arrive this late (sim s)
   ~link_loss      0.0      and this share of them is lost, in bursts of 3 on average
                            (sim/link.py); ground truth is never delayed or lost
+  ~pace_lag_s     0.0      hold the clock for a late driver: once commands are coming, when the
+                           latest is older than this (sim s), wait up to ~pace_wait_s wall s
+                           for the next one (after such a timeout, run free until a command
+                           comes). 0 = never: a real robot does not wait. The rostests set it
+                           (0.25, above a 10 Hz loop's period), so that a loaded machine slows
+                           a fast run down instead of changing what the controller sees
+  ~pace_wait_s    0.5      the longest such wait, wall s
   ~faults         []       faults on a schedule: a list of {at_s, fault, duration_s, arg}
                            (sim/faults.py lists the faults, their defaults and what each does)
 
@@ -112,6 +119,8 @@ MAX_SPEED = 1000.0
 MAX_CATCHUP_S = 0.5             # wall s of lag after which the clock stops trying to catch up
 WARN_PERIOD_S = 2.0
 PAUSE_POLL_WALL_S = 0.05        # how often a clock_stop pause checks for shutdown
+MAX_PACE_WAIT_S = 10.0
+PACE_LOG_PERIOD_S = 10.0        # wall s between the notes on how long a late driver was waited for
 QUEUE_SIZE = 10
 # every topic SimCore.step() returns, with its type (tf goes through the broadcaster)
 TOPICS = (
@@ -189,6 +198,10 @@ def read_params():
                             'seconds in [0, %g]' % sim_faults.MAX_LINK_DELAY_S),
         link_loss=_param('link_loss', 0.0, float, lambda v: 0.0 <= v <= link.MAX_LOSS,
                          'a share in [0, %g]' % link.MAX_LOSS),
+        pace_lag_s=_param('pace_lag_s', 0.0, float, lambda v: math.isfinite(v) and v >= 0.0,
+                          'sim seconds >= 0, 0 = never wait'),
+        pace_wait_s=_param('pace_wait_s', 0.5, float, lambda v: 0.0 < v <= MAX_PACE_WAIT_S,
+                           'wall seconds in (0, %g]' % MAX_PACE_WAIT_S),
         faults=_faults_param(),
     )
     odom_every = every(ODOM_PERIOD_S, p['tick_s'])
@@ -225,6 +238,15 @@ class NeatoSim(object):
         self.lock = threading.Lock()
         self.clock_every = params.get('clock_every', 1)
         self.stopping = False           # set by SIGINT/SIGTERM; the loop ends at its next tick
+        # ~pace_lag_s: the sim time of the latest command (None before the first), whether the
+        # last wait for one timed out (then no waiting until a command comes), and the total
+        self.pace_lag_s = params.get('pace_lag_s', 0.0)
+        self.pace_wait_s = params.get('pace_wait_s', 0.5)
+        self.cmd_sim_s = None
+        self.pace_off = False
+        self.cmd_came = threading.Event()
+        self.held_wall_s = 0.0
+        self.held_logged_wall = time.monotonic()
 
         self.clock_pub = rospy.Publisher('/clock', Clock, queue_size=QUEUE_SIZE)
         self.pubs = {topic: rospy.Publisher(topic, msg_type, queue_size=QUEUE_SIZE)
@@ -257,15 +279,23 @@ class NeatoSim(object):
 
     # --- commands and services (other threads) ------------------------------------------------
 
+    def command_came(self):
+        """Under self.lock: a driver is commanding (for ~pace_lag_s)."""
+        self.cmd_sim_s = self.core.now_s
+        self.pace_off = False
+        self.cmd_came.set()
+
     def on_cmd_vel(self, msg):
         with self.lock:
             why = self.core.cmd_vel(msg.linear.x, msg.angular.z)
+            self.command_came()
         if why:
             rospy.logwarn_throttle(WARN_PERIOD_S, 'neato_sim: ' + why)
 
     def on_raw_vel(self, msg):
         with self.lock:
             why = self.core.raw_vel(msg.data)
+            self.command_came()
         if why:
             rospy.logwarn_throttle(WARN_PERIOD_S, 'neato_sim: ' + why)
 
@@ -315,6 +345,7 @@ class NeatoSim(object):
         speed = self.p['speed']
         wall_start, sim_start = time.monotonic(), self.core.now_s
         while self.running():
+            wall_start += self.wait_for_driver()
             if speed > 0.0:
                 lag_s = (time.monotonic() - wall_start) - (self.core.now_s - sim_start) / speed
                 if lag_s < 0.0:
@@ -327,6 +358,34 @@ class NeatoSim(object):
                 paused = self.pause(self.core.pause_wall_s)
                 self.core.pause_wall_s = 0.0
                 wall_start += paused
+
+    def driver_late(self):
+        with self.lock:
+            return (self.cmd_sim_s is not None and not self.pace_off
+                    and self.core.now_s - self.cmd_sim_s > self.pace_lag_s)
+
+    def wait_for_driver(self):
+        """~pace_lag_s: while the commanding driver is late, hold the clock (up to
+        ~pace_wait_s wall s, then run free until it commands again); the wall s held."""
+        if self.pace_lag_s <= 0.0 or not self.driver_late():
+            return 0.0
+        start = time.monotonic()
+        self.cmd_came.clear()
+        while self.running() and self.driver_late():
+            left_s = self.pace_wait_s - (time.monotonic() - start)
+            if left_s <= 0.0:
+                with self.lock:
+                    self.pace_off = True
+                break
+            self.cmd_came.wait(min(left_s, PAUSE_POLL_WALL_S))
+            self.cmd_came.clear()
+        now = time.monotonic()
+        self.held_wall_s += now - start
+        if now - self.held_logged_wall > PACE_LOG_PERIOD_S:
+            self.held_logged_wall = now
+            rospy.loginfo('neato_sim: held the clock %.1f wall s in all for a late driver '
+                          '(~pace_lag_s %g)' % (self.held_wall_s, self.pace_lag_s))
+        return now - start
 
     def pause(self, wall_s):
         """Publish nothing for wall_s wall seconds (or until shutdown); the wall s paused."""
