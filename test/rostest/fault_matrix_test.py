@@ -100,6 +100,7 @@ KNOWN_FAILURES = {
                                'first seen in different cells each time), at speed 3 (now) '
                                '0.002 and 0.003 m in 2 runs; 0.0005 m in lockstep',
     ('obstacle_avoid', 'odom_reset'): FLAKY + 'the node ended at its goal by odometry 2.76 m '
+                                      '(in another run 0.40 m) '
                                       'from it by ground truth (the reset taken as motion); '
                                       '1 run of 3',
     ('person_follow', 'laser_frame'): FLAKY + 'not quite at rest (0.044 m/s, 0.13 rad/s) after '

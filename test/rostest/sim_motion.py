@@ -5,6 +5,7 @@ press_bump, sim/reset, reset_odom, refused commands."""
 import math
 import os
 import sys
+import time
 import unittest
 
 import rospy
@@ -29,6 +30,11 @@ RAMP_LOSS = lambda v: v * v / (2 * 2.0)  # noqa: E731
 # Commands reach the sim within a few ms of wall time, i.e. a few sim ticks at speed 5
 TIMING_M = 0.02
 TIMING_RAD = 0.05
+# ~pace_lag_s (0.25 in the .test, speed 5): a driver commanding every PACE_PERIOD_WALL_S wall s
+# holds the clock to about pace_lag_s sim s per command, 1 sim s per wall s, not 5
+PACE_LAG_S = 0.25
+PACE_PERIOD_WALL_S = 0.25
+PACE_COMMANDS = 12
 
 
 class TestMotion(unittest.TestCase):
@@ -138,6 +144,22 @@ class TestMotion(unittest.TestCase):
         self.assertAlmostEqual(v, 0.0, places=6)
         self.assertAlmostEqual(w, neato.limit_twist(0.0, 1e6)[1], places=4)
         self.cmd.publish(simtest.twist())
+
+    def test_holds_the_clock_for_a_late_driver_and_not_for_a_silent_one(self):
+        self.cmd.publish(simtest.twist())
+        t0, wall0 = rospy.get_time(), time.monotonic()
+        for _ in range(PACE_COMMANDS):
+            time.sleep(PACE_PERIOD_WALL_S)
+            self.cmd.publish(simtest.twist())
+        sim_s, wall_s = rospy.get_time() - t0, time.monotonic() - wall0
+        # the sim waits whenever the latest command is PACE_LAG_S old: at most that, plus a
+        # few ticks, per command (free-running it would be 5x the wall time)
+        self.assertLess(sim_s, (PACE_COMMANDS + 1) * (PACE_LAG_S + 0.05),
+                        '%.2f sim s in %.2f wall s' % (sim_s, wall_s))
+        # a driver gone silent holds the clock once (~pace_wait_s), then it runs free again
+        t1 = rospy.get_time()
+        time.sleep(2.0)
+        self.assertGreater(rospy.get_time() - t1, 3.0, 'the clock stayed held')
 
 
 if __name__ == '__main__':
