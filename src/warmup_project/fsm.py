@@ -26,7 +26,7 @@ import smach
 from std_msgs.msg import String
 from visualization_msgs.msg import MarkerArray
 
-from warmup_project import markers
+from warmup_project import markers, ros_node
 from warmup_project.controllers.base import ABORTED, BUMPED, DONE, PREEMPTED
 from warmup_project.controllers.drive_square import DriveSquare
 from warmup_project.controllers.io import RosIO
@@ -159,7 +159,7 @@ def plug_smach_into_ros():
 
 
 def main():
-    rospy.init_node('fsm')
+    ros_node.init_node('fsm')
     plug_smach_into_ros()
     try:
         params = read_params(PARAMS, rospy.get_param)

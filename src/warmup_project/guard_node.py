@@ -12,7 +12,7 @@ import sys
 import rospy
 from geometry_msgs.msg import Twist
 
-from warmup_project import neato
+from warmup_project import neato, ros_node
 from warmup_project.guard import CommandGuard, STOP
 from warmup_project.params import Param, ParamError, read_params
 
@@ -81,7 +81,7 @@ class GuardNode(object):
 
 
 def main():
-    rospy.init_node('cmd_guard')
+    ros_node.init_node('cmd_guard')
     try:
         params = read_params(PARAMS, rospy.get_param)
     except ParamError as err:

@@ -36,7 +36,7 @@ from nav_msgs.msg import Odometry
 from std_msgs.msg import Int8MultiArray, String
 from std_srvs.srv import Trigger, TriggerResponse
 
-from warmup_project import neato, score
+from warmup_project import neato, ros_node, score
 from warmup_project.params import Param, ParamError, read_params
 
 UNSET = ''     # a goal coordinate left unset
@@ -190,7 +190,7 @@ class ScoreNode(object):
 
 
 def main():
-    rospy.init_node('score')
+    ros_node.init_node('score')
     try:
         node = ScoreNode()
     except ParamError as err:

@@ -23,10 +23,11 @@ SIM_S = 3.0
 MIN_ACHIEVED = 0.5 * SPEED
 RUN_SIM = 'from warmup_project.sim.node import main; main()'
 START_WALL_S = 30
-SHUTDOWNS = 8             # (100 in a row, by hand with the machine loaded: see the note in git log)
-# the loop stops at its next tick; what takes the time is rospy's own shutdown, one XML-RPC
-# call to the master per topic and service (about 0.5 s idle, 1.5 s with the 2 cores loaded)
-SIGINT_EXIT_S = 3.0
+SHUTDOWNS = 100           # in a row, each node flat out beside the running simulator at 10x
+# the loop stops at its next tick, rospy shuts down and the node exits: 0.12 s idle (0.8 s
+# before ros_node.init_node woke rospy's registration thread, which slept 0.5 s of it, and
+# neato_sim skipped the interpreter's teardown, 0.15 s more)
+SIGINT_EXIT_S = 1.0
 POLL_S = 0.02
 
 
@@ -83,7 +84,7 @@ class TestStart(unittest.TestCase):
         """Each run in its own namespace, its /clock remapped: the running simulator's tests
         see none of it. The node is interrupted once it publishes, at a random moment of its
         loop, flat out (speed 0: it is always in the middle of a tick)."""
-        slow = []
+        slow, took_s = [], []
         for k in range(SHUTDOWNS):
             ns = 'shutdown_%d' % k
             cmd = [sys.executable, '-c', RUN_SIM, '__name:=neato_sim', '__ns:=' + ns,
@@ -101,12 +102,16 @@ class TestStart(unittest.TestCase):
                 except subprocess.TimeoutExpired:
                     pass
                 took = time.time() - start
+                took_s.append(took)
                 if proc.poll() is None or took > SIGINT_EXIT_S:
                     slow.append((k, round(took, 2), proc.poll()))
             finally:
                 if proc.poll() is None:
                     proc.kill()
                     proc.wait()
+        took_s.sort()
+        print('SIGINT to exit over %d runs: median %.2f s, worst %.2f s'
+              % (len(took_s), took_s[len(took_s) // 2], took_s[-1]), flush=True)
         self.assertEqual(slow, [], 'runs that took longer than %g s to end (run, s, exit)'
                          % SIGINT_EXIT_S)
 

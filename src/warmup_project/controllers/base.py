@@ -37,7 +37,7 @@ from nav_msgs.msg import Odometry
 from sensor_msgs.msg import LaserScan
 from visualization_msgs.msg import MarkerArray
 
-from warmup_project import neato
+from warmup_project import neato, ros_node
 from warmup_project.controllers.io import RosIO
 from warmup_project.geometry import Pose2D, yaw_from_quaternion, all_finite
 from warmup_project.params import Param, read_params
@@ -62,6 +62,7 @@ DONE = 'done'
 PREEMPTED = 'preempted'
 BUMPED = 'bumped'
 ABORTED = 'aborted'         # the behaviour cannot run (no terminal, a controller's bug)
+UNREACHABLE = 'unreachable'  # no way to the goal (obstacle_avoid's planner): stopped there
 
 
 class Controller(object):
@@ -81,6 +82,7 @@ class Controller(object):
         self.scan = None            # neato.Scan, points in base_link
         self.scan_time_s = None     # ROS time it arrived
         self.scan_pose = None       # the pose at its stamp: where its points were seen from
+        self.scan_laser_pose = None  # (x, y, yaw) of its laser in base_link, as it was read
         self.bump = neato.NO_BUMP
         self.bump_time_s = None
         self._fault = {}            # input -> why it is unusable now
@@ -151,6 +153,7 @@ class Controller(object):
         # callbacks run late and in either order
         seen_from = self._history.at(msg.header.stamp.to_sec()) or self.pose
         self.scan, self.scan_time_s, self.scan_pose = scan, self.io.now_s(), seen_from
+        self.scan_laser_pose = laser_pose
 
     def on_bump(self, msg):
         """Any bump type: raw bytes (rospy.AnyMsg, decoded by the connection's type) or, when
@@ -311,7 +314,7 @@ def run_node(controller_class, node_name):
     """
     import sys
     from warmup_project.params import ParamError
-    rospy.init_node(node_name)
+    ros_node.init_node(node_name)
     try:
         controller = controller_class()
     except ParamError as err:

@@ -92,7 +92,9 @@ Sim time starts at 0 and advances tick by tick (a clock_back fault moves the pub
 back, a clock_stop fault pauses it); with ~speed > 0 it follows the wall clock
 times the speed (when the machine cannot keep up, it runs as fast as it can without bursts).
 """
+import logging
 import math
+import os
 import signal
 import sys
 import threading
@@ -108,6 +110,7 @@ from std_msgs.msg import Float32MultiArray, Int8MultiArray, String
 from std_srvs.srv import Empty, EmptyResponse, Trigger, TriggerResponse
 from visualization_msgs.msg import Marker, MarkerArray
 
+from warmup_project import ros_node
 from warmup_project.sim import faults as sim_faults
 from warmup_project.sim import link, profiles
 from warmup_project.sim.core import NO_RETURN_VALUES, ODOM_PERIOD_S, SimCore, every
@@ -422,7 +425,7 @@ class NeatoSim(object):
 def main():
     # rospy's own signal handlers would shut it down from inside whatever the loop is doing;
     # NeatoSim.stop only raises a flag, and the loop shuts rospy down between ticks
-    rospy.init_node('neato_sim', disable_signals=True)
+    ros_node.init_node('neato_sim', disable_signals=True)
     try:
         params = read_params()
     except ParamError as err:
@@ -446,3 +449,9 @@ def main():
         sim.run()
     finally:
         rospy.signal_shutdown('neato_sim stopped')
+    # rospy is shut down and unregistered; the interpreter's own teardown (numpy, rospy's
+    # modules and threads) would add 0.15-0.2 s to every SIGINT for nothing: flush and go
+    logging.shutdown()
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(0)

@@ -19,6 +19,7 @@ import tty
 import rospy
 from std_srvs.srv import Trigger
 
+from warmup_project import ros_node
 from warmup_project.params import Param, ParamError, read_params
 
 PARAMS = (
@@ -66,7 +67,7 @@ def run(params, stream):
 
 
 def main():
-    rospy.init_node('bump_key')
+    ros_node.init_node('bump_key')
     try:
         params = read_params(PARAMS, rospy.get_param)
     except ParamError as err:
