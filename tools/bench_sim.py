@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Benchmark of neato_sim: achieved real-time factor, cost of one scan, peak memory.
 
-For each world (room, obstacles) and each speed (1, 10, as fast as possible) it
+For each world (room, obstacles) and each speed (1, 10, as fast as possible, and as fast as
+possible with ~clock_every 5: one /clock per odometry message instead of one per tick) it
 starts a private ROS master and a neato_sim, lets the robot drive in circles,
 and measures over RUN_WALL_S of wall time:
   - the achieved real-time factor: sim time advanced / wall time elapsed (from /clock);
@@ -26,7 +27,8 @@ from warmup_project.sim.laser import Laser  # noqa: E402
 from warmup_project.sim.world import load_world  # noqa: E402
 
 WORLDS = ('room', 'obstacles')
-SPEEDS = (1.0, 10.0, 0.0)        # 0 = as fast as possible
+# (~speed, ~clock_every): speed 0 = as fast as possible
+RUNS = ((1.0, 1), (10.0, 1), (0.0, 1), (0.0, 5))
 RUN_WALL_S = 6.0
 SETTLE_WALL_S = 1.0
 SCANS_TIMED = 500
@@ -73,13 +75,14 @@ def stop(proc):
         proc.wait()
 
 
-def run_sim(world, speed, env):
+def run_sim(world, speed, clock_every, env):
     """(achieved factor, peak MB) of one neato_sim run."""
     import rospy
     from geometry_msgs.msg import Twist
     from rosgraph_msgs.msg import Clock
     sim = subprocess.Popen([sys.executable, '-c', 'from warmup_project.sim.node import main; main()',
-                            '__name:=neato_sim_bench', '_world:=' + world, '_speed:=%g' % speed],
+                            '__name:=neato_sim_bench', '_world:=' + world, '_speed:=%g' % speed,
+                            '_clock_every:=%d' % clock_every],
                            env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     last = {}
 
@@ -123,14 +126,16 @@ def main():
         time.sleep(1.0)
         subprocess.call(['rosparam', 'set', '/use_sim_time', 'true'], env=env)
         rospy.init_node('bench_sim', disable_signals=True)
-        print('%-10s %-8s %10s %10s %10s' % ('world', 'speed', 'achieved', 'scan ms', 'peak MB'))
+        print('%-10s %-8s %-12s %10s %10s %10s' % ('world', 'speed', '/clock every', 'achieved',
+                                                 'scan ms', 'peak MB'))
         for world in args.worlds:
             cost = scan_cost_ms(world)
-            for speed in SPEEDS:
-                factor, memory = run_sim(world, speed, env)
+            for speed, clock_every in RUNS:
+                factor, memory = run_sim(world, speed, clock_every, env)
                 label = 'max' if speed <= 0 else '%g' % speed
-                print('%-10s %-8s %9.1fx %10.3f %10.1f' % (world, label, factor, cost, memory),
-                      flush=True)
+                print('%-10s %-8s %-12s %9.1fx %10.3f %10.1f' % (
+                    world, label, '%d tick%s' % (clock_every, 's' if clock_every > 1 else ''),
+                    factor, cost, memory), flush=True)
     finally:
         stop(master)
 
