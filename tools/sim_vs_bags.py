@@ -54,8 +54,7 @@ from warmup_project.tools import scan_stats as ss  # noqa: E402
 DEFAULT_BAGS = os.path.join(ROOT, '..', 'shared', 'bags')
 DEFAULT_OUT = os.path.join(ROOT, 'artifacts', 'sim_vs_bags.md')
 SCAN_TOPIC = '/scan'
-# the recordings where the robot stands still (NEATO.md, bags/README.md)
-STILL_BAGS = ('static_robot_chair_2017-01-30', 'person_walk_static_robot_2017-01-30')
+STILL_BAGS = ss.STILL_RECORDINGS
 SIM_WORLDS = ('room', 'corridor', 'person')
 DEFAULT_SIM_SCANS = 400           # per world, from poses spread over the free space
 DEFAULT_STILL_SCANS = 200         # per world, from the world's start pose (about 40 s at 5 Hz)
@@ -152,7 +151,14 @@ def read_bag_scans(path):
 
 
 def bag_figures(bags_dir):
-    """[Figures per recording], Figures of all of them pooled."""
+    """[Figures per recording], Figures of all of them pooled.
+
+    The pool's scan figures (returns, runs, ranges) are the moving recordings': like the
+    simulator's pool, scans from many poses. A still recording is one pose scanned 220-240
+    times; pooled, the two would weigh a quarter of the recordings' figures with what one
+    spot of one room shows (a dark sector of 200-280 beams, in every scan). They count in
+    the still-robot figures (noise, stale repeats, persistence), against the simulator's
+    still robot, and each keeps its own row."""
     paths = sorted(glob.glob(os.path.join(bags_dir, '*.bag')))
     per_bag, pooled, pooled_still = [], [], []
     for path in paths:
@@ -160,7 +166,8 @@ def bag_figures(bags_dir):
         scans = read_bag_scans(path)
         still = [s[0] for s in scans] if name in STILL_BAGS else []
         per_bag.append(Figures(name, scans, still))
-        pooled += scans
+        if name not in STILL_BAGS:
+            pooled += scans
         pooled_still.append(still)
     return per_bag, pooled_figures('recordings, all', pooled, pooled_still)
 

@@ -9,12 +9,14 @@ are missing, and the lengths of the runs of missing beams, taken round the circl
 Tolerances, and why:
   - fraction +-0.06: the recordings' per-bag means range from 0.60 to 0.82 (the
     two highest are the still-robot bags, where a person or a chair fills the
-    view), a spread of about +-0.07 around the pooled mean 0.69; a simulator
-    within 0.06 of the pooled figure is as close as one real room is to another.
+    view), a spread of about +-0.07 around the pooled mean; a simulator within
+    0.06 of the pooled figure is as close as one real room is to another.
   - median run length +-2 beams: the per-bag medians are 6 to 10.
   - 90th percentile run length within 25 %: the per-bag values of the moving-robot
-    bags are 43 to 63 (about +-20 % around 52); the still-robot bags have a few
-    very long runs over empty space, which the pooled figure averages in.
+    bags are 43 to 63 (about +-20 % around 52).
+The pool is the moving recordings' (tools/sim_vs_bags.py pools them the same way): each
+still recording is one pose scanned over 200 times, which would weigh a quarter of the
+pool with what one spot of one room shows.
 The simulator is measured as tools/sim_vs_bags.py measures it: from poses spread
 over the free space of the room, corridor and person worlds (the missing beams
 belong to the surfaces, so one small room alone has too few of them to show the
@@ -29,7 +31,8 @@ import pytest
 from warmup_project.geometry import Pose2D
 from warmup_project.sim.laser import Laser
 from warmup_project.sim.world import load_world
-from warmup_project.tools.scan_stats import DISTINCT_BEAMS, circular_runs, missing_mask
+from warmup_project.tools.scan_stats import (DISTINCT_BEAMS, STILL_RECORDINGS, circular_runs,
+                                             missing_mask)
 
 from conftest import bags_dir  # noqa: E402
 
@@ -61,6 +64,8 @@ def real_scans():
                     % os.path.abspath(BAGS))
     scans = []
     for path in paths:
+        if os.path.splitext(os.path.basename(path))[0] in STILL_RECORDINGS:
+            continue            # one pose each: not a spread of poses like the simulator's
         with rosbag.Bag(path) as bag:
             scans += [msg.ranges for _, msg, _ in bag.read_messages(topics=['/scan'])]
     return scans

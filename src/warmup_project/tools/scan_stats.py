@@ -41,6 +41,9 @@ LINE_DOF = 2                        # a line has two parameters
 NOISE_TRIM_M = 0.02                 # deviations beyond this are moving things, not noise
 STALE_TOLERANCE_M = 0.0005          # half the driver's 1 mm resolution
 MIN_RETURNS_PER_BEAM = 10           # a beam with fewer returns has no usable median
+# the recordings where the robot stands still (NEATO.md, bags/README.md): one pose each,
+# scanned 220-240 times, so they are left out of pools of scans from many poses
+STILL_RECORDINGS = ('static_robot_chair_2017-01-30', 'person_walk_static_robot_2017-01-30')
 PERCENTILE_90 = 90.0
 PERCENTILE_99 = 99.0
 
