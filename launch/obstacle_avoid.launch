@@ -1,6 +1,8 @@
 <!-- Obstacle avoidance: drive to a goal (relative to the start) through obstacles on a potential field.
      roslaunch warmup_project obstacle_avoid.launch sim:=true                     the obstacles world
      roslaunch warmup_project obstacle_avoid.launch sim:=true method:=baseline    the original's plain field
+     roslaunch warmup_project obstacle_avoid.launch sim:=true method:=planner rviz:=true
+         A* over a local grid, pure pursuit along the path (rviz: tick "Obstacle avoid grid")
      roslaunch warmup_project obstacle_avoid.launch sim:=true world:=$(rospack find warmup_project)/worlds/fields/field_03.yaml
          goal_file:=$(rospack find warmup_project)/worlds/fields/goals/field_03.yaml
      roslaunch warmup_project obstacle_avoid.launch goal_x:=2.0 goal_y:=0.5      on a real Neato's driver -->
@@ -23,7 +25,7 @@
   <arg name="goal_x" default="3.5" doc="goal ahead of the start pose, m (the obstacles world's goal)"/>
   <arg name="goal_y" default="0.0" doc="goal left of the start pose, m"/>
   <arg name="goal_tolerance_m" default="0.1" doc="done within this of the goal (by odometry), m"/>
-  <arg name="method" default="improved" doc="improved, or baseline (the original's plain field)"/>
+  <arg name="method" default="improved" doc="improved, baseline (the original's plain field), or planner (A* over a local grid, pure pursuit along the path; ends 'unreachable' when there is no way)"/>
   <arg name="attract_gain" default="1.0" doc="attraction far from the goal"/>
   <arg name="attract_scale_m" default="0.5" doc="attraction = gain * tanh(distance / scale), m"/>
   <arg name="repel_gain" default="0.35" doc="repulsion per unit of 1/clearance"/>
@@ -40,6 +42,10 @@
   <arg name="backoff_s" default="0.6" doc="improved: on a bump, back off this long, s"/>
   <arg name="bump_turn_s" default="0.8" doc="improved: then turn away this long, s"/>
   <arg name="bump_stuck_s" default="3.0" doc="improved: switches pressed this long are stuck: ignored until they release, s"/>
+  <arg name="planner_margin_m" default="0.02" doc="planner: paths keep the body plus at least this off what the grid holds, m"/>
+  <arg name="planner_safe_margin_m" default="0.07" doc="planner: ... and this where there is a way so wide, m"/>
+  <arg name="lookahead_m" default="0.3" doc="planner: pure pursuit steers for the point of the path this far ahead, m"/>
+  <arg name="unreachable_s" default="3.0" doc="planner: no way to the goal for this long: stop, outcome unreachable, s"/>
   <arg name="rate_hz" default="10.0" doc="control loop rate, Hz"/>
 
   <include if="$(arg sim)" file="$(find warmup_project)/launch/sim.launch">
@@ -84,6 +90,10 @@
     <param name="backoff_s" value="$(arg backoff_s)"/>
     <param name="bump_turn_s" value="$(arg bump_turn_s)"/>
     <param name="bump_stuck_s" value="$(arg bump_stuck_s)"/>
+    <param name="planner_margin_m" value="$(arg planner_margin_m)"/>
+    <param name="planner_safe_margin_m" value="$(arg planner_safe_margin_m)"/>
+    <param name="lookahead_m" value="$(arg lookahead_m)"/>
+    <param name="unreachable_s" value="$(arg unreachable_s)"/>
     <param name="rate_hz" value="$(arg rate_hz)"/>
   </node>
 

@@ -1,4 +1,4 @@
-"""ObstacleAvoid: drive to a goal through obstacles on a potential field.
+"""ObstacleAvoid: drive to a goal through obstacles on a potential field, or along a planned path.
 
 The goal is given relative to the robot's start (~goal_x ahead, ~goal_y to the left, in the
 start pose's frame) and fixed in odom at the first odometry message after construction or
@@ -12,25 +12,44 @@ warning, until they release); with method 'baseline'
 (the original's plain field, on the latest scan alone) there is no reflex. step() returns 'done'
 within ~goal_tolerance_m of the goal.
 
+With method 'planner' the way is planned, not found by the field alone
+(control/local_planner.py): every scan goes into a local occupancy grid in odom (8 m square
+round the robot, through the laser pose the scan was read with), and once a scan A* plans from
+the robot to the goal over it (to the window's border nearest the goal when the goal lies
+outside), the path kept unless a new one is clearly better or the old one is blocked. Paths
+keep the body ~planner_safe_margin_m off what the grid holds where a way so wide exists, else
+~planner_margin_m. Pure pursuit (control/pursuit.py, ~lookahead_m) drives along the path, at up
+to ~cruise_mps; the bump reflex is that of 'improved' (the field is not used: see
+follow_path). With no path at all the robot stands still; when every plan has failed for
+~unreachable_s (the goal enclosed, or in an obstacle's inflation) it logs why, stops, and
+step() returns 'unreachable'.
+
 Markers on obstacle_avoid/markers: the goal (sphere, odom), and the attractive (green),
-repulsive (red) and summed (blue) forces as arrows from the robot (base_link).
+repulsive (red) and summed (blue) forces as arrows from the robot (base_link); with 'planner'
+the pursued point (yellow). With 'planner' also, for rviz: obstacle_avoid/grid
+(nav_msgs/OccupancyGrid in odom, about 1 Hz) and obstacle_avoid/path (nav_msgs/Path in odom,
+at every plan).
 """
 
 import numpy as np
 import rospy
+from geometry_msgs.msg import PoseStamped
+from nav_msgs.msg import OccupancyGrid, Path
 
 from warmup_project import markers, neato
 from warmup_project.control.clearance import BACKOFF_REAR_MARGIN_M, rear_clearance
 from warmup_project.control.field_law import (
     APPROACH_M, BACKOFF_MPS, BACKOFF_S, BUMP_STUCK_S, BUMP_TURN_RADPS, BUMP_TURN_S, CRUISE_MPS,
     MAX_TURN_RADPS, SLOW_CLEARANCE_M, STOP_CLEARANCE_M, TURN_GAIN, BumpReaction, FieldLaw)
-from warmup_project.controllers.base import DONE, WARN_PERIOD_S, Controller
+from warmup_project.control.local_planner import MARGIN_M, SAFE_MARGIN_M, LocalPlanner
+from warmup_project.control.pursuit import PurePursuit
+from warmup_project.controllers.base import DONE, UNREACHABLE, WARN_PERIOD_S, Controller
 from warmup_project.geometry import distance, to_local, to_parent
 from warmup_project.params import Param
 from warmup_project.perception import field
 from warmup_project.perception.scan_memory import MEMORY_S, ScanMemory
 
-IMPROVED, BASELINE = 'improved', 'baseline'
+IMPROVED, BASELINE, PLANNER = 'improved', 'baseline', 'planner'
 # The obstacles world's goal, relative to the robot's start (worlds/obstacles.yaml)
 DEFAULT_GOAL_X_M = 3.5
 DEFAULT_GOAL_Y_M = 0.0
@@ -40,6 +59,17 @@ GOAL_TOLERANCE_M = 0.1
 REAR_MARGIN_M = BACKOFF_REAR_MARGIN_M    # the reflex backs off only with this much free behind
 ARROW_M_PER_FORCE = 0.5        # marker arrows: metres of arrow per unit of force
 GOAL_MARKER_M = 0.2
+LOOKAHEAD_MARKER_M = 0.1
+# planner: no way to the goal in every plan for this long (some 15 scans) is unreachable; one
+# noisy scan (a beam through a gap's edge, a person passing) must not end the run
+UNREACHABLE_S = 3.0
+GRID_PERIOD_S = 1.0            # the grid to rviz at most this often (25,600 cells a message)
+GRID_OCCUPIED, GRID_FREE, GRID_UNKNOWN = 100, 0, -1     # OccupancyGrid's values
+# planner: pure pursuit's lookahead. Shorter than pursuit.LOOKAHEAD_M (0.4 m): a lookahead cuts
+# a path's bends by about its length squared over twice the radius, and in the evaluator's
+# scenes a bend often passes a corner with 0.05-0.1 m to spare
+PURSUIT_LOOKAHEAD_M = 0.3
+NO_PATH, PURSUIT = 'no path', 'pursuit'
 
 
 class ObstacleAvoid(Controller):
@@ -50,8 +80,9 @@ class ObstacleAvoid(Controller):
         Param('goal_y', DEFAULT_GOAL_Y_M, 'goal left of the start pose, m', low=-50.0, high=50.0),
         Param('goal_tolerance_m', GOAL_TOLERANCE_M, 'done within this of the goal, m',
               low=0.02, high=2.0),
-        Param('method', IMPROVED, "'improved' (symmetry break, escape, bump reflex) or "
-              "'baseline' (the original's plain field)", choices=(IMPROVED, BASELINE)),
+        Param('method', IMPROVED, "'improved' (symmetry break, escape, bump reflex), "
+              "'baseline' (the original's plain field) or 'planner' (A* over a local grid, pure "
+              "pursuit along the path, bump reflex)", choices=(IMPROVED, BASELINE, PLANNER)),
         Param('attract_gain', field.ATTRACT_GAIN, 'attraction far from the goal',
               low=0.0, high=100.0, low_open=True),
         Param('attract_scale_m', field.ATTRACT_SCALE_M, 'attraction is gain*tanh(d/scale), m',
@@ -97,12 +128,21 @@ class ObstacleAvoid(Controller):
         Param('bump_stuck_s', BUMP_STUCK_S, 'improved: switches pressed this long through the '
               'reflex are stuck: ignored until they release (0: never), s',
               low=0.0, high=60.0),
+        Param('planner_margin_m', MARGIN_M, 'planner: paths keep the body plus at least this '
+              'off what the grid holds, m', low=0.0, high=0.5),
+        Param('planner_safe_margin_m', SAFE_MARGIN_M, 'planner: ... and this where there is a '
+              'way so wide, m', low=0.0, high=0.5),
+        Param('lookahead_m', PURSUIT_LOOKAHEAD_M, 'planner: pure pursuit steers for the point '
+              'of the path this far ahead, m', low=0.1, high=2.0),
+        Param('unreachable_s', UNREACHABLE_S, "planner: no way to the goal for this long: stop, "
+              "outcome 'unreachable', s", low=0.5, high=60.0),
     )
 
     def __init__(self, param_ns='~', overrides=None, **kwargs):
         super(ObstacleAvoid, self).__init__(param_ns, overrides, **kwargs)
         p = self.params
         self.improved = p.method == IMPROVED
+        self.planner = p.method == PLANNER
         self.field = field.PotentialField(
             attract_gain=p.attract_gain, attract_scale_m=p.attract_scale_m,
             repel_gain=p.repel_gain, influence_m=p.influence_m,
@@ -118,6 +158,14 @@ class ObstacleAvoid(Controller):
         self.reflex = BumpReaction(p.backoff_s, p.backoff_mps, p.bump_turn_s, p.bump_turn_radps,
                                    p.bump_stuck_s)
         self.memory = ScanMemory(p.memory_s)
+        self.local = self.pursuit = None
+        self.grid_pub = self.path_pub = None
+        if self.planner:
+            self.local = LocalPlanner(p.planner_margin_m, p.planner_safe_margin_m)
+            self.pursuit = PurePursuit(lookahead_m=p.lookahead_m, max_linear_mps=p.cruise_mps,
+                                       max_angular_radps=p.max_turn_radps)
+            self.grid_pub = self.io.publisher(self.NAME + '/grid', OccupancyGrid)
+            self.path_pub = self.io.publisher(self.NAME + '/path', Path)
         self.goal_odom = None
         self._bump_latched = None
         self.reset()
@@ -132,6 +180,11 @@ class ObstacleAvoid(Controller):
         self.forces = None
         self.mode = field.FIELD
         self.goal_local = None
+        if self.local is not None:
+            self.local.reset()
+        self._scan_msg = None           # planner: (the latest scan read, its pose, its laser's)
+        self._planned_msg = None        # ... and the one last planned on
+        self._grid_sent_s = None
 
     # --- callbacks ---------------------------------------------------------------------
 
@@ -140,6 +193,13 @@ class ObstacleAvoid(Controller):
         # getattr: a message may arrive while the base constructor is still running
         if getattr(self, 'goal_odom', None) is None and self.pose is not None:
             self.fix_goal(self.pose)
+
+    def on_scan(self, msg):
+        before = self.scan
+        super(ObstacleAvoid, self).on_scan(msg)
+        if self.scan is not before:     # read: the planner's grid takes it in step(), with
+            # the pose it was seen from and its laser's pose (one tuple: callbacks are threads)
+            self._scan_msg = (msg, self.seen_from(), self.scan_laser_pose)
 
     def on_bump_pressed(self):
         self._bump_latched = self.bump    # acted on in step(), on the control thread
@@ -158,36 +218,97 @@ class ObstacleAvoid(Controller):
             return DONE
         self.goal_local = np.array(to_local(self.pose, self.goal_odom))
         points = self.obstacle_points(now_s)
-        if self.improved:
-            bump, self._bump_latched = self._bump_latched, None
-            if bump is None and neato.any_pressed(self.bump):
-                bump = self.bump
-            if bump is not None:
-                self.reflex.trigger(now_s, bump, field.free_side(points, (1.0, 0.0)))
-            if not neato.any_pressed(self.bump):
-                self.reflex.release()
-            elif self.reflex.stuck(now_s):
-                rospy.logwarn_throttle(WARN_PERIOD_S, '%s: the bump switches %s have read pressed '
-                                       'for %.1f s, through backing off and turning: taken as '
-                                       'stuck and ignored until they release' % (
-                                           self.NAME, neato.pressed_names(self.bump),
-                                           now_s - self.reflex.pressed_since_s))
-            cmd = self.reflex.command(now_s)
-            if cmd is not None and cmd[0] < 0.0 and \
-                    rear_clearance(points, neato.ROBOT_RADIUS_M) < REAR_MARGIN_M:
-                cmd = (0.0, cmd[1])      # something behind: no backing into it
+        if self.planner:
+            self.plan_on_scan(now_s)
+            no_path_s = self.local.no_path_s(now_s)
+            if no_path_s >= self.params.unreachable_s:
+                self.mode = UNREACHABLE
+                rospy.logwarn('%s: no way to the goal (%.2f, %.2f) in odom: every plan for %.1f '
+                              's found none (enclosed, or in an obstacle\'s inflation); stopped'
+                              % (self.NAME, self.goal_odom[0], self.goal_odom[1], no_path_s))
+                return UNREACHABLE
+        if self.improved or self.planner:
+            cmd = self.bump_reflex(now_s, points)
             if cmd is not None:
-                self.mode = 'bump'
-                self.navigator.monitor.reset()
                 return cmd
+        if self.planner:
+            return self.follow_path()
         state = self.navigator.update(now_s, points, self.goal_local)
         self.forces, self.mode = state.forces, state.mode
         clearance = field.clearance_ahead(points, state.forces.total)
         return self.law.compute(state.forces.total, clearance, goal_dist)
 
+    def bump_reflex(self, now_s, points):
+        """The reflex's (v, w) while it acts on a pressed bump switch, else None."""
+        bump, self._bump_latched = self._bump_latched, None
+        if bump is None and neato.any_pressed(self.bump):
+            bump = self.bump
+        if bump is not None:
+            self.reflex.trigger(now_s, bump, field.free_side(points, (1.0, 0.0)))
+        if not neato.any_pressed(self.bump):
+            self.reflex.release()
+        elif self.reflex.stuck(now_s):
+            rospy.logwarn_throttle(WARN_PERIOD_S, '%s: the bump switches %s have read pressed '
+                                   'for %.1f s, through backing off and turning: taken as '
+                                   'stuck and ignored until they release' % (
+                                       self.NAME, neato.pressed_names(self.bump),
+                                       now_s - self.reflex.pressed_since_s))
+        cmd = self.reflex.command(now_s)
+        if cmd is not None and cmd[0] < 0.0 and \
+                rear_clearance(points, neato.ROBOT_RADIUS_M) < REAR_MARGIN_M:
+            cmd = (0.0, cmd[1])      # something behind: no backing into it
+        if cmd is not None:
+            self.mode = 'bump'
+            self.navigator.monitor.reset()
+        return cmd
+
+    # --- method 'planner' ----------------------------------------------------------------
+
+    def plan_on_scan(self, now_s):
+        """Once a scan: the scan into the local grid, then one plan to the goal.
+
+        The grid takes the scan as seen from the pose at its stamp, through the laser pose
+        the scan was read with; the plan starts where the robot is now (control/local_planner).
+        At most one plan a scan, however fast the loop runs: a plan is the step's big cost."""
+        latest = self._scan_msg
+        if latest is None or latest is self._planned_msg:
+            return
+        self._planned_msg = latest
+        msg, seen_from, laser_pose = latest
+        self.local.add_scan(seen_from, laser_pose, msg.ranges, msg.angle_min,
+                            msg.angle_increment, msg.range_max, msg.range_min)
+        self.local.replan(now_s, self.pose, self.goal_odom)
+        self.publish_plan(now_s)
+
+    def follow_path(self):
+        """(v, w) along the kept path by pure pursuit; no path (none yet, or the last one
+        blocked and no new one found): stand still.
+
+        Pursuit directly, not the field drawn to the pursuit's point: on the evaluator's
+        obstacle scenes the field's repulsion (a mean over the remembered points, so a wall
+        outweighs a table leg) pushed the robot off the path, toward what it was planned to
+        keep clear of. On 72 tuning scenes (the evaluator's obstacle families, seed 5, 24
+        each) the field drawn to the pursuit's point reached 65, pursuit alone 71."""
+        path = self.local.path_xy
+        if path is None:
+            self.mode = NO_PATH
+            return 0.0, 0.0
+        self.mode = PURSUIT
+        return self.pursuit.compute(path, self.pose)
+
+    def publish_plan(self, now_s):
+        """The path at every plan and the grid at most every GRID_PERIOD_S, for rviz."""
+        stamp = rospy.Time.from_sec(max(now_s, 0.0))
+        if self.path_pub is not None:
+            self.path_pub.publish(path_message(self.local.path_xy, stamp))
+        if self.grid_pub is not None and (self._grid_sent_s is None or now_s < self._grid_sent_s
+                                          or now_s - self._grid_sent_s >= GRID_PERIOD_S):
+            self._grid_sent_s = now_s
+            self.grid_pub.publish(grid_message(self.local.grid, stamp))
+
     def obstacle_points(self, now_s):
-        """The obstacle points in base_link: the latest scan (baseline) or the memory (improved)."""
-        if not self.improved:
+        """The obstacle points in base_link: the latest scan (baseline) or the memory (others)."""
+        if self.params.method == BASELINE:
             return self.scan.xy
         return self.points_now(now_s, self.memory)
 
@@ -196,6 +317,13 @@ class ObstacleAvoid(Controller):
         if self.goal_odom is not None:
             out.append(markers.sphere(self.NAME, 0, neato.ODOM_FRAME, self.goal_odom, 'green',
                                       GOAL_MARKER_M))
+        if self.planner:            # the pursued point (the path itself is on .../path)
+            if self.pursuit.lookahead_xy is not None:
+                out.append(markers.sphere(self.NAME, 5, neato.ODOM_FRAME,
+                                          self.pursuit.lookahead_xy, 'yellow',
+                                          LOOKAHEAD_MARKER_M))
+            else:
+                out.append(markers.delete(self.NAME, 5, neato.ODOM_FRAME))
         if self.forces is not None:
             for i, (vec, color) in enumerate(((self.forces.attractive, 'green'),
                                               (self.forces.repulsive, 'red'),
@@ -205,6 +333,43 @@ class ObstacleAvoid(Controller):
                                          color))
             out.append(markers.text(self.NAME, 4, neato.BASE_FRAME, (0.0, 0.0), self.mode))
         return out
+
+
+def grid_message(grid, stamp=None):
+    """nav_msgs/OccupancyGrid of a LocalGrid, in odom, as the planner reads it: 100 occupied,
+    0 free, -1 unknown (never seen, or seen both ways; the planner takes it as free).
+
+    The grid's arrays are indexed [ix, iy]; OccupancyGrid's data runs row by row (x fastest),
+    hence the transpose."""
+    msg = OccupancyGrid()
+    msg.header.frame_id = neato.ODOM_FRAME
+    if stamp is not None:
+        msg.header.stamp = stamp
+    msg.info.resolution = grid.resolution_m
+    msg.info.width = msg.info.height = grid.n
+    corner = grid.origin_cell * grid.resolution_m
+    msg.info.origin.position.x, msg.info.origin.position.y = float(corner[0]), float(corner[1])
+    msg.info.origin.orientation.w = 1.0
+    values = np.full(grid.logodds.shape, GRID_UNKNOWN, dtype=np.int8)
+    values[grid.free()] = GRID_FREE
+    values[grid.occupied()] = GRID_OCCUPIED
+    msg.data = values.T.ravel().tolist()
+    return msg
+
+
+def path_message(path_xy, stamp=None):
+    """nav_msgs/Path of (N, 2) odom points (empty for None: rviz clears the old one)."""
+    msg = Path()
+    msg.header.frame_id = neato.ODOM_FRAME
+    if stamp is not None:
+        msg.header.stamp = stamp
+    for x, y in ([] if path_xy is None else np.asarray(path_xy, dtype=float).reshape(-1, 2)):
+        pose = PoseStamped()
+        pose.header = msg.header
+        pose.pose.position.x, pose.pose.position.y = float(x), float(y)
+        pose.pose.orientation.w = 1.0
+        msg.poses.append(pose)
+    return msg
 
 
 def main():

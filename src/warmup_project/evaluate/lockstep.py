@@ -20,6 +20,7 @@ import math
 
 import rospy
 from geometry_msgs.msg import Twist
+from nav_msgs.msg import OccupancyGrid, Path
 
 from warmup_project import neato, score
 from warmup_project.guard import CommandGuard, STOP
@@ -30,6 +31,8 @@ GUARD_TIMEOUT_S = 0.5           # its ~timeout_s default
 # what the controllers and the scorer read: nothing else is built
 WANTED = frozenset(('odom', 'scan', 'bump', 'sim/ground_truth', 'sim/person', 'sim/contact'))
 TIME_EPS_S = 1e-9
+# published for rviz alone (obstacle_avoid's planner: its grid and path): like markers, not kept
+VIEW_ONLY_TYPES = (OccupancyGrid, Path)
 
 
 class _Subscription(object):
@@ -90,7 +93,7 @@ class LockstepIO(object):
         return self.params.get(name, default)
 
     def publisher(self, topic, msg_type, latch=False):
-        if topic.endswith('markers'):
+        if topic.endswith('markers') or msg_type in VIEW_ONLY_TYPES:
             return None             # nobody looks: drawing is skipped
         if msg_type is Twist:
             return _Publisher(lambda msg: self.runner.command(msg.linear.x, msg.angular.z))

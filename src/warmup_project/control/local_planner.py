@@ -1,0 +1,184 @@
+"""LocalPlanner: the local grid, a plan over it once a scan, and the path kept; for obstacle_avoid.
+
+Pure numpy, no rospy. Poses are (x, y, yaw) in odom, paths (N, 2) odom points; metres, seconds.
+
+    local = LocalPlanner(margin_m=0.02, safe_margin_m=0.07)
+    local.add_scan(scan_pose_odom, laser_pose_base, ranges, angle_min_rad, angle_increment_rad,
+                   range_max_m, range_min_m)       # every scan: perception.occupancy.LocalGrid
+    path_xy = local.replan(now_s, robot_pose, goal_xy)          # at most once a scan
+    local.no_path_s(now_s)          # how long every plan has failed (0.0 after a success)
+
+One plan (`replan`), over control.planner's cost grid (beside obstacles steps cost more; the
+body, inflated by a margin, never enters an occupied cell's inflation):
+  margin safe_margin_m (default 0.07 m) when a way that wide exists, else margin_m (0.02 m): the
+         tight margin alone put paths round a corner or a table leg with little more than it to
+         spare, and the evaluator fails a run that comes within 0.05 m of anything; the safe one
+         alone would shut the narrowest ways its scenes have (0.43 m, blurred by the grid's
+         cells). The safe try costs a components check when it fails (with scipy), so there is
+         still one A* search a plan;
+  start  the robot's cell; when the grid puts it in a lethal cell (an obstacle's cell within
+         the body radius: the laser's noise, or a contact the bump reflex is backing out of), the
+         nearest cell that is not, within START_SNAP_M (else the plan fails);
+  goal   the goal's cell when the goal is in the window, the path's last point then the goal
+         itself; when it is outside (the window is 8 m square round the robot), the window point
+         nearest to it, or rather the border cell nearest that point that a way from the start
+         reaches (the border may be a wall: a wall's cell is no goal). Such a sub-goal says
+         little of whether the goal can be reached: its plans fail only when no way from the
+         start reaches the border (the robot shut in); the goal itself is judged once it is in
+         the window;
+  keep   control.planner.PathKeeper: a new plan replaces the current path only when that one is
+         blocked, left behind, leads elsewhere or costs clearly more; a failed plan keeps a current
+         path that is still free.
+A failed plan (None from control.planner.plan: the goal enclosed, or in an obstacle's inflation)
+starts, or extends, a run of failures; `no_path_s` is its length in time, from the first failed
+plan to now, and a successful plan ends it. The caller gives up after some seconds of it: one
+noisy scan must not end a run.
+"""
+import math
+
+import numpy as np
+
+from warmup_project import neato
+from warmup_project.control import planner
+from warmup_project.perception.occupancy import LocalGrid
+
+MARGIN_M = 0.02             # the body plus at least this keeps off what the grid holds. Small:
+                            # the evaluator's scenes are passable for the body plus 0.05 m, and the
+                            # grid's 0.05 m cells blur a gap's width by up to a cell
+SAFE_MARGIN_M = 0.07        # ... and this where a way so wide exists: the evaluator's 0.05 m
+                            # of clearance, with the grid's blur and the tracking error to spare
+START_SNAP_M = 0.15         # a start in a lethal cell moves to a free cell at most this far
+
+
+class LocalPlanner(object):
+    """The grid, the planner and the kept path (see the module docstring).
+
+    After each replan: path_xy (the path to drive, or None), planned (True when this plan
+    found a way), target_xy (the point planned to: the goal or its sub-goal in the window),
+    clipped (True when that is a sub-goal)."""
+
+    def __init__(self, margin_m=MARGIN_M, safe_margin_m=SAFE_MARGIN_M,
+                 clearance_weight=planner.CLEARANCE_WEIGHT, prefer_m=planner.PREFER_M,
+                 start_snap_m=START_SNAP_M, grid_kwargs=None, keeper=None):
+        self.margin_m = margin_m
+        self.safe_margin_m = max(safe_margin_m, margin_m)
+        self.clearance_weight, self.prefer_m = clearance_weight, prefer_m
+        self.start_snap_m = start_snap_m
+        self.grid_kwargs = dict(grid_kwargs or {})      # LocalGrid's (size_m, resolution_m...)
+        self.keeper = keeper if keeper is not None else planner.PathKeeper()
+        self.reset()
+
+    def reset(self):
+        """Forget the grid, the path and the failures."""
+        self.grid = LocalGrid(**self.grid_kwargs)
+        self.keeper.reset()
+        self.path_xy = None
+        self.planned = False
+        self.target_xy = None
+        self.clipped = False
+        self.failed_since_s = None
+        self.margin_used_m = None
+        self.plans = 0
+        self.failures = 0
+
+    @property
+    def inflate_m(self):
+        """The tight inflation: no path comes nearer than this to an occupied cell."""
+        return neato.ROBOT_RADIUS_M + self.margin_m
+
+    def add_scan(self, scan_pose_odom, laser_pose_base, ranges, angle_min_rad,
+                 angle_increment_rad, range_max_m=neato.SCAN_RANGE_MAX_M,
+                 range_min_m=neato.MIN_VISIBLE_RANGE_M):
+        """One scan into the grid, seen from scan_pose_odom (the pose at its stamp)."""
+        return self.grid.update(scan_pose_odom, laser_pose_base, ranges, angle_min_rad,
+                                angle_increment_rad, range_max_m, range_min_m)
+
+    def replan(self, now_s, robot_pose, goal_xy):
+        """Plan from robot_pose to goal_xy over the grid now; returns the path to drive.
+
+        With the safe margin first, then, only if that finds no way, the tight one; at most one
+        A* search either way (with scipy a goal cut off is told by a components check)."""
+        grid = self.grid
+        grid.follow(robot_pose)
+        distance_m = grid.distance_to_occupied()
+        goal_xy = np.asarray(goal_xy[:2], dtype=float)
+        self.clipped = not grid.contains(goal_xy)
+        margins = (self.safe_margin_m, self.margin_m) if self.safe_margin_m > self.margin_m \
+            else (self.margin_m,)
+        for margin_m in margins:
+            cost = planner.cost_grid(distance_m, neato.ROBOT_RADIUS_M + margin_m,
+                                     clearance_weight=self.clearance_weight,
+                                     prefer_m=self.prefer_m)
+            cells = self._plan(cost, robot_pose, goal_xy)
+            if cells is not None:
+                break
+        self.margin_used_m = margin_m if cells is not None else None
+        self.plans += 1
+        candidate = None
+        if cells is not None:
+            candidate = grid.cell_to_world(np.asarray(cells)).reshape(-1, 2)
+            if not self.clipped:
+                candidate[-1] = goal_xy         # the goal itself, not its cell's centre
+            self.target_xy = candidate[-1].copy()
+            self.failed_since_s = None
+        else:
+            self.failures += 1
+            if self.failed_since_s is None or now_s < self.failed_since_s:
+                self.failed_since_s = now_s
+        self.planned = cells is not None
+        # the keeper judges the current path by the margin that found this plan: a tight path is
+        # dropped as blocked once a safe one exists, and kept while only a tight one does
+        self.path_xy = self.keeper.choose(candidate, cost, grid.world_to_cell, robot_pose)
+        return self.path_xy
+
+    def _plan(self, cost, robot_pose, goal_xy):
+        start = self._start_cell(cost, self.grid.world_to_cell(robot_pose[:2]))
+        if start is None:
+            return None
+        goal = self._goal_cell(cost, start, goal_xy)
+        if goal is None:
+            return None
+        return planner.plan(cost, start, goal)
+
+    def no_path_s(self, now_s):
+        """Seconds since the first of the plans that have all failed since; 0.0 after a success."""
+        if self.failed_since_s is None:
+            return 0.0
+        return max(0.0, now_s - self.failed_since_s)
+
+    def _start_cell(self, cost, cell):
+        """The robot's cell, or the nearest non-lethal one within start_snap_m; None if none."""
+        cell = np.asarray(cell, dtype=int)
+        if not self.grid.in_bounds(cell):
+            return None
+        if np.isfinite(cost[cell[0], cell[1]]):
+            return tuple(int(c) for c in cell)
+        r = int(math.ceil(self.start_snap_m / self.grid.resolution_m))
+        lo = np.maximum(cell - r, 0)
+        hi = np.minimum(cell + r + 1, cost.shape)
+        patch = np.isfinite(cost[lo[0]:hi[0], lo[1]:hi[1]])
+        if not patch.any():
+            return None
+        ix, iy = np.nonzero(patch)
+        d2 = (ix + lo[0] - cell[0]) ** 2 + (iy + lo[1] - cell[1]) ** 2
+        k = int(np.argmin(d2))
+        if d2[k] > r * r:
+            return None
+        return int(ix[k] + lo[0]), int(iy[k] + lo[1])
+
+    def _goal_cell(self, cost, start, goal_xy):
+        """The goal's cell in the window; outside it, the reachable border cell nearest it.
+
+        None when no border cell is reachable: then nothing outside the window is."""
+        grid = self.grid
+        cell = grid.world_to_cell(goal_xy)
+        if not self.clipped:
+            return tuple(int(c) for c in cell)
+        target = np.clip(cell, 0, grid.n - 1)
+        region = planner.reachable(cost, start) & planner.passable(cost)
+        region[1:-1, 1:-1] = False                      # the border only
+        if not region.any():
+            return None
+        ix, iy = np.nonzero(region)
+        k = int(np.argmin((ix - target[0]) ** 2 + (iy - target[1]) ** 2))
+        return int(ix[k]), int(iy[k])

@@ -1,0 +1,141 @@
+"""ObstacleAvoid with method 'planner', in lockstep (no master): it arrives where the field
+alone gets stuck, it stops with UNREACHABLE at an enclosed goal, and it shows its grid and path."""
+import numpy as np
+import pytest
+import rospy
+from nav_msgs.msg import OccupancyGrid, Path
+
+from warmup_project import score
+from warmup_project.controllers import obstacle_avoid
+from warmup_project.controllers.base import DONE, UNREACHABLE
+from warmup_project.controllers.obstacle_avoid import ObstacleAvoid, grid_message, path_message
+from warmup_project.evaluate.lockstep import Lockstep, LockstepIO, quiet_ros_logging
+from warmup_project.perception.occupancy import LocalGrid
+from warmup_project.sim.world import load_world, world_from_dict
+
+quiet_ros_logging()
+
+GOAL_M = 0.2                # the evaluator's success: this near the goal by ground truth
+ROOM = [[-1.0, -2.0], [5.0, -2.0], [5.0, 2.0], [-1.0, 2.0], [-1.0, -2.0]]
+# a wall across the straight line to the goal (4, 0), the way round it a 0.8 m gap at its end
+WALL_WITH_A_GAP = {'robot': {'x': 0.0, 'y': 0.0, 'yaw': 0.0},
+                   'walls': [ROOM, [[2.0, -2.0], [2.0, 1.2]]]}
+# the goal (3, 0) in a closed 1 m box
+ENCLOSED_GOAL = {'robot': {'x': 0.0, 'y': 0.0, 'yaw': 0.0},
+                 'walls': [[[-1.0, -2.5], [6.0, -2.5], [6.0, 2.5], [-1.0, 2.5], [-1.0, -2.5]],
+                           [[2.5, -0.5], [3.5, -0.5], [3.5, 0.5], [2.5, 0.5], [2.5, -0.5]]]}
+UNREACHABLE_BY_S = 60.0     # the box is seen all round, and given up on, well before this
+
+
+def run(world, goal, duration_s=90.0, io_class=None, seed=1, **params):
+    overrides = dict({'method': 'planner', 'goal_x': goal[0], 'goal_y': goal[1]}, **params)
+    runner = Lockstep(world, {'seed': seed}, duration_s=duration_s,
+                      score_config=score.ScoreConfig(
+                          task='goal', goal_x=goal[0], goal_y=goal[1], segments=world.segments,
+                          obstacles=world.obstacles, start_pose=tuple(world.robot_start)),
+                      params={'~' + k: v for k, v in overrides.items()})
+    if io_class is not None:
+        runner.io = io_class(runner, runner.io.params)
+    controller = ObstacleAvoid(io=runner.io)
+    outcome = runner.run(controller.run)
+    ended_s = runner.now_s()
+    return outcome, ended_s, runner, controller
+
+
+def assert_arrived(outcome, runner):
+    runner.advance_to(runner.now_s() + 1.0)
+    f = runner.scorer.figures()
+    assert outcome == DONE
+    assert f['final_goal_distance_m'] <= GOAL_M
+    assert f['touches'] == 0
+
+
+def test_the_planner_reaches_the_goal_of_the_obstacles_world():
+    outcome, _, runner, controller = run(load_world('obstacles'), (3.5, 0.0))
+    assert_arrived(outcome, runner)
+    assert controller.local.plans > 0 and controller.local.failures == 0
+
+
+def test_the_planner_finds_the_gap_at_the_end_of_a_wall_across_the_way():
+    outcome, ended_s, runner, _ = run(world_from_dict(WALL_WITH_A_GAP), (4.0, 0.0))
+    assert_arrived(outcome, runner)
+    assert ended_s < 60.0
+
+
+def test_an_enclosed_goal_ends_unreachable_with_the_robot_stopped(monkeypatch):
+    warnings = []
+    monkeypatch.setattr(rospy, 'logwarn', lambda text, *args: warnings.append(text))
+    speeds = []
+    outcome, ended_s, runner, controller = run(world_from_dict(ENCLOSED_GOAL), (3.0, 0.0))
+    assert outcome == UNREACHABLE
+    assert ended_s < UNREACHABLE_BY_S
+    assert controller.local.no_path_s(ended_s) >= obstacle_avoid.UNREACHABLE_S
+    runner.probes.append(lambda r: speeds.append(r.core.robot.twist_mps_radps))
+    runner.advance_to(ended_s + 3.0)            # the wheels' ramp down, then at rest
+    assert all(abs(v) < 1e-3 and abs(w) < 1e-3 for v, w in speeds[-100:])
+    assert runner.scorer.figures()['touches'] == 0
+    assert len([w for w in warnings if 'no way to the goal' in w]) == 1
+
+
+class RecordingIO(LockstepIO):
+    """LockstepIO that also keeps what is published for rviz (the real one drops it)."""
+
+    def publisher(self, topic, msg_type, latch=False):
+        if msg_type in (OccupancyGrid, Path):
+            return _Recorder(self, topic)
+        return super(RecordingIO, self).publisher(topic, msg_type, latch)
+
+
+class _Recorder(object):
+    def __init__(self, io, topic):
+        self.io, self.topic = io, topic
+
+    def publish(self, msg):
+        self.io.published.setdefault(self.topic, []).append((self.io.now_s(), msg))
+
+
+def test_the_grid_and_the_path_go_out_through_the_io_for_rviz():
+    _, _, runner, _ = run(load_world('obstacles'), (3.5, 0.0), duration_s=5.0,
+                          io_class=RecordingIO)
+    grids = runner.io.published['obstacle_avoid/grid']
+    paths = runner.io.published['obstacle_avoid/path']
+    assert 4 <= len(grids) <= 6                 # about 1 Hz over 5 s
+    # a plan at every scan read, 5 Hz; the sim's blind scans (no return at all) stop the loop
+    assert 15 <= len(paths) <= 25
+    t, msg = grids[-1]
+    assert msg.header.frame_id == 'odom' and msg.header.stamp.to_sec() == pytest.approx(t)
+    assert max(msg.data) == 100 and min(msg.data) == -1 and 0 in msg.data
+    t, msg = paths[-1]
+    assert msg.header.frame_id == 'odom' and len(msg.poses) > 1
+
+
+def test_only_the_planner_publishes_a_grid_and_a_path():
+    _, _, runner, controller = run(load_world('obstacles'), (3.5, 0.0), duration_s=1.0,
+                                   io_class=RecordingIO, method='improved')
+    assert controller.local is None and not runner.io.published
+
+
+def test_the_grid_message_is_row_major_in_x_from_the_windows_corner():
+    grid = LocalGrid(size_m=1.0, resolution_m=0.1, centre_xy=(2.0, 3.0))
+    ix, iy = grid.world_to_cell((2.33, 2.81))
+    grid.logodds[ix, iy] = grid.max_logodds         # occupied
+    grid.logodds[0, 1] = grid.min_logodds           # free
+    msg = grid_message(grid)
+    assert msg.info.width == msg.info.height == 10 and msg.info.resolution == pytest.approx(0.1)
+    corner = (msg.info.origin.position.x, msg.info.origin.position.y)
+    assert corner == pytest.approx(tuple(grid.cell_to_world((0, 0)) - 0.05))
+    assert msg.data[iy * msg.info.width + ix] == 100
+    assert msg.data[1 * msg.info.width + 0] == 0
+    assert sorted(msg.data).count(-1) == 98
+    # the cell the message puts at (ix, iy) covers the point in odom
+    x = corner[0] + (ix + 0.5) * msg.info.resolution
+    y = corner[1] + (iy + 0.5) * msg.info.resolution
+    assert abs(x - 2.33) <= 0.05 and abs(y - 2.81) <= 0.05
+
+
+def test_the_path_message_holds_the_points_in_odom():
+    msg = path_message(np.array([[0.0, 0.0], [0.5, 0.1], [1.0, 0.3]]))
+    assert msg.header.frame_id == 'odom'
+    assert [(p.pose.position.x, p.pose.position.y) for p in msg.poses] == \
+        [(0.0, 0.0), (0.5, 0.1), (1.0, 0.3)]
+    assert path_message(None).poses == []
