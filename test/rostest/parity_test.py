@@ -23,17 +23,11 @@ from warmup_project.controllers.drive_square import DriveSquare  # noqa: E402
 from warmup_project.evaluate.episode import run_scene  # noqa: E402
 from warmup_project.evaluate.scene import load_scene  # noqa: E402
 
-CLOSURE_TOL_M = 0.02            # 4 of 5 scenes agree within 1 cm (the issue's example), one by 1.4 cm
+CLOSURE_TOL_M = 0.01            # the issue's example: within 1 cm (five scenes agreed within
+                                # 1.2 mm once the odometry's walk went by distance rolled)
 CORNER_TOL_DEG = 2.5             # a stop seen 10 ms late under load turns a corner ~1.5 deg more
 SIDE_TOL_M = 0.02
 SETTLE_SIM_S = 1.0              # let the scorer see the robot at rest, as run_scene does
-# Scenes whose closures disagree for a reason not found yet (issue 9's parity): seed -> what was
-# seen. Counted as skipped with the figures when they disagree, never as passed.
-KNOWN_CLOSURE_GAPS = {
-    4: 'lockstep closes this square 3.18 cm off its start in every run, ROS 0.39 and 0.63 cm '
-       '(two fresh-clone runs, speeds 4 and 2; in two other runs they agreed): the lockstep '
-       'run, not the transport, is the one off here; cause not found',
-}
 
 
 class ParityTest(unittest.TestCase):
@@ -51,18 +45,14 @@ class ParityTest(unittest.TestCase):
         simtest.sleep_sim(SETTLE_SIM_S)
         cls.ros = simtest.score_report()
         cls.lockstep = run_scene(cls.scene, seed=cls.seed)['figures']
-        rospy.loginfo('parity %s: ros %r lockstep %r' % (cls.scene.name, cls.ros, cls.lockstep))
+        # on stdout, so that the test's XML keeps the figures of every run
+        print('PARITY_FIGURES %s ros %r lockstep %r' % (cls.scene.name, cls.ros, cls.lockstep))
 
     def test_both_finish_the_square(self):
         self.assertEqual(self.outcome, DONE)
         self.assertEqual(len(self.ros['corners_deg']), len(self.lockstep['corners_deg']))
 
     def test_closure_agrees(self):
-        gap = abs(self.ros['closure_error_m'] - self.lockstep['closure_error_m'])
-        if gap > CLOSURE_TOL_M and self.seed in KNOWN_CLOSURE_GAPS:
-            simtest.known_failure(self, 'closure ros %.4f m, lockstep %.4f m' % (
-                self.ros['closure_error_m'], self.lockstep['closure_error_m']),
-                KNOWN_CLOSURE_GAPS[self.seed])
         self.assertAlmostEqual(self.ros['closure_error_m'], self.lockstep['closure_error_m'],
                                delta=CLOSURE_TOL_M)
 
