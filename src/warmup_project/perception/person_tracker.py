@@ -18,7 +18,8 @@ to stand still). The estimate is in base_link.
      prediction within gate_m (the gate grows with the time unseen at a person's walking
      speed, by GATE_GROWTH_MAX_M at most, and by LEG_GATE_M more after a lone leg; a lone leg
      counts LEG_ONLY_PENALTY_M further, a static candidate STATIC_PENALTY_M further). A track that
-     has been matched to moving candidates MOVING_MATCHES times is a *person*: from then on
+     has been matched to moving candidates MOVING_MATCHES times, or has moved MOVED_M in odom
+     on candidates that were not static, is a *person*: from then on
      a static candidate does not continue it, and its points are kept out of the memory.
      Unmatched, it coasts on its prediction for coast_s, keeping its velocity COAST_HOLD_S,
      then fading it, and never further from where it was last seen than a walk
@@ -85,6 +86,10 @@ LEG_GATE_M = PAIR_MAX_M / 2.0       # a track last seen on a lone leg: its gate 
 STATIC_RUN = 3                      # a track matched to static things this many times in a row
                                     # is on furniture, and gives way to a person
 MOVING_MATCHES = 2                  # a track matched to moving candidates this often is a person
+MOVED_M = 0.4                       # ...and so is one that has moved this far in odom matched to
+                                    # things that were not background all along (a person walking
+                                    # straight away is seldom seen through: the beams beside hit
+                                    # where they were a moment before; furniture does not move)
 REACQUIRE_M = 1.0                   # a lost person is looked for this near where last seen,
 REACQUIRE_WALK_MPS = 0.3            # ...plus as far as they can have walked since (a walk),
 REACQUIRE_MAX_M = 2.5               # ...at most this far...
@@ -109,11 +114,14 @@ class _Track(object):
         self.kind = kind
         self.matched = None         # index of the candidate matched in the last scan
         self.static_run = 0         # its last matches in a row that were static (background)
+        self.anchor = self.p.copy()  # where its run of matches to non-background things began
+        self.moved = False          # it has moved MOVED_M from there
 
     @property
     def person(self):
-        """True once it has moved like a person (MOVING_MATCHES moving matches)."""
-        return self.moving_matches >= MOVING_MATCHES
+        """True once it has moved like a person (MOVING_MATCHES moving matches, or MOVED_M
+        in odom on things that were not background)."""
+        return self.moved or self.moving_matches >= MOVING_MATCHES
 
     def predicted(self, dt):
         return self.p + self.v * dt
@@ -177,6 +185,7 @@ class PersonTracker(object):
         self.last_pose = None
         self.candidates = []
         self.static, self.moving = [], []
+        self.judged = False         # the memory is old enough to tell background (see _judge)
         self.walls = []
         self.estimate = None
         self.background.reset()
@@ -242,6 +251,9 @@ class PersonTracker(object):
     def _judge(self, cands, pose, time_s):
         """self.static, self.moving: each candidate against the background memory."""
         self.static, self.moving = [], []
+        aged = sum(1 for t in self.background.times
+                   if t <= time_s - self.background.static_age_s)
+        self.judged = aged >= self.background.static_min_scans
         if not cands:
             return
         pts = np.vstack([c.xy for c in cands])
@@ -298,6 +310,10 @@ class PersonTracker(object):
         track.strong_matches += 1 if c.strong or moving else 0
         track.moving_matches += 1 if moving else 0
         track.static_run = track.static_run + 1 if static else 0
+        if static or not self.judged:
+            track.anchor = track.p.copy()   # background, or nothing to tell it from background
+        elif float(np.hypot(*(track.p - track.anchor))) >= MOVED_M:
+            track.moved = True
         used.add(best)
         return True
 
