@@ -3,7 +3,9 @@
 
 fsm.test: the person walks, the robot follows; a tap on the bumper (sim/press_bump)
 starts DRIVE_SQUARE; a second tap during the square changes nothing; the square closes
-within 5 cm with 90 +- 3 degree corners; then PERSON_FOLLOW again, and the robot follows.
+within 5 cm with 90 +- 3 degree corners; then PERSON_FOLLOW again, and the robot follows:
+it finds the person again and closes in (how long that takes depends on where the square
+left the robot: 8 to 31 s in lockstep runs of this world), then keeps the band.
 """
 import math
 import os
@@ -24,6 +26,8 @@ FOLLOW_M = 0.8
 BAND_M = 0.2
 SIDE_M = 1.0
 SETTLE_SIM_S = 25.0         # sim time for the follower to lock on and close in
+REFIND_SIM_S = 45.0         # after the square: sim time to find the person again and close in
+POLL_SIM_S = 0.5            # how often the test looks at the ground truth while waiting
 FOLLOW_CHECK_SIM_S = 20.0   # sim time over which following is judged
 MIN_IN_BAND = 0.8           # share of samples within the band while following
 SQUARE_WALL_S = 120.0       # wall time allowed for one square at the test's speed factor
@@ -59,6 +63,17 @@ def person_distances(truth, person, since_s):
         out.append(math.hypot(msg.pose.position.x - poses[j][1],
                               msg.pose.position.y - poses[j][2]))
     return out
+
+
+def wait_in_band(truth, person, since_s, timeout_sim_s):
+    """The sim time at which the robot is first within the band of the person (ground truth)
+    after since_s, or None if not within timeout_sim_s."""
+    while rospy.get_time() < since_s + timeout_sim_s:
+        simtest.sleep_sim(POLL_SIM_S)
+        distances = person_distances(truth, person, rospy.get_time() - POLL_SIM_S)
+        if distances and abs(distances[-1] - FOLLOW_M) <= BAND_M:
+            return rospy.get_time()
+    return None
 
 
 def in_band_share(distances):
@@ -116,9 +131,11 @@ class FsmTest(unittest.TestCase):
         for corner in fig['corners_deg']:
             self.assertAlmostEqual(corner, 90.0, delta=CORNER_TOL_DEG)
 
-        # 4. and follows again
-        simtest.sleep_sim(SETTLE_SIM_S)
-        t_again = rospy.get_time()
+        # 4. and follows again: finds the person, closes in, keeps the band
+        t_again = wait_in_band(truth, person, t_done, REFIND_SIM_S)
+        self.assertIsNotNone(t_again, 'not back within %.1f +- %.1f m of the person %.0f s '
+                             'after the square' % (FOLLOW_M, BAND_M, REFIND_SIM_S))
+        rospy.loginfo('fsm_test: back in the band %.1f s after the square' % (t_again - t_done))
         simtest.sleep_sim(FOLLOW_CHECK_SIM_S)
         share = in_band_share(person_distances(truth, person, t_again))
         rospy.loginfo('fsm_test: after the square %.0f %% of the time within the band'
