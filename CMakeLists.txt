@@ -14,6 +14,7 @@ catkin_package(
 catkin_install_python(PROGRAMS
   scripts/bag_report
   scripts/bump_key
+  scripts/bump_relay
   scripts/cmd_guard
   scripts/drive_square
   scripts/evaluate

@@ -4,6 +4,7 @@
      roslaunch warmup_project drive_square.launch                         on a real Neato's driver -->
 <launch>
   <arg name="sim" default="false" doc="start neato_sim; false: a real robot's driver is running"/>
+  <arg name="bump_2017" default="false" doc="the robot runs the 2017-2018 driver (neato_node/Bump on /bump): relay it for the nodes (launch/bump_2017.launch)"/>
   <arg name="world" default="empty" doc="world name in worlds/ or a YAML path (empty or room fit)"/>
   <arg name="rviz" default="false" doc="start rviz with rviz/warmup.rviz"/>
   <arg name="speed" default="1" doc="simulator real-time factor"/>
@@ -15,15 +16,15 @@
   <arg name="pace_lag_s" default="0.0" doc="simulator: hold the clock for a driver this late, sim s (tests: 0.25); 0 = never"/>
   <arg name="guard" default="true" doc="put cmd_guard between the controller and the robot"/>
   <arg name="score" default="false" doc="judge the run by ground truth (sim only): scorer node, figures on score/figures"/>
-  <arg name="result" default="" doc="with score: a JSON file for the figures at shutdown"/>
+  <arg name="result" default="" doc="JSON file to write the figures to at shutdown ('' = none)"/>
 
   <arg name="side_m" default="1.0" doc="side length, m"/>
   <arg name="sides" default="4" doc="number of sides"/>
-  <arg name="turn" default="left" doc="left or right"/>
+  <arg name="turn" default="left" doc="turn direction at each corner"/>
   <arg name="linear_mps" default="0.3" doc="top speed on a side, m/s"/>
   <arg name="angular_radps" default="2.0" doc="top turn rate, rad/s"/>
-  <arg name="position_tolerance_m" default="0.005" doc="a side ends this close to its corner, m"/>
-  <arg name="angle_tolerance_rad" default="0.01" doc="a turn ends this close to its heading, rad"/>
+  <arg name="position_tolerance_m" default="0.005" doc="side end tolerance, m"/>
+  <arg name="angle_tolerance_rad" default="0.01" doc="turn end tolerance, rad"/>
   <arg name="rate_hz" default="10.0" doc="control loop rate, Hz"/>
 
   <include if="$(arg sim)" file="$(find warmup_project)/launch/sim.launch">
@@ -42,6 +43,8 @@
 
   <!-- When the square is done the node ends; on a robot (sim:=false) the whole launch ends with it (the watchdog
        sends a last zero Twist); in the simulator, the simulator stays up to be looked at -->
+  <remap if="$(arg bump_2017)" from="bump" to="bump_std"/>
+  <include if="$(arg bump_2017)" file="$(find warmup_project)/launch/bump_2017.launch"/>
   <include if="$(arg guard)" file="$(find warmup_project)/launch/guard.launch"/>
 
   <node pkg="warmup_project" type="drive_square" name="drive_square" output="screen"

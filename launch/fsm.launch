@@ -4,6 +4,7 @@
      roslaunch warmup_project fsm.launch sim:=false      against a real Neato's driver -->
 <launch>
   <arg name="sim" default="true" doc="start neato_sim; false: a real robot's driver is running"/>
+  <arg name="bump_2017" default="false" doc="the robot runs the 2017-2018 driver (neato_node/Bump on /bump): relay it for the nodes (launch/bump_2017.launch)"/>
   <arg name="world" default="fsm" doc="world name in worlds/ or a YAML path"/>
   <arg name="headless" default="false" doc="true: never start rviz"/>
   <arg name="rviz" default="$(eval optenv('DISPLAY', '') != '' and not headless)"
@@ -17,13 +18,13 @@
   <arg name="pace_lag_s" default="0.0" doc="simulator: hold the clock for a driver this late, sim s (tests: 0.25); 0 = never"/>
   <arg name="guard" default="true" doc="put cmd_guard between the state machine and the robot"/>
   <arg name="record" default="" doc="a bag path: record the run for plot_run"/>
-  <arg name="initial_state" default="PERSON_FOLLOW" doc="PERSON_FOLLOW or DRIVE_SQUARE"/>
-  <arg name="follow_m" default="0.8" doc="distance kept to the person"/>
+  <arg name="initial_state" default="PERSON_FOLLOW" doc="the state the machine starts in"/>
+  <arg name="follow_m" default="0.8" doc="distance to keep to the person, m (the laser sees nothing under 0.2 m)"/>
   <arg name="search_bearing_rad" default="3.14"
        doc="after a square the person may be anywhere: look for them within this bearing"/>
   <arg name="search_range_m" default="3.5" doc="and this range"/>
-  <arg name="side_m" default="1.0" doc="side of the square"/>
-  <arg name="status_period_s" default="1.0" doc="live status line period; 0 = off"/>
+  <arg name="side_m" default="1.0" doc="side length, m"/>
+  <arg name="status_period_s" default="1.0" doc="live status line period, s; 0 = never"/>
 
   <include if="$(arg sim)" file="$(find warmup_project)/launch/sim.launch">
     <arg name="world" value="$(arg world)"/>
@@ -39,6 +40,8 @@
   <node if="$(eval not sim and rviz)" pkg="rviz" type="rviz" name="rviz"
         args="-d $(find warmup_project)/rviz/warmup.rviz"/>
 
+  <remap if="$(arg bump_2017)" from="bump" to="bump_std"/>
+  <include if="$(arg bump_2017)" file="$(find warmup_project)/launch/bump_2017.launch"/>
   <include if="$(arg guard)" file="$(find warmup_project)/launch/guard.launch"/>
 
   <node pkg="warmup_project" type="fsm" name="fsm" output="screen" required="true">

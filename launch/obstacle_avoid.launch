@@ -8,6 +8,7 @@
      roslaunch warmup_project obstacle_avoid.launch goal_x:=2.0 goal_y:=0.5      on a real Neato's driver -->
 <launch>
   <arg name="sim" default="false" doc="start neato_sim; false: a real robot's driver is running"/>
+  <arg name="bump_2017" default="false" doc="the robot runs the 2017-2018 driver (neato_node/Bump on /bump): relay it for the nodes (launch/bump_2017.launch)"/>
   <arg name="world" default="obstacles" doc="world name in worlds/ or a YAML path"/>
   <arg name="rviz" default="false" doc="start rviz with rviz/warmup.rviz"/>
   <arg name="speed" default="1" doc="simulator real-time factor"/>
@@ -19,33 +20,33 @@
   <arg name="pace_lag_s" default="0.0" doc="simulator: hold the clock for a driver this late, sim s (tests: 0.25); 0 = never"/>
   <arg name="guard" default="true" doc="put cmd_guard between the controller and the robot"/>
   <arg name="score" default="false" doc="judge the run by ground truth (sim only): scorer node, figures on score/figures"/>
-  <arg name="result" default="" doc="with score: a JSON file for the figures at shutdown"/>
+  <arg name="result" default="" doc="JSON file to write the figures to at shutdown ('' = none)"/>
 
   <arg name="goal_file" default="" doc="a YAML file with goal_x and goal_y (worlds/fields/goals/); overrides goal_x, goal_y"/>
   <arg name="goal_x" default="3.5" doc="goal ahead of the start pose, m (the obstacles world's goal)"/>
   <arg name="goal_y" default="0.0" doc="goal left of the start pose, m"/>
-  <arg name="goal_tolerance_m" default="0.1" doc="done within this of the goal (by odometry), m"/>
-  <arg name="method" default="improved" doc="improved, baseline (the original's plain field), or planner (A* over a local grid, pure pursuit along the path; ends 'unreachable' when there is no way)"/>
+  <arg name="goal_tolerance_m" default="0.1" doc="done within this of the goal, m"/>
+  <arg name="method" default="improved" doc="'improved' (symmetry break, escape, bump reflex), 'baseline' (the original's plain field) or 'planner' (A* over a local grid, pure pursuit along the path, bump reflex)"/>
   <arg name="attract_gain" default="1.0" doc="attraction far from the goal"/>
-  <arg name="attract_scale_m" default="0.5" doc="attraction = gain * tanh(distance / scale), m"/>
+  <arg name="attract_scale_m" default="0.5" doc="attraction is gain*tanh(d/scale), m"/>
   <arg name="repel_gain" default="0.35" doc="repulsion per unit of 1/clearance"/>
   <arg name="influence_m" default="1.0" doc="obstacle points nearer than this repel, m"/>
-  <arg name="corridor_margin_m" default="0.09" doc="improved: the corridor is the body plus this each side, m"/>
+  <arg name="corridor_margin_m" default="0.09" doc="improved: the corridor to the goal is the body plus this each side, m"/>
   <arg name="ahead_m" default="1.0" doc="improved: how far ahead the corridor is checked, m"/>
-  <arg name="memory_s" default="1.0" doc="improved: obstacle points are remembered this long, s"/>
+  <arg name="memory_s" default="1.0" doc="improved: obstacle points are remembered this long (fills the missing beams), s"/>
   <arg name="stuck_window_s" default="4.0" doc="improved: progress is judged over this, s"/>
-  <arg name="stuck_progress_m" default="0.15" doc="improved: less progress over the window is a local minimum, m"/>
+  <arg name="stuck_progress_m" default="0.15" doc="improved: less progress than this over the window is a local minimum, m"/>
   <arg name="follow_m" default="0.45" doc="improved: escape keeps the boundary this far, m"/>
   <arg name="escape_max_s" default="20.0" doc="improved: longest escape, s"/>
   <arg name="cruise_mps" default="0.25" doc="forward speed with the way clear, m/s"/>
-  <arg name="turn_gain" default="2.0" doc="turn rate per rad of bearing to the force"/>
+  <arg name="turn_gain" default="2.0" doc="turn rate per radian of bearing to the force, 1/s"/>
   <arg name="backoff_s" default="0.6" doc="improved: on a bump, back off this long, s"/>
   <arg name="bump_turn_s" default="0.8" doc="improved: then turn away this long, s"/>
-  <arg name="bump_stuck_s" default="3.0" doc="improved: switches pressed this long are stuck: ignored until they release, s"/>
+  <arg name="bump_stuck_s" default="3.0" doc="improved: switches pressed this long through the reflex are stuck: ignored until they release (0: never), s"/>
   <arg name="planner_margin_m" default="0.02" doc="planner: paths keep the body plus at least this off what the grid holds, m"/>
   <arg name="planner_safe_margin_m" default="0.07" doc="planner: ... and this where there is a way so wide, m"/>
   <arg name="lookahead_m" default="0.3" doc="planner: pure pursuit steers for the point of the path this far ahead, m"/>
-  <arg name="unreachable_s" default="3.0" doc="planner: no way to the goal for this long: stop, outcome unreachable, s"/>
+  <arg name="unreachable_s" default="3.0" doc="planner: no way to the goal for this long: stop, outcome 'unreachable', s"/>
   <arg name="rate_hz" default="10.0" doc="control loop rate, Hz"/>
 
   <include if="$(arg sim)" file="$(find warmup_project)/launch/sim.launch">
@@ -64,6 +65,8 @@
 
   <!-- At the goal the node ends; on a robot (sim:=false) the whole launch ends with it (the watchdog
        sends a last zero Twist); in the simulator, the simulator stays up to be looked at -->
+  <remap if="$(arg bump_2017)" from="bump" to="bump_std"/>
+  <include if="$(arg bump_2017)" file="$(find warmup_project)/launch/bump_2017.launch"/>
   <include if="$(arg guard)" file="$(find warmup_project)/launch/guard.launch"/>
 
   <node pkg="warmup_project" type="obstacle_avoid" name="obstacle_avoid" output="screen"

@@ -4,6 +4,7 @@
      roslaunch warmup_project person_follow.launch                      a real Neato's driver is running -->
 <launch>
   <arg name="sim" default="false" doc="start neato_sim; false: a real robot's driver is running"/>
+  <arg name="bump_2017" default="false" doc="the robot runs the 2017-2018 driver (neato_node/Bump on /bump): relay it for the nodes (launch/bump_2017.launch)"/>
   <arg name="world" default="person" doc="simulator world: a name in worlds/ or a YAML path"/>
   <arg name="rviz" default="false" doc="start rviz with rviz/warmup.rviz"/>
   <arg name="speed" default="1" doc="simulator real-time factor"/>
@@ -15,17 +16,17 @@
   <arg name="pace_lag_s" default="0.0" doc="simulator: hold the clock for a driver this late, sim s (tests: 0.25); 0 = never"/>
   <arg name="guard" default="true" doc="put cmd_guard between the controller and the robot"/>
   <arg name="score" default="false" doc="judge the run by ground truth (sim only): scorer node, figures on score/figures"/>
-  <arg name="result" default="" doc="with score: a JSON file for the figures at shutdown"/>
+  <arg name="result" default="" doc="JSON file to write the figures to at shutdown ('' = none)"/>
 
-  <arg name="follow_m" default="0.8" doc="distance kept to the person, m (at least 0.3)"/>
-  <arg name="method" default="tracker" doc="'tracker' or 'baseline' (the original's centre of mass)"/>
-  <arg name="window_bearing_rad" default="0.7854" doc="half-width of the front window, rad"/>
+  <arg name="follow_m" default="0.8" doc="distance to keep to the person, m (the laser sees nothing under 0.2 m)"/>
+  <arg name="method" default="tracker" doc="'tracker' (leg clusters, walls out, a gated track) or 'baseline' (the original's centre of mass of the front window)"/>
+  <arg name="window_bearing_rad" default="0.7854" doc="half-width of the front window, rad (baseline: the points averaged; tracker: where a track may start)"/>
   <arg name="window_range_m" default="2.0" doc="depth of the front window, m"/>
-  <arg name="k_distance" default="1.2" doc="m/s per m of distance error"/>
-  <arg name="k_bearing" default="2.0" doc="rad/s per rad of bearing"/>
-  <arg name="feedforward" default="1.0" doc="tracker: fraction of the person's speed fed forward"/>
-  <arg name="gate_m" default="0.35" doc="tracker: association gate, m"/>
-  <arg name="coast_s" default="1.0" doc="tracker: keep an unseen track this long, s"/>
+  <arg name="k_distance" default="1.2" doc="m/s of speed per m of distance error"/>
+  <arg name="k_bearing" default="2.0" doc="rad/s of turn per rad of bearing"/>
+  <arg name="feedforward" default="1.0" doc="tracker: fraction of the person's forward speed added to the command (0: the original law)"/>
+  <arg name="gate_m" default="0.35" doc="tracker: a candidate this near the track's prediction continues it, m"/>
+  <arg name="coast_s" default="1.0" doc="tracker: keep the track this long unseen, s"/>
   <arg name="max_reverse_mps" default="0.1" doc="fastest backing off, m/s"/>
 
   <include if="$(arg sim)" file="$(find warmup_project)/launch/sim.launch">
@@ -42,6 +43,8 @@
   <node if="$(eval not sim and rviz)" pkg="rviz" type="rviz" name="rviz"
         args="-d $(find warmup_project)/rviz/warmup.rviz"/>
 
+  <remap if="$(arg bump_2017)" from="bump" to="bump_std"/>
+  <include if="$(arg bump_2017)" file="$(find warmup_project)/launch/bump_2017.launch"/>
   <include if="$(arg guard)" file="$(find warmup_project)/launch/guard.launch"/>
 
   <node pkg="warmup_project" type="person_follow" name="person_follow" output="screen">

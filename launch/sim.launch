@@ -4,14 +4,14 @@
   <arg name="world" default="room" doc="a name from worlds/ or a path to a YAML world"/>
   <arg name="speed" default="1.0" doc="real-time factor; 0 or negative = as fast as possible"/>
   <arg name="seed" default="0" doc="seed of every random draw"/>
-  <arg name="noise" default="true" doc="false: exact sensors"/>
+  <arg name="noise" default="true" doc="false: exact sensors (exact ranges, every beam returns, exact odometry)"/>
   <arg name="profile" default="neato" doc="what to imitate: neato (the real robot) or gazebo (the course's Gazebo Neato)"/>
   <arg name="no_return" default="" doc="a missing beam reads 0.0 ('zero', the robot) or inf ('inf'); '' = the profile's"/>
   <arg name="dropouts" default="" doc="missing beams: per_scan, surface (persistent, as on the robot) or none; '' = the profile's"/>
-  <arg name="cmd_timeout_s" default="0.0" doc="stop after this long without a command; 0 = never, like the driver"/>
+  <arg name="cmd_timeout_s" default="0.0" doc="stop after this long without a command, sim s; 0 = never, like the driver"/>
   <arg name="tick_s" default="0.01" doc="simulation step, sim seconds"/>
   <arg name="clock_every" default="1" doc="publish /clock every this many ticks (5: fast runs go faster)"/>
-  <arg name="pace_lag_s" default="0.0" doc="hold the clock when the latest command is older than this, sim s (tests: 0.25); 0 = never, like a real robot"/>
+  <arg name="pace_lag_s" default="0.0" doc="hold the clock when the latest command is older than this, sim s; 0 = never, like a real robot"/>
   <arg name="rviz" default="false" doc="start rviz with rviz/warmup.rviz"/>
 
   <param name="/use_sim_time" value="true"/>

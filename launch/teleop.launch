@@ -3,6 +3,7 @@
      (or in a terminal of its own: rosrun warmup_project teleop) -->
 <launch>
   <arg name="sim" default="false" doc="start neato_sim"/>
+  <arg name="bump_2017" default="false" doc="the robot runs the 2017-2018 driver (neato_node/Bump on /bump): relay it for the nodes (launch/bump_2017.launch)"/>
   <arg name="world" default="room" doc="world name in worlds/ or a YAML path"/>
   <arg name="rviz" default="false" doc="start rviz with rviz/warmup.rviz"/>
   <arg name="speed" default="1" doc="simulator real-time factor"/>
@@ -13,9 +14,9 @@
   <arg name="clock_every" default="1" doc="simulator: /clock every this many ticks (5: faster fast runs)"/>
   <arg name="pace_lag_s" default="0.0" doc="simulator: hold the clock for a driver this late, sim s (tests: 0.25); 0 = never"/>
   <arg name="guard" default="true" doc="put cmd_guard between teleop and the robot"/>
-  <arg name="linear_mps" default="0.2" doc="forward speed at start"/>
-  <arg name="angular_radps" default="1.0" doc="turn rate at start"/>
-  <arg name="key_timeout_s" default="0.0" doc="stop after this long without a key; 0 = never"/>
+  <arg name="linear_mps" default="0.2" doc="forward speed at start, m/s"/>
+  <arg name="angular_radps" default="1.0" doc="turn rate at start, rad/s"/>
+  <arg name="key_timeout_s" default="0.0" doc="stop after this long with no key; 0 = never"/>
 
   <include if="$(arg sim)" file="$(find warmup_project)/launch/sim.launch">
     <arg name="world" value="$(arg world)"/>
@@ -30,6 +31,8 @@
   </include>
   <!-- teleop sends its command at ~rate_hz whether or not a key comes, so the guard's
        timeout only fires if teleop dies -->
+  <remap if="$(arg bump_2017)" from="bump" to="bump_std"/>
+  <include if="$(arg bump_2017)" file="$(find warmup_project)/launch/bump_2017.launch"/>
   <include if="$(arg guard)" file="$(find warmup_project)/launch/guard.launch"/>
   <node pkg="warmup_project" type="teleop" name="teleop" output="screen" required="true">
     <remap from="cmd_vel" to="$(eval 'cmd_vel_in' if guard else 'cmd_vel')"/>

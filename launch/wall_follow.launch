@@ -4,6 +4,7 @@
      roslaunch warmup_project wall_follow.launch                        on a real Neato's driver -->
 <launch>
   <arg name="sim" default="false" doc="start neato_sim; false: a real robot's driver is running"/>
+  <arg name="bump_2017" default="false" doc="the robot runs the 2017-2018 driver (neato_node/Bump on /bump): relay it for the nodes (launch/bump_2017.launch)"/>
   <arg name="world" default="corridor" doc="world name in worlds/ or a YAML path"/>
   <arg name="rviz" default="false" doc="start rviz with rviz/warmup.rviz"/>
   <arg name="speed" default="1" doc="simulator real-time factor"/>
@@ -15,10 +16,10 @@
   <arg name="pace_lag_s" default="0.0" doc="simulator: hold the clock for a driver this late, sim s (tests: 0.25); 0 = never"/>
   <arg name="guard" default="true" doc="put cmd_guard between the controller and the robot"/>
   <arg name="score" default="false" doc="judge the run by ground truth (sim only): scorer node, figures on score/figures"/>
-  <arg name="result" default="" doc="with score: a JSON file for the figures at shutdown"/>
+  <arg name="result" default="" doc="JSON file to write the figures to at shutdown ('' = none)"/>
 
   <arg name="distance_m" default="0.5" doc="distance to keep from the wall, m"/>
-  <arg name="side" default="auto" doc="left, right, or auto (the side of the nearest wall at start)"/>
+  <arg name="side" default="auto" doc="side of the wall: left, right, or auto (the nearest at start)"/>
   <arg name="linear_mps" default="0.2" doc="cruising speed, m/s"/>
   <arg name="kp_dist" default="4.0" doc="turn rate per m of distance error"/>
   <arg name="kp_angle" default="2.0" doc="turn rate per rad of angle error"/>
@@ -41,6 +42,8 @@
   <node if="$(eval not sim and rviz)" pkg="rviz" type="rviz" name="rviz"
         args="-d $(find warmup_project)/rviz/warmup.rviz"/>
 
+  <remap if="$(arg bump_2017)" from="bump" to="bump_std"/>
+  <include if="$(arg bump_2017)" file="$(find warmup_project)/launch/bump_2017.launch"/>
   <include if="$(arg guard)" file="$(find warmup_project)/launch/guard.launch"/>
 
   <node pkg="warmup_project" type="wall_follow" name="wall_follow" output="screen" required="true">

@@ -24,7 +24,7 @@ import numpy as np  # noqa: E402
 
 from warmup_project.geometry import Pose2D  # noqa: E402
 from warmup_project.sim.laser import Laser  # noqa: E402
-from warmup_project.sim.world import load_world  # noqa: E402
+from warmup_project.world import load_world  # noqa: E402
 
 WORLDS = ('room', 'obstacles')
 # (~speed, ~clock_every): speed 0 = as fast as possible

@@ -5,7 +5,7 @@
                                                          [--scans N] [--seed N] [--no-stale]
 
 No ROS master: the recordings are read with the rosbag Python API, and the simulator's
-scans come straight from its pure classes (sim.world, sim.laser, sim.person) in the
+scans come straight from its pure classes (world, sim.laser, sim.person) in the
 room, corridor and person worlds. Both go through the same statistics
 (warmup_project.tools.scan_stats):
 
@@ -48,7 +48,7 @@ from warmup_project.geometry import Pose2D  # noqa: E402
 from warmup_project.neato import ROBOT_RADIUS_M, SCAN_TIME_S  # noqa: E402
 from warmup_project.sim.laser import STALE_REPEAT_2017, Laser  # noqa: E402
 from warmup_project.sim.person import Person  # noqa: E402
-from warmup_project.sim.world import load_world  # noqa: E402
+from warmup_project.world import load_world  # noqa: E402
 from warmup_project.tools import scan_stats as ss  # noqa: E402
 
 DEFAULT_BAGS = os.path.join(ROOT, '..', 'shared', 'bags')

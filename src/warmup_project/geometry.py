@@ -1,12 +1,18 @@
 """The one place for plane geometry: angle wrapping, yaw <-> quaternion, 2-D poses.
 
-Pure Python and numpy; no rospy. Angles are radians everywhere.
+Quaternions go through tf.transformations (Debian's python3-tf), wrapped here so that a
+quaternion that is no rotation gives NaN rather than a made-up heading. The 2-D rotations
+(rotate, and the frame changes built on it) are written here once, plain and vectorised.
+No rospy. Angles are radians everywhere.
 A pose is (x, y, yaw): metres, metres, radians, in some named frame.
 """
 import math
 from collections import namedtuple
 
 import numpy as np
+from tf import transformations
+
+MIN_QUATERNION_NORM = 1e-9      # below this a quaternion is no rotation at all
 
 Pose2D = namedtuple('Pose2D', 'x y yaw')
 
@@ -32,59 +38,70 @@ def yaw_from_quaternion(x, y, z, w):
     Returns NaN if the quaternion is all zeros or not finite, so callers can
     refuse it instead of driving on a made-up heading.
     """
-    norm = math.sqrt(x * x + y * y + z * z + w * w)
-    if not math.isfinite(norm) or norm < 1e-9:
+    q = (x, y, z, w)
+    norm = math.sqrt(sum(v * v for v in q))
+    if not math.isfinite(norm) or norm < MIN_QUATERNION_NORM:
         return float('nan')
-    x, y, z, w = x / norm, y / norm, z / norm, w / norm
-    return math.atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
+    return float(transformations.euler_from_quaternion([v / norm for v in q])[2])
 
 
 def quaternion_from_yaw(yaw_rad):
     """(x, y, z, w) of a rotation by yaw about z."""
-    half = 0.5 * yaw_rad
-    return (0.0, 0.0, math.sin(half), math.cos(half))
+    return tuple(float(v) for v in transformations.quaternion_from_euler(0.0, 0.0, yaw_rad))
+
+
+def rotate(yaw_rad, vector):
+    """A vector (x, y) turned by yaw: the frame's vector seen in its parent (minus yaw: the
+    parent's vector seen in the frame)."""
+    c, s = math.cos(yaw_rad), math.sin(yaw_rad)
+    return (c * vector[0] - s * vector[1], s * vector[0] + c * vector[1])
 
 
 def compose(a, b):
     """Pose b, given in the frame of pose a, expressed in a's parent frame."""
-    c, s = math.cos(a[2]), math.sin(a[2])
-    return Pose2D(a[0] + c * b[0] - s * b[1], a[1] + s * b[0] + c * b[1],
-                  wrap_angle(a[2] + b[2]))
+    x, y = to_parent(a, b)
+    return Pose2D(x, y, wrap_angle(a[2] + b[2]))
 
 
 def inverse(a):
     """The inverse of a pose: the parent frame seen from the pose."""
-    c, s = math.cos(a[2]), math.sin(a[2])
-    return Pose2D(-c * a[0] - s * a[1], s * a[0] - c * a[1], wrap_angle(-a[2]))
+    x, y = rotate(-a[2], (-a[0], -a[1]))
+    return Pose2D(x, y, wrap_angle(-a[2]))
 
 
 def to_local(pose, point):
     """A point (x, y) in the parent frame, seen in the frame of pose."""
-    dx, dy = point[0] - pose[0], point[1] - pose[1]
-    c, s = math.cos(pose[2]), math.sin(pose[2])
-    return (c * dx + s * dy, -s * dx + c * dy)
+    return rotate(-pose[2], (point[0] - pose[0], point[1] - pose[1]))
 
 
 def to_parent(pose, point):
     """A point (x, y) in the frame of pose, seen in the parent frame."""
-    c, s = math.cos(pose[2]), math.sin(pose[2])
-    return (pose[0] + c * point[0] - s * point[1], pose[1] + s * point[0] + c * point[1])
+    x, y = rotate(pose[2], point)
+    return (pose[0] + x, pose[1] + y)
+
+
+def finite_points(xy):
+    """Points as an (N, 2) float array, the rows with a non-finite value dropped."""
+    pts = np.asarray(xy, dtype=float).reshape(-1, 2)
+    return pts[np.isfinite(pts).all(axis=1)]
+
+
+def rotate_array(yaw_rad, xy):
+    """Vectors (N, 2) turned by yaw: an (N, 2) array."""
+    xy = np.asarray(xy, dtype=float).reshape(-1, 2)
+    c, s = math.cos(yaw_rad), math.sin(yaw_rad)
+    return np.column_stack((c * xy[:, 0] - s * xy[:, 1], s * xy[:, 0] + c * xy[:, 1]))
 
 
 def to_parent_array(pose, xy):
     """Points (N, 2) in the frame of pose, seen in the parent frame: an (N, 2) array."""
-    xy = np.asarray(xy, dtype=float).reshape(-1, 2)
-    c, s = math.cos(pose[2]), math.sin(pose[2])
-    return np.column_stack((pose[0] + c * xy[:, 0] - s * xy[:, 1],
-                            pose[1] + s * xy[:, 0] + c * xy[:, 1]))
+    return rotate_array(pose[2], xy) + np.array([pose[0], pose[1]], dtype=float)
 
 
 def to_local_array(pose, xy):
     """Points (N, 2) in the parent frame, seen in the frame of pose: an (N, 2) array."""
     xy = np.asarray(xy, dtype=float).reshape(-1, 2)
-    dx, dy = xy[:, 0] - pose[0], xy[:, 1] - pose[1]
-    c, s = math.cos(pose[2]), math.sin(pose[2])
-    return np.column_stack((c * dx + s * dy, -s * dx + c * dy))
+    return rotate_array(-pose[2], xy - np.array([pose[0], pose[1]], dtype=float))
 
 
 def distance(a, b):

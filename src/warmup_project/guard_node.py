@@ -1,6 +1,7 @@
 """cmd_guard: the command watchdog between the controllers and the robot (logic in guard.py).
 
-Subscribes cmd_vel_in (Twist, the controllers' commands) and bump (any bump type);
+Subscribes cmd_vel_in (Twist, the controllers' commands) and bump (std_msgs/Int8MultiArray;
+a 2017 driver's through bump_relay);
 publishes cmd_vel (to the robot). Params (read once):
   ~timeout_s (default 0.5)          stop the robot when no command came for this long
   ~max_linear_mps (default 0.3)     clamp
@@ -11,6 +12,7 @@ import sys
 
 import rospy
 from geometry_msgs.msg import Twist
+from std_msgs.msg import Int8MultiArray
 
 from warmup_project import neato, ros_node
 from warmup_project.guard import CommandGuard, STOP
@@ -25,6 +27,7 @@ PARAMS = (
     Param('rate_hz', 20.0, 'timeout check rate, Hz', low=1.0, high=200.0),
 )
 WARN_PERIOD_S = 2.0
+BUMP_QUEUE_SIZE = 5         # a press is short: keep a few
 
 
 class GuardNode(object):
@@ -34,7 +37,7 @@ class GuardNode(object):
                                   params.max_angular_radps)
         self.pub = rospy.Publisher('cmd_vel', Twist, queue_size=1)
         rospy.Subscriber('cmd_vel_in', Twist, self.on_command, queue_size=1)
-        rospy.Subscriber('bump', rospy.AnyMsg, self.on_bump, queue_size=5)
+        rospy.Subscriber('bump', Int8MultiArray, self.on_bump, queue_size=BUMP_QUEUE_SIZE)
         rospy.on_shutdown(lambda: self.send(STOP))
 
     def send(self, command):
@@ -52,10 +55,9 @@ class GuardNode(object):
         self.send(command)
 
     def on_bump(self, msg):
-        header = msg._connection_header or {}
         try:
-            bump = neato.bump_from_bytes(header.get('type', ''), msg._buff)
-        except Exception as err:   # a malformed message must never kill the watchdog
+            bump = neato.bump_from_msg(msg)
+        except (AttributeError, TypeError, ValueError) as err:   # malformed: never fatal
             rospy.logwarn_throttle(WARN_PERIOD_S, 'cmd_guard: bump refused: %s' % err)
             return
         command = self.guard.on_bump(bump)

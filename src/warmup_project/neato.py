@@ -2,15 +2,18 @@
 
 One reader of scans, one decoder of bump switches, the driver's wheel
 arithmetic and the robot's dimensions. Pure: plain numbers in, plain numbers
-out. No rospy; the only message code is deserialising a raw bump message.
+out. No rospy. The two bump types: the nodes subscribe to the Noetic driver's
+std_msgs/Int8MultiArray; the 2017-2018 driver's neato_node/Bump (every recording in
+../shared/bags) is read by the bag tools through rosbag, and turned into the Noetic type
+for the nodes by bump_relay, with the message class bump_2017_type() builds from its
+definition (its md5 sum is the recordings').
 """
 import math
-import struct
 from collections import namedtuple
 
 import numpy as np
 
-from warmup_project.geometry import clamp
+from warmup_project.geometry import clamp, to_parent_array
 
 # --- The robot -----------------------------------------------------------------
 WHEEL_BASE_M = 0.248            # distance between the wheels
@@ -42,6 +45,10 @@ Bump = namedtuple('Bump', 'left_front left_side right_front right_side')
 NO_BUMP = Bump(False, False, False, False)
 BUMP_TYPE_NOETIC = 'std_msgs/Int8MultiArray'
 BUMP_TYPE_2017 = 'neato_node/Bump'
+# neato_node/Bump exactly as the 2017 driver declares it (NEATO.md), and its md5 sum
+BUMP_2017_DEFINITION = 'uint8 leftFront\nuint8 leftSide\nuint8 rightFront\nuint8 rightSide\n'
+BUMP_2017_MD5 = '459d87767ce0f2ebdc162046e9ad2c13'
+_bump_2017_class = []           # built once, on first use
 
 
 class ScanError(ValueError):
@@ -109,10 +116,7 @@ def scan_to_points(ranges, angle_min_rad, angle_increment_rad, range_min_m=SCAN_
         valid[-1] = False
     angles = angle_min_rad + angle_increment_rad * np.arange(n)
     rv, av = r[valid], angles[valid]
-    lx, ly, lyaw = laser_pose
-    c, s = math.cos(lyaw), math.sin(lyaw)
-    px, py = rv * np.cos(av), rv * np.sin(av)
-    xy = np.column_stack((lx + c * px - s * py, ly + s * px + c * py))
+    xy = to_parent_array(laser_pose, np.column_stack((rv * np.cos(av), rv * np.sin(av))))
     return Scan(xy, n)
 
 
@@ -141,19 +145,22 @@ def bump_from_msg(msg):
     return bump_from_values(msg.data)
 
 
-def bump_from_bytes(type_name, buff):
-    """Decode a raw serialised bump message (as rospy.AnyMsg holds it) by its type name."""
-    if type_name == BUMP_TYPE_2017:
-        if len(buff) < 4:
-            raise ValueError('neato_node/Bump needs 4 bytes, got %d' % len(buff))
-        return bump_from_values(struct.unpack('<4B', bytes(buff[:4])))
-    if type_name == BUMP_TYPE_NOETIC:
-        from std_msgs.msg import Int8MultiArray
-        msg = Int8MultiArray()
-        msg.deserialize(bytes(buff))
-        return bump_from_msg(msg)
-    raise ValueError('unknown bump type %r (want %s or %s)'
-                     % (type_name, BUMP_TYPE_NOETIC, BUMP_TYPE_2017))
+def bump_to_values(bump):
+    """[leftFront, leftSide, rightFront, rightSide] as 0 or 1: an Int8MultiArray's data."""
+    return [int(bool(v)) for v in bump]
+
+
+def bump_2017_type():
+    """The neato_node/Bump message class, generated from BUMP_2017_DEFINITION (genpy), for
+    subscribing to a 2017 driver or a recording played back. Its md5 sum is checked."""
+    if not _bump_2017_class:
+        from genpy.dynamic import generate_dynamic
+        cls = generate_dynamic(BUMP_TYPE_2017, BUMP_2017_DEFINITION)[BUMP_TYPE_2017]
+        if cls._md5sum != BUMP_2017_MD5:
+            raise RuntimeError('neato_node/Bump built with md5 %s, the driver has %s'
+                               % (cls._md5sum, BUMP_2017_MD5))
+        _bump_2017_class.append(cls)
+    return _bump_2017_class[0]
 
 
 def any_pressed(bump):

@@ -10,19 +10,11 @@ test or tool can feed it arrays instead.
     s.add_person(t_s, x_m, y_m)
     s.figures()      # {'duration_s': ..., 'closure_error_m': ..., ...}
 
-How a path is cut into sides and corners (`segment_path`): each pose sample is
-*turning* when |yaw rate| >= turn_rate_radps, *straight* when it is not turning
-and the speed is >= moving_mps, else *still*. A run of straight samples whose
-chord is at least min_side_m long is a candidate side, heading the way its chord
-points. Consecutive candidates whose headings differ by less than min_corner_deg
-are one side (a pause, a wobble of the heading hold, a stale-data stop do not
-make corners). Between two sides lies a corner: its angle is the difference of
-the sides' headings, taken with the number of whole turns that the yaw actually
-turned through (so a 270 degree turn the wrong way is not called 90). A corner
-point is where the two sides' lines cross (the mean position of the turn when
-the lines are near parallel). A turn after the last side (a square that ends
-facing its start heading) is a corner too, measured from the last side's
-heading to the final yaw.
+How a path is cut into sides and corners, and how far it stays from the world's
+surfaces: score_path.py. A turn after the last side (a square that ends facing its
+start heading) is a corner too, measured from the last side's heading to the final
+yaw; where two sides' lines are near parallel, the corner point is the mean position
+of the turn.
 
 Figures (keys), every length in m, time in s, angle in degrees:
   common  duration_s, path_length_m, bumps (rising edges of any switch), contact_s,
@@ -51,25 +43,23 @@ import numpy as np
 
 from warmup_project.geometry import to_parent, yaw_from_quaternion
 from warmup_project.neato import ROBOT_RADIUS_M
+from warmup_project.score_path import (MIN_CORNER_DEG, MIN_SIDE_M, MOVING_MPS, NEAR_ZERO,
+                                       TURN_RATE_RADPS, heading_error_to_line,
+                                       label_samples, line_intersection, nearest_surface,
+                                       rates_from_poses, segment_path, true_runs,
+                                       turn_between)
 
 TASKS = ('any', 'square', 'wall', 'person', 'goal')
 
-# --- segmentation thresholds (defaults of ScoreConfig) ---------------------------
-TURN_RATE_RADPS = 0.3      # |yaw rate| at or above this: the robot is turning
-MOVING_MPS = 0.02          # |speed| at or above this (and not turning): driving straight
+# --- figure thresholds (the segmentation's are in score_path; all are ScoreConfig's) ---
 STILL_RATE_RADPS = 0.05    # below this yaw rate and below MOVING_MPS: standing still
-MIN_SIDE_M = 0.15          # a straight shorter than this is part of a corner
-MIN_CORNER_DEG = 30.0      # a heading change smaller than this joins two straights
 WALL_CORNER_MIN_DEG = 45.0 # a wall-follow corner turns at least this much
-PARALLEL_SIN = math.sin(math.radians(20.0))  # below: two side lines do not cross cleanly
 BUMP_WINDOW_S = 0.5        # the impact speed is the highest speed this long before a press
 SETTLE_S = 2.0             # wall: a straight is judged this long after it starts
 ALONG_WALL_DEG = 30.0      # wall: a straight more than this off the wall's direction is not along it
 LOSS_S = 2.0               # person: out of 2 x band for longer than this is a loss
 LOSS_BAND_FACTOR = 2.0
 MAX_SAMPLE_GAP_S = 1.0     # time-weighting: a gap longer than this counts as this
-NEAR_ZERO = 1e-9
-RATE_WINDOW_S = 0.4      # rates from poses alone: centred difference over this window
 
 ScoreConfig = namedtuple('ScoreConfig', (
     'task side_m follow_m band_m distance_m wall_band_m goal_x goal_y goal_tolerance_m '
@@ -84,12 +74,9 @@ ScoreConfig.__doc__ = """What the scorer judges against.
 task: one of TASKS; side_m (square); follow_m, band_m (person); distance_m, wall_band_m
 (wall); goal_x, goal_y (the goal in the robot's start frame, None = no goal),
 goal_tolerance_m (goal); segments (M, 4) x1 y1 x2 y2 and obstacles (K, 3) x y r of the
-world, for the wall figures (None = no world); segmentation thresholds as above;
+world, for the wall figures (None = no world); segmentation thresholds as in score_path;
 start_pose (x, y, yaw) in world, the frame the goal is given in (None = the first pose
 sample, which is wrong if the scorer starts after the robot has moved)."""
-
-Side = namedtuple('Side', 'i0 i1 heading_rad start_xy end_xy')
-Side.__doc__ = """A straight side: sample indices [i0, i1], chord heading, chord end points."""
 
 
 # --- small numeric helpers ---------------------------------------------------------
@@ -131,162 +118,6 @@ def sample_weights(t):
     w[:-1] += 0.5 * gaps
     w[1:] += 0.5 * gaps
     return w
-
-
-def rates_from_poses(t, x, y, yaw, window_s=RATE_WINDOW_S):
-    """(linear, angular) at each sample from the poses alone: forward speed (signed, m/s) and
-    yaw rate (rad/s), each a centred difference over window_s.
-
-    Robust to what real odometry does: a pose repeated over several messages (the Neato's
-    20 Hz odometry holds about 7 distinct poses a second) is kept once, at its first
-    stamp, and the window spans several of them, so rates neither spike nor drop to zero.
-    """
-    t, x, y = np.asarray(t, float), np.asarray(x, float), np.asarray(y, float)
-    yaw_u = np.unwrap(np.asarray(yaw, float))
-    n = len(t)
-    if n < 2 or t[-1] - t[0] <= NEAR_ZERO:
-        return np.zeros(n), np.zeros(n)
-    changed = np.ones(n, dtype=bool)
-    changed[1:] = (np.diff(x) != 0.0) | (np.diff(y) != 0.0) | (np.diff(yaw_u) != 0.0)
-    changed[-1] = True
-    # keep a sample where the pose changed, and the last of each repeated run (where it
-    # was last seen unchanged), so standing still stays still
-    keep = changed.copy()
-    keep[:-1] |= changed[1:]
-    _, first = np.unique(t[keep], return_index=True)
-    tk = t[keep][first]
-    xk, yk, ak = x[keep][first], y[keep][first], yaw_u[keep][first]
-    half = 0.5 * window_s
-    lo, hi = np.maximum(t - half, t[0]), np.minimum(t + half, t[-1])
-    span = np.maximum(hi - lo, NEAR_ZERO)
-    vx = (np.interp(hi, tk, xk) - np.interp(lo, tk, xk)) / span
-    vy = (np.interp(hi, tk, yk) - np.interp(lo, tk, yk)) / span
-    w = (np.interp(hi, tk, ak) - np.interp(lo, tk, ak)) / span
-    heading = np.interp(t, tk, ak)
-    v = vx * np.cos(heading) + vy * np.sin(heading)
-    return v, w
-
-
-# --- world geometry, as arrays ------------------------------------------------------
-
-def nearest_surface(x, y, segments=None, obstacles=None):
-    """For each point, the distance to the nearest wall segment or obstacle surface, and the
-    direction of that surface (rad, along the wall; tangent for an obstacle).
-
-    x, y: arrays (N,); segments (M, 4) x1 y1 x2 y2; obstacles (K, 3) x y r.
-    Returns (distance_m (N,), direction_rad (N,)); inf / NaN where there is nothing.
-    """
-    px = np.asarray(x, dtype=float).reshape(-1, 1)
-    py = np.asarray(y, dtype=float).reshape(-1, 1)
-    n = px.shape[0]
-    best = np.full(n, np.inf)
-    direction = np.full(n, np.nan)
-    seg = np.zeros((0, 4)) if segments is None else np.asarray(segments, float).reshape(-1, 4)
-    obs = np.zeros((0, 3)) if obstacles is None else np.asarray(obstacles, float).reshape(-1, 3)
-    if len(seg):
-        ax, ay = seg[:, 0][None, :], seg[:, 1][None, :]
-        ex, ey = (seg[:, 2] - seg[:, 0])[None, :], (seg[:, 3] - seg[:, 1])[None, :]
-        len2 = np.maximum(ex * ex + ey * ey, NEAR_ZERO)
-        u = np.clip(((px - ax) * ex + (py - ay) * ey) / len2, 0.0, 1.0)
-        d = np.hypot(ax + u * ex - px, ay + u * ey - py)               # (N, M)
-        j = np.argmin(d, axis=1)
-        rows = np.arange(n)
-        best = d[rows, j]
-        direction = np.arctan2(seg[j, 3] - seg[j, 1], seg[j, 2] - seg[j, 0])
-    if len(obs):
-        dc = np.hypot(px - obs[:, 0][None, :], py - obs[:, 1][None, :])
-        d = dc - obs[:, 2][None, :]
-        j = np.argmin(d, axis=1)
-        rows = np.arange(n)
-        closer = d[rows, j] < best
-        radial = np.arctan2(py[:, 0] - obs[j, 1], px[:, 0] - obs[j, 0])
-        best = np.where(closer, d[rows, j], best)
-        direction = np.where(closer, radial + 0.5 * math.pi, direction)
-    return best, direction
-
-
-def heading_error_to_line(yaw_rad, line_dir_rad):
-    """|angle| between a heading and an undirected line, in [0, pi/2]."""
-    e = np.abs((np.asarray(yaw_rad) - np.asarray(line_dir_rad)) % math.pi)
-    return np.minimum(e, math.pi - e)
-
-
-# --- segmentation -------------------------------------------------------------------
-
-def label_samples(v, w, turn_rate_radps=TURN_RATE_RADPS, moving_mps=MOVING_MPS):
-    """Per sample: 'turn', 'straight' or 'still' (see the module docstring)."""
-    v, w = np.abs(np.asarray(v, float)), np.abs(np.asarray(w, float))
-    labels = np.full(len(v), 'still', dtype=object)
-    labels[v >= moving_mps] = 'straight'
-    labels[w >= turn_rate_radps] = 'turn'
-    return labels
-
-
-def _runs(mask):
-    """[(i0, i1)] inclusive index ranges where mask is true."""
-    idx = np.flatnonzero(mask)
-    if not len(idx):
-        return []
-    breaks = np.flatnonzero(np.diff(idx) > 1)
-    starts = np.concatenate(([idx[0]], idx[breaks + 1]))
-    ends = np.concatenate((idx[breaks], [idx[-1]]))
-    return list(zip(starts.tolist(), ends.tolist()))
-
-
-def _turn_between(yaw_u, heading_a, i_a, heading_b, i_b):
-    """The signed turn from heading a (a side ending at i_a) to heading b (starting at i_b):
-    their wrapped difference plus the whole turns the unwrapped yaw went through."""
-    wrapped = (heading_b - heading_a + math.pi) % (2.0 * math.pi) - math.pi
-    turned = yaw_u[i_b] - yaw_u[i_a]
-    whole = round((turned - wrapped) / (2.0 * math.pi))
-    return wrapped + 2.0 * math.pi * whole
-
-
-def segment_path(t, x, y, yaw, v, w, turn_rate_radps=TURN_RATE_RADPS, moving_mps=MOVING_MPS,
-                 min_side_m=MIN_SIDE_M, min_corner_deg=MIN_CORNER_DEG):
-    """Cut a path into straight sides and the corners between them.
-
-    Returns (sides, corners_rad): sides a list of Side; corners_rad the signed turn between
-    consecutive sides (len(sides) - 1 values).
-    """
-    x, y = np.asarray(x, float), np.asarray(y, float)
-    yaw_u = np.unwrap(np.asarray(yaw, float))
-    labels = label_samples(v, w, turn_rate_radps, moving_mps)
-    candidates = []
-    for i0, i1 in _runs(labels == 'straight'):
-        # a twist sample says how the robot moves at that instant: the pose one sample
-        # before a run is where the motion began, the one after is where it ended
-        i0, i1 = max(i0 - 1, 0), min(i1 + 1, len(x) - 1)
-        dx, dy = x[i1] - x[i0], y[i1] - y[i0]
-        if math.hypot(dx, dy) >= min_side_m:
-            candidates.append(Side(i0, i1, math.atan2(dy, dx), (x[i0], y[i0]), (x[i1], y[i1])))
-    min_corner = math.radians(min_corner_deg)
-    sides = []
-    for c in candidates:
-        if sides:
-            prev = sides[-1]
-            if abs(_turn_between(yaw_u, prev.heading_rad, prev.i1, c.heading_rad, c.i0)) \
-                    < min_corner:
-                dx, dy = x[c.i1] - x[prev.i0], y[c.i1] - y[prev.i0]
-                sides[-1] = Side(prev.i0, c.i1, math.atan2(dy, dx), prev.start_xy,
-                                 (x[c.i1], y[c.i1]))
-                continue
-        sides.append(c)
-    corners = [_turn_between(yaw_u, a.heading_rad, a.i1, b.heading_rad, b.i0)
-               for a, b in zip(sides[:-1], sides[1:])]
-    return sides, corners
-
-
-def line_intersection(p, heading_p, q, heading_q):
-    """Where the line through p along heading_p crosses the line through q along heading_q,
-    or None when they are near parallel."""
-    dpx, dpy = math.cos(heading_p), math.sin(heading_p)
-    dqx, dqy = math.cos(heading_q), math.sin(heading_q)
-    denom = dpx * dqy - dpy * dqx
-    if abs(denom) < PARALLEL_SIN:
-        return None
-    s = ((q[0] - p[0]) * dqy - (q[1] - p[1]) * dqx) / denom
-    return (p[0] + s * dpx, p[1] + s * dpy)
 
 
 # --- the scorer ---------------------------------------------------------------------
@@ -426,7 +257,7 @@ class Scorer(object):
         # a turn after the last side: from its heading to the final yaw
         if sides and sides[-1].i1 < len(t) - 1:
             last = sides[-1]
-            final_turn = _turn_between(yaw_u, last.heading_rad, last.i1, yaw[-1], len(t) - 1)
+            final_turn = turn_between(yaw_u, last.heading_rad, last.i1, yaw[-1], len(t) - 1)
             if abs(final_turn) >= math.radians(self.config.min_corner_deg):
                 corners = corners + [final_turn]
         # corner points: where consecutive sides' lines cross
@@ -469,7 +300,7 @@ class Scorer(object):
         # settled: on a straight run that has lasted settle_s, driving along the nearest
         # surface (not toward it, as on the way to the wall at the start)
         settled = np.zeros(len(t), dtype=bool)
-        for i0, i1 in _runs(straight):
+        for i0, i1 in true_runs(straight):
             settled[i0:i1 + 1] = t[i0:i1 + 1] >= t[i0] + c.settle_s
         in_band = np.abs(dist - c.distance_m) <= c.wall_band_m
         heading_error = heading_error_to_line(yaw, direction)
@@ -543,7 +374,7 @@ def count_excursions(t, outside, min_duration_s):
     """How many runs of `outside` samples last longer than min_duration_s."""
     t = np.asarray(t, dtype=float)
     count = 0
-    for i0, i1 in _runs(np.asarray(outside, dtype=bool)):
+    for i0, i1 in true_runs(np.asarray(outside, dtype=bool)):
         end = t[i1 + 1] if i1 + 1 < len(t) else t[i1]
         if end - t[i0] > min_duration_s:
             count += 1

@@ -3,7 +3,7 @@
 Subscribes (relative names):
   sim/ground_truth  nav_msgs/Odometry in `world`, the true twist in base_link
   sim/person        geometry_msgs/PoseStamped in `world` (worlds with a person)
-  bump              any bump type (std_msgs/Int8MultiArray or neato_node/Bump)
+  bump              std_msgs/Int8MultiArray (a 2017 driver's neato_node/Bump: bump_relay)
   cmd_vel           geometry_msgs/Twist (counted; for latency figures later)
   sim/contact       std_msgs/Int8MultiArray, the body touching something (ground truth)
 Offers:
@@ -85,7 +85,7 @@ def config_from_params(p):
     """A score.ScoreConfig from the node's params (loads the world if one is named)."""
     segments = obstacles = start_pose = None
     if p.world:
-        from warmup_project.sim.world import load_world    # only the loader, no simulation
+        from warmup_project.world import load_world    # only the loader, no simulation
         world = load_world(p.world)
         segments, obstacles = world.segments, world.obstacles
         start_pose = tuple(world.robot_start)
@@ -115,7 +115,7 @@ class ScoreNode(object):
         self.subs = [
             rospy.Subscriber('sim/ground_truth', Odometry, self.on_truth, queue_size=50),
             rospy.Subscriber('sim/person', PoseStamped, self.on_person, queue_size=50),
-            rospy.Subscriber('bump', rospy.AnyMsg, self.on_bump, queue_size=50),
+            rospy.Subscriber('bump', Int8MultiArray, self.on_bump, queue_size=50),
             rospy.Subscriber('cmd_vel', Twist, self.on_cmd, queue_size=50),
             rospy.Subscriber('sim/contact', Int8MultiArray, self.on_contact, queue_size=50),
         ]
@@ -140,10 +140,9 @@ class ScoreNode(object):
                                    msg.pose.position.y)
 
     def on_bump(self, msg):
-        header = msg._connection_header or {}
         try:
-            bump = neato.bump_from_bytes(header.get('type', ''), msg._buff)
-        except Exception as err:     # a malformed message must not end the judging
+            bump = neato.bump_from_msg(msg)
+        except (AttributeError, TypeError, ValueError) as err:   # must not end the judging
             rospy.logwarn_throttle(5.0, 'score: bump message refused: %s' % err)
             return
         with self.lock:

@@ -360,11 +360,11 @@ class WallFollowB(Behaviour):
 
     def __init__(self, test):
         super(WallFollowB, self).__init__(test)
-        from warmup_project.sim.world import load_world
+        from warmup_project.world import load_world
         self.world = load_world('corridor')
 
     def share(self, since):
-        from warmup_project.score import nearest_surface
+        from warmup_project.score_path import nearest_surface
         rows = self.t.truth.rows(since)[-int(self.WINDOW_S * TRUTH_HZ):]
         if len(rows) < 0.8 * self.WINDOW_S * TRUTH_HZ:
             return 0.0, float('nan')
@@ -424,7 +424,7 @@ class ObstacleAvoidB(Behaviour):
         simtest.sleep_sim(self.EPISODE_FAULT_S)
 
     def recovered(self, since, column):
-        from warmup_project.sim.world import load_world
+        from warmup_project.world import load_world
         deadline = time.time() + START_WALL_S + WALL_PER_SIM * self.EPISODE_SIM_S
         start_n = self.t.truth.count()
         while self.proc.poll() is None and time.time() < deadline and \

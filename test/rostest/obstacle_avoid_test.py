@@ -21,13 +21,14 @@ import unittest
 
 import rospy
 import rostest
+from std_msgs.msg import Int8MultiArray
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import simtest  # noqa: E402
 
 from warmup_project import neato  # noqa: E402
 from warmup_project.geometry import to_parent  # noqa: E402
-from warmup_project.sim.world import load_world  # noqa: E402
+from warmup_project.world import load_world  # noqa: E402
 
 GOAL_M = 0.2                  # acceptance: the true final position this near the goal
 RUN_LIMIT_SIM_S = 60.0        # a 3.5 m goal at 0.25 m/s with detours: well inside this
@@ -46,10 +47,7 @@ class Judge(object):
         self.world = load_world(world)
         self.goal_world = to_parent(self.world.robot_start, goal_rel)
         self.truth = simtest.GroundTruth()
-        # AnyMsg, as the controller subscribes: one rospy process shares one subscription per
-        # topic, so an Int8MultiArray subscriber here would hand the in-process controller
-        # decoded messages where it expects raw ones
-        self.bumps = simtest.Recorder('bump', rospy.AnyMsg, queue_size=2000)
+        self.bumps = simtest.Recorder('bump', Int8MultiArray, queue_size=2000)
 
     def clear(self):
         self.truth.clear()
@@ -57,9 +55,7 @@ class Judge(object):
 
     def figures(self, outcome, sim_s):
         path = self.truth.path()
-        pressed = [neato.any_pressed(neato.bump_from_bytes(
-            (m._connection_header or {}).get('type', neato.BUMP_TYPE_NOETIC), m._buff))
-            for _, m in self.bumps.snapshot()]
+        pressed = [neato.any_pressed(neato.bump_from_msg(m)) for _, m in self.bumps.snapshot()]
         rising = sum(1 for a, b in zip([False] + pressed, pressed) if b and not a)
         clearance = min((self.world.distance_to_nearest(x, y) for _, x, y, _ in path),
                         default=math.inf) - neato.ROBOT_RADIUS_M

@@ -6,10 +6,11 @@ listen to the recording as to a real robot) with /use_sim_time true. This test n
 until they subscribe to scan, odom and bump, then runs
 
     rosbag play --clock -r ~rate BAG --topics /scan /odom /bump /tf /cmd_vel \
-        /cmd_vel:=/recorded/cmd_vel
+        /cmd_vel:=/recorded/cmd_vel /bump:=/bump_2017
 
 so the recording's own commands go to /recorded/cmd_vel and the nodes' commands are the only
-ones on their cmd_vel. It records every command (stamped with the bag's clock), and reads the
+ones on their cmd_vel; the recording's neato_node/Bump goes to bump_relay (started by the
+.test file), which gives the nodes the Noetic driver's type on /bump. It records every command (stamped with the bag's clock), and reads the
 same recording with the rosbag API to say where the wall or the person was at each scan,
 with the project's own perception (perception.wall.WallFinder, bag_report's PersonTracker
 run): the same code the nodes run, but here offline and independent of the nodes' state.
@@ -73,6 +74,7 @@ REPO_ROOT = os.path.dirname(os.path.dirname(HERE))
 DEFAULT_BAGS = os.path.join(REPO_ROOT, '..', 'shared', 'bags')
 PLAY_TOPICS = ('/scan', '/odom', '/bump', '/tf', '/cmd_vel')
 RECORDED_CMD = '/recorded/cmd_vel'
+BUMP_2017_TOPIC = '/bump_2017'    # bump_relay's input: a recording's neato_node/Bump goes there
 DEFAULT_RATE = 2.0
 NODE_WAIT_S = 30.0            # wall s for the nodes to subscribe
 PLAY_MARGIN_S = 20.0          # wall s allowed for rosbag play beyond the bag's length / rate
@@ -180,6 +182,14 @@ def person_reference(path):
     return Timeline(rows)
 
 
+def bag_bump_type(path):
+    """The message type of the recording's /bump, or None."""
+    import rosbag
+    with rosbag.Bag(path) as bag:
+        info = bag.get_type_and_topic_info().topics.get('/bump')
+    return info.msg_type if info else None
+
+
 def first_bump_s(path):
     """(bag time, s since the bag's start) of the first bump message with a switch pressed,
     or (None, None)."""
@@ -254,7 +264,9 @@ class ReplayTest(unittest.TestCase):
     def play(self):
         """rosbag play the recording, the recorded cmd_vel remapped away; returns when it ends."""
         cmd = (['rosbag', 'play', '--clock', '-q', '-r', str(self.rate), self.bag, '--topics']
-               + list(PLAY_TOPICS) + ['/cmd_vel:=' + RECORDED_CMD])
+               + list(PLAY_TOPICS) + ['/cmd_vel:=' + RECORDED_CMD]
+               + (['/bump:=' + BUMP_2017_TOPIC] if bag_bump_type(self.bag) == neato.BUMP_TYPE_2017
+                  else []))
         limit = bag_duration_s(self.bag) / self.rate + PLAY_MARGIN_S
         proc = subprocess.Popen(cmd, stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
                                 start_new_session=True)

@@ -25,8 +25,8 @@ from std_msgs.msg import Int8MultiArray
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import simtest  # noqa: E402
 
-from warmup_project.score import heading_error_to_line  # noqa: E402
-from warmup_project.sim.world import load_world  # noqa: E402
+from warmup_project.score_path import heading_error_to_line  # noqa: E402
+from warmup_project.world import load_world  # noqa: E402
 
 RUN_SIM_S = 130.0            # 5 corners or more on either side of the corridor at 0.2 m/s
 MIN_CORNERS = 4

@@ -10,7 +10,7 @@ import shutil
 import pytest
 
 from warmup_project import neato
-from warmup_project.tools import bag_report
+from warmup_project.tools import bag_report, bag_report_plot
 
 rosbag = pytest.importorskip('rosbag')
 import rospy  # noqa: E402  (rospy.Time only; no master)
@@ -387,11 +387,11 @@ def test_the_map_is_drawn_in_odom_along_the_path(tmp_path):
             b.write('/scan', scan, t)
     analysis, _ = bag_report.analyse_bag(bag)
     assert [p.x for _, p in analysis.path] == pytest.approx([0.05 * k for k in range(20)])
-    ys = [bag_report.in_odom(pose, (start, end))[:, 1]
+    ys = [bag_report_plot.in_odom(pose, (start, end))[:, 1]
           for pose, side, start, end in analysis.wall_lines]
     assert all(side == 'right' for _, side, _, _ in analysis.wall_lines)
     assert all(y == pytest.approx(-WALL_RIGHT_M, abs=0.05) for line in ys for y in line)
-    xs = [bag_report.in_odom(pose, xy)[:, 0].mean() for _, pose, xy in analysis.points]
+    xs = [bag_report_plot.in_odom(pose, xy)[:, 0].mean() for _, pose, xy in analysis.points]
     assert xs[-1] - xs[0] == pytest.approx(0.05 * 15, abs=0.15)   # scans 1 and 16 drawn
     out = tmp_path / 'out'
     assert bag_report.main([bag, '--out', str(out)]) == 0

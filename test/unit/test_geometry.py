@@ -1,6 +1,8 @@
 """geometry.py: angle wrapping, quaternions, frames."""
 import math
 
+import numpy as np
+import pytest
 from hypothesis import given, strategies as st
 
 from warmup_project import geometry as g
@@ -44,3 +46,26 @@ def test_all_finite():
     assert g.all_finite(1.0, 2)
     assert not g.all_finite(1.0, float('inf'))
     assert not g.all_finite('a')
+
+
+@given(st.floats(-10.0, 10.0), st.floats(-10.0, 10.0), st.floats(-10.0, 10.0))
+def test_rotate_keeps_length_and_undoes_itself(x, y, yaw):
+    rx, ry = g.rotate(yaw, (x, y))
+    assert math.hypot(rx, ry) == pytest.approx(math.hypot(x, y), abs=1e-9)
+    bx, by = g.rotate(-yaw, (rx, ry))
+    assert (bx, by) == pytest.approx((x, y), abs=1e-9)
+    assert g.rotate(math.pi / 2.0, (1.0, 0.0)) == pytest.approx((0.0, 1.0))
+
+
+def test_arrays_agree_with_points():
+    pose = (1.0, -2.0, 0.7)
+    pts = [(0.5, 0.1), (-1.0, 2.0)]
+    assert g.to_parent_array(pose, pts) == pytest.approx(
+        np.array([g.to_parent(pose, p) for p in pts]))
+    assert g.to_local_array(pose, g.to_parent_array(pose, pts)) == \
+        pytest.approx(np.array(pts))
+
+
+def test_finite_points_drops_the_rows_with_nan_or_inf():
+    pts = g.finite_points([1.0, 2.0, math.nan, 0.0, 3.0, math.inf, 4.0, 5.0])
+    assert pts.tolist() == [[1.0, 2.0], [4.0, 5.0]]

@@ -126,7 +126,7 @@ def test_the_install_space_stands_alone(install_space):
     ws, env = install_space
     install = os.path.join(ws, 'install')
     out = subprocess.check_output(in_install_space(ws, (
-        'rospack find warmup_project && %s -c "import warmup_project.sim.world as w; '
+        'rospack find warmup_project && %s -c "import warmup_project.world as w; '
         'print(w.__file__); print(w.worlds_dir()); print(\' \'.join(w.available_worlds()))"')
         % PYTHON), env=env, universal_newlines=True, timeout=60).split('\n')
     share, module, worlds, names = out[0], out[1], out[2], out[3].split()

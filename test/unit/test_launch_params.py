@@ -1,39 +1,17 @@
 """The launch files and the Param tables agree: a param a launch file sets exists in the
-node's table, and the launch arg feeding it has the table's default (one source of truth:
-the table; a launch file that needs another value says so in ALLOWED_DIFFERENCES)."""
+node's table, and the launch arg feeding it has the table's default and its text (one source
+of truth: the table; a launch file that needs another value says so in ALLOWED_DIFFERENCES;
+`python3 -m warmup_project.tools.launch_docs --write` rewrites docs that drifted)."""
 import glob
 import os
 import xml.etree.ElementTree as ET
 
 import pytest
 
-from warmup_project import fsm, guard_node, score_node
-from warmup_project.controllers.base import COMMON_PARAMS
-from warmup_project.controllers.drive_square import DriveSquare
-from warmup_project.controllers.obstacle_avoid import ObstacleAvoid
-from warmup_project.controllers.person_follow import PersonFollow
-from warmup_project.controllers.teleop import Teleop
-from warmup_project.controllers.wall_follow import WallFollow
+from warmup_project.tools import launch_docs
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-
-
-def table(params):
-    return {p.name: p for p in params}
-
-
-TABLES = {
-    'drive_square': table(COMMON_PARAMS + DriveSquare.PARAMS),
-    'wall_follow': table(COMMON_PARAMS + WallFollow.PARAMS),
-    'person_follow': table(COMMON_PARAMS + PersonFollow.PARAMS),
-    'obstacle_avoid': table(COMMON_PARAMS + ObstacleAvoid.PARAMS),
-    'teleop': table(COMMON_PARAMS + Teleop.PARAMS),
-    'cmd_guard': table(guard_node.PARAMS),
-    'score': table(score_node.PARAMS),
-    'fsm': dict(table(fsm.PARAMS),
-                **{'follow/' + k: v for k, v in table(COMMON_PARAMS + PersonFollow.PARAMS).items()},
-                **{'square/' + k: v for k, v in table(COMMON_PARAMS + DriveSquare.PARAMS).items()}),
-}
+TABLES = launch_docs.node_tables()
 # (launch file, param) -> why its launch default differs from the node's own
 ALLOWED_DIFFERENCES = {
     ('obstacle_avoid.launch', 'goal_x'): "the obstacles world's goal, 3.5 m ahead",
@@ -75,3 +53,20 @@ def test_launch_params_exist_and_take_the_tables_defaults(path):
                     problems.append('%s: arg %s defaults to %r, ~%s to %r' % (
                         key[0], arg, default, name, params[name].default))
     assert problems == []
+
+
+@pytest.mark.parametrize('path', LAUNCHES, ids=os.path.basename)
+def test_launch_arg_docs_say_what_the_tables_say(path):
+    assert launch_docs.disagreements(path, TABLES) == []
+
+
+def test_a_drifted_doc_is_caught_and_rewritten(tmp_path):
+    launch = tmp_path / 'x.launch'
+    launch.write_text('<launch>\n  <arg name="side_m" default="1.0" doc="how big"/>\n'
+                      '  <node pkg="warmup_project" type="drive_square" name="d">\n'
+                      '    <param name="side_m" value="$(arg side_m)"/>\n  </node>\n</launch>\n')
+    fixes = launch_docs.disagreements(str(launch), TABLES)
+    assert [f[0] for f in fixes] == ['side_m']
+    launch_docs.rewrite(str(launch), fixes)
+    assert launch_docs.disagreements(str(launch), TABLES) == []
+    assert 'doc="%s"' % TABLES['drive_square']['side_m'].doc in launch.read_text()

@@ -10,7 +10,7 @@ from warmup_project.controllers.drive_square import DriveSquare
 from warmup_project.evaluate.episode import run_scene
 from warmup_project.evaluate.families import generate
 from warmup_project.evaluate.lockstep import Lockstep, quiet_ros_logging
-from warmup_project.sim.world import load_world, world_from_dict
+from warmup_project.world import load_world, world_from_dict
 
 quiet_ros_logging()
 

@@ -1,6 +1,5 @@
 """neato.py: the scan reader, the bump decoder and the driver's wheel arithmetic."""
 import math
-import struct
 
 import numpy as np
 from hypothesis import given, settings, strategies as st
@@ -75,24 +74,32 @@ def test_any_scan_gives_finite_points_or_a_refusal(ranges, angle_min, inc):
 
 
 def test_bump_in_both_types():
-    assert neato.bump_from_bytes('neato_node/Bump', struct.pack('<4B', 1, 0, 0, 1)) == \
+    Bump2017 = neato.bump_2017_type()
+    assert Bump2017._type == 'neato_node/Bump'
+    assert Bump2017._md5sum == '459d87767ce0f2ebdc162046e9ad2c13'     # the recordings' (NEATO.md)
+    assert neato.bump_from_msg(Bump2017(leftFront=1, rightSide=1)) == \
         neato.Bump(True, False, False, True)
     from std_msgs.msg import Int8MultiArray
-    import io
-    msg = Int8MultiArray(data=[0, 0, 1, 0])
-    buff = io.BytesIO()
-    msg.serialize(buff)
-    bump = neato.bump_from_bytes('std_msgs/Int8MultiArray', buff.getvalue())
+    bump = neato.bump_from_msg(Int8MultiArray(data=[0, 0, 1, 0]))
     assert bump.right_front and neato.front_pressed(bump) and not bump.left_front
+    assert neato.bump_to_values(bump) == [0, 0, 1, 0]
+
+
+def test_a_2017_bump_goes_over_the_wire_as_the_driver_sends_it():
+    import io
+    buff = io.BytesIO()
+    neato.bump_2017_type()(leftFront=1, leftSide=0, rightFront=0, rightSide=1).serialize(buff)
+    assert buff.getvalue() == bytes([1, 0, 0, 1])       # four uint8, as the bags hold them
 
 
 def test_bad_bumps_are_refused():
-    for type_name, buff in (('neato_node/Bump', b'\x01'), ('std_msgs/String', b'')):
+    from std_msgs.msg import Int8MultiArray
+    for msg in (Int8MultiArray(data=[1, 0, 0]), Int8MultiArray(data=[])):
         try:
-            neato.bump_from_bytes(type_name, buff)
+            neato.bump_from_msg(msg)
         except ValueError:
             continue
-        raise AssertionError('accepted %r' % type_name)
+        raise AssertionError('accepted %r' % (msg,))
     try:
         neato.bump_from_values([1, 0, 0])
     except ValueError:

@@ -61,7 +61,7 @@ def test_generator_reproduces_the_committed_fields_byte_for_byte(tmp_path):
 
 def test_every_field_keeps_the_generator_promises_and_loads_in_the_simulator():
     gen = load_tool()
-    world_mod = pytest.importorskip('warmup_project.sim.world')
+    world_mod = pytest.importorskip('warmup_project.world')
     yaml = pytest.importorskip('yaml')
     seed, count = seed_and_count()
     for index in range(1, count + 1):

@@ -11,7 +11,7 @@ from warmup_project.controllers.base import DONE, UNREACHABLE
 from warmup_project.controllers.obstacle_avoid import ObstacleAvoid, grid_message, path_message
 from warmup_project.evaluate.lockstep import Lockstep, LockstepIO, quiet_ros_logging
 from warmup_project.perception.occupancy import LocalGrid
-from warmup_project.sim.world import load_world, world_from_dict
+from warmup_project.world import load_world, world_from_dict
 
 quiet_ros_logging()
 

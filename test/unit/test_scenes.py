@@ -13,7 +13,7 @@ from warmup_project.evaluate.families.square import SWEEP_MARGIN_M
 from warmup_project.evaluate.grid import FreeGrid
 from warmup_project.evaluate.scene import load_scene
 from warmup_project.neato import ROBOT_RADIUS_M
-from warmup_project.sim.world import load_world
+from warmup_project.world import load_world
 
 EVERY_FAMILY = [(b, f) for b in sorted(FAMILIES) for f in sorted(FAMILIES[b])]
 

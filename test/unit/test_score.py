@@ -7,7 +7,8 @@ import numpy as np
 import pytest
 
 from warmup_project import score
-from warmup_project.score import Scorer, ScoreConfig, nearest_surface, rates_from_poses
+from warmup_project.score import Scorer, ScoreConfig
+from warmup_project.score_path import nearest_surface, rates_from_poses
 
 DT_S = 0.02      # ground truth at 50 Hz
 SQUARE_SPEED_MPS = 0.3

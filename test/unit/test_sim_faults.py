@@ -242,7 +242,7 @@ def test_a_late_and_lossy_link_delays_keeps_order_and_loses_in_bursts():
 
 def test_the_link_bad_fault_delays_what_the_controllers_see():
     from warmup_project.sim.core import SimCore
-    from warmup_project.sim.world import world_from_dict
+    from warmup_project.world import world_from_dict
     world = world_from_dict({'robot': {'x': 0, 'y': 0, 'yaw': 0},
                              'walls': [[[-2, -2], [2, -2], [2, 2], [-2, 2], [-2, -2]]]})
     core = SimCore({'faults': [F.make_fault('link_bad', 1.0, 2.0, 0.2)], 'seed': 1},

@@ -7,7 +7,7 @@ import pytest
 from warmup_project import neato
 from warmup_project.geometry import Pose2D
 from warmup_project.sim.laser import Laser
-from warmup_project.sim.world import World
+from warmup_project.world_geometry import World
 
 ROOM = [(-2, -2, 2, -2), (2, -2, 2, 2), (2, 2, -2, 2), (-2, 2, -2, -2)]
 LASER_BACK_M = -neato.LASER_X_M      # the laser sits this far behind the centre

@@ -7,7 +7,8 @@ import pytest
 from warmup_project import neato
 from warmup_project.sim.person import Person
 from warmup_project.sim.robot import Robot
-from warmup_project.sim.world import PersonConfig, World
+from warmup_project.world import PersonConfig
+from warmup_project.world_geometry import World
 
 DT = 0.01
 FAR = (100.0, 100.0)

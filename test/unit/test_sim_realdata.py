@@ -30,7 +30,7 @@ import pytest
 
 from warmup_project.geometry import Pose2D
 from warmup_project.sim.laser import Laser
-from warmup_project.sim.world import load_world
+from warmup_project.world import load_world
 from warmup_project.tools.scan_stats import (DISTINCT_BEAMS, STILL_RECORDINGS, circular_runs,
                                              missing_mask)
 

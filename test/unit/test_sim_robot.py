@@ -10,7 +10,7 @@ from warmup_project import neato
 from warmup_project.geometry import Pose2D
 from warmup_project.neato import Bump
 from warmup_project.sim.robot import WHEEL_ACCEL_MPS2 as WHEEL_ACCEL, Robot, contact_sectors, switches_for_bearing
-from warmup_project.sim.world import World
+from warmup_project.world_geometry import World
 
 DT = 0.01
 ROOM = [(-2, -2, 2, -2), (2, -2, 2, 2), (2, 2, -2, 2), (-2, 2, -2, -2)]

@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 from warmup_project.geometry import Pose2D
-from warmup_project.sim.world import (World, WorldError, available_worlds, load_world,
-                                      world_from_dict)
+from warmup_project.world import WorldError, available_worlds, load_world, world_from_dict
+from warmup_project.world_geometry import World
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 BROKEN = os.path.join(HERE, '..', 'data', 'worlds')

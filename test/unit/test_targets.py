@@ -18,7 +18,7 @@ import yaml
 from warmup_project.evaluate.episode import run_scene
 from warmup_project.evaluate.families import generate
 from warmup_project.evaluate.scene import Scene
-from warmup_project.sim.world import resolve_world_path
+from warmup_project.world import resolve_world_path
 
 TEST_SEED = 11
 NOISE_SEEDS = (1, 2, 3, 4, 5)

@@ -4,7 +4,7 @@ import os
 
 import pytest
 
-from warmup_project.sim import world
+from warmup_project import world
 
 pytest.importorskip('rospkg')
 

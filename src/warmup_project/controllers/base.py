@@ -35,6 +35,7 @@ import rospy
 from geometry_msgs.msg import Twist
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import LaserScan
+from std_msgs.msg import Int8MultiArray
 from visualization_msgs.msg import MarkerArray
 
 from warmup_project import neato, ros_node
@@ -97,7 +98,7 @@ class Controller(object):
             self.io.listen_tf()
             self._subs = [self.io.subscribe('odom', Odometry, self.on_odom),
                           self.io.subscribe('scan', LaserScan, self.on_scan),
-                          self.io.subscribe('bump', None, self.on_bump)]   # either bump type
+                          self.io.subscribe('bump', Int8MultiArray, self.on_bump)]
         self.io.on_shutdown(self.stop)
 
     # --- callbacks: store the latest data as plain numbers ---------------------------
@@ -156,16 +157,11 @@ class Controller(object):
         self.scan_laser_pose = laser_pose
 
     def on_bump(self, msg):
-        """Any bump type: raw bytes (rospy.AnyMsg, decoded by the connection's type) or, when
-        something else in this process subscribed to bump with a concrete type first and rospy
-        shares that connection, an already decoded message."""
+        """The Noetic driver's std_msgs/Int8MultiArray (a 2017 driver's neato_node/Bump comes
+        through bump_relay)."""
         try:
-            if hasattr(msg, '_buff'):
-                header = msg._connection_header or {}
-                self.bump = neato.bump_from_bytes(header.get('type', ''), msg._buff)
-            else:
-                self.bump = neato.bump_from_msg(msg)
-        except Exception as err:   # a malformed message must never kill the node
+            self.bump = neato.bump_from_msg(msg)
+        except (AttributeError, TypeError, ValueError) as err:   # malformed: never fatal
             rospy.logwarn_throttle(WARN_PERIOD_S, '%s: bump message refused: %s'
                                    % (self.NAME, err))
             return

@@ -13,7 +13,7 @@ The interface (duck-typed, both classes have it):
   on_shutdown(fn)                      call fn when it ends
   get_param(name, default)             a parameter's value
   publisher(topic, msg_type, latch)    an object with publish(msg)
-  subscribe(topic, msg_type, callback) msg_type None: any type (the bump, in either of its types)
+  subscribe(topic, msg_type, callback) a typed subscription (the latest message; the bump's few)
   timer(period_s, fn)                  call fn() every period_s (a status line)
   listen_tf()                          start receiving transforms (before the first look-up)
   transform(target, source)            (x, y, yaw) of frame source in frame target, or None
@@ -25,8 +25,8 @@ import tf2_ros
 from warmup_project.geometry import yaw_from_quaternion
 
 TF_TIMEOUT_S = 0.05       # how long one TF look-up may wait
-QUEUE_SIZE = 1            # controllers want the latest message, not a backlog
-ANY_QUEUE_SIZE = 5        # a bump's presses are short: keep a few
+QUEUE_SIZE = 1            # controllers want the latest message, not a backlog...
+QUEUE_SIZES = {'bump': 5}  # ...but a bump's presses are short: keep a few
 
 
 class RosIO(object):
@@ -55,9 +55,8 @@ class RosIO(object):
         return rospy.Publisher(topic, msg_type, queue_size=QUEUE_SIZE, latch=latch)
 
     def subscribe(self, topic, msg_type, callback):
-        if msg_type is None:
-            return rospy.Subscriber(topic, rospy.AnyMsg, callback, queue_size=ANY_QUEUE_SIZE)
-        return rospy.Subscriber(topic, msg_type, callback, queue_size=QUEUE_SIZE)
+        return rospy.Subscriber(topic, msg_type, callback,
+                                queue_size=QUEUE_SIZES.get(topic, QUEUE_SIZE))
 
     def timer(self, period_s, fn):
         return rospy.Timer(rospy.Duration(period_s), lambda _event: fn(), reset=True)

@@ -124,7 +124,7 @@ def main(argv=None):
     command = 'evaluate ' + ' '.join(sys.argv[1:] if argv is None else argv)
     for r in results:
         if not r['success'] and r['world']:
-            from warmup_project.sim.world import load_world
+            from warmup_project.world import load_world
             report.draw_failure(args.out, r, load_world(r['world']))
     text = report.write_summary(args.out, args.behaviour, results, command)
     sys.stdout.write(text)

@@ -119,7 +119,7 @@ class LockstepIO(object):
 class Lockstep(object):
     """One episode: a SimCore, the guard, the scorer, and the controllers' subscriptions.
 
-    world: a sim.world.World; sim_params: SimCore's (seed, noise, no_return, faults, tick_s);
+    world: a world_geometry.World; sim_params: SimCore's (seed, noise, no_return, faults, tick_s);
     duration_s: when is_shutdown() turns true; guard: put cmd_guard's logic in between;
     score_config: a score.ScoreConfig (default: task 'any' in this world);
     events: [(t_s, fn(runner))] called once sim time reaches t_s (a bump press, a fault);

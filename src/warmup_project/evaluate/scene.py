@@ -12,7 +12,7 @@ import os
 
 import yaml
 
-from warmup_project.sim.world import load_world, world_from_dict
+from warmup_project.world import load_world, world_from_dict
 
 BEHAVIOURS = ('square', 'wall', 'person', 'obstacles', 'fsm')
 TASK_SUFFIX = '.task.yaml'
@@ -47,7 +47,7 @@ class Scene(object):
         self.world_path = None
 
     def world(self):
-        """The sim.world.World (refused with a WorldError like any world file)."""
+        """The world_geometry.World (refused with a WorldError like any world file)."""
         if self.world_path is not None:
             return load_world(self.world_path)
         return world_from_dict(self.world_data, source='<scene %s>' % self.name, name=self.name)

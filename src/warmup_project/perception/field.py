@@ -42,6 +42,7 @@ from collections import namedtuple
 
 import numpy as np
 
+from warmup_project.geometry import finite_points
 from warmup_project.neato import ROBOT_RADIUS_M
 
 LEFT, RIGHT = 1, -1          # sides, as the sign of y in base_link
@@ -86,11 +87,6 @@ def _unit(v):
     return np.zeros(2) if n < EPS else np.asarray(v, dtype=float) / n
 
 
-def _as_points(points_xy):
-    pts = np.asarray(points_xy, dtype=float).reshape(-1, 2)
-    return pts[np.isfinite(pts).all(axis=1)]
-
-
 def _perp_left(v):
     """v turned +90 degrees."""
     return np.array([-v[1], v[0]], dtype=float)
@@ -101,7 +97,7 @@ def corridor_points(points_xy, direction_xy, length_m, half_width_m):
 
     Returns (points (K, 2), their distances along the direction (K,)).
     """
-    pts = _as_points(points_xy)
+    pts = finite_points(points_xy)
     u = _unit(direction_xy)
     if not len(pts) or _norm(u) < EPS:
         return pts[:0], np.zeros(0)
@@ -117,7 +113,7 @@ def free_side(points_xy, direction_xy, lookahead_m=SIDE_LOOKAHEAD_M):
     A point at distance d weighs (lookahead - d), so near points count most; points behind the
     robot (relative to direction) count half. Ties go LEFT, so the choice is deterministic.
     """
-    pts = _as_points(points_xy)
+    pts = finite_points(points_xy)
     u = _unit(direction_xy)
     if not len(pts) or _norm(u) < EPS:
         return LEFT
@@ -135,7 +131,7 @@ def free_side(points_xy, direction_xy, lookahead_m=SIDE_LOOKAHEAD_M):
 
 def nearest_point(points_xy):
     """(point (2,), distance) of the point nearest base_link, or (None, inf)."""
-    pts = _as_points(points_xy)
+    pts = finite_points(points_xy)
     if not len(pts):
         return None, math.inf
     d = np.hypot(pts[:, 0], pts[:, 1])
@@ -190,7 +186,7 @@ class PotentialField(object):
 
     def repulsive(self, points_xy):
         """The mean 1/clearance push of the points within influence_m, away from them."""
-        pts = _as_points(points_xy)
+        pts = finite_points(points_xy)
         if not len(pts):
             return np.zeros(2)
         d = np.hypot(pts[:, 0], pts[:, 1])
@@ -226,7 +222,7 @@ class PotentialField(object):
         so a choice once made does not flip on one noisy scan; with no preference the nearer
         side wins, and a tie (an obstacle dead ahead) goes to free_side(). Deterministic.
         """
-        pts = _as_points(points_xy)
+        pts = finite_points(points_xy)
         ref = math.atan2(reference_xy[1], reference_xy[0])
         steps = int(round(math.pi / self.heading_step_rad))
         offsets = np.arange(-steps, steps + 1) * self.heading_step_rad

@@ -44,7 +44,7 @@ import math
 
 import numpy as np
 
-from warmup_project.geometry import to_local, to_parent, to_parent_array, wrap_angle
+from warmup_project.geometry import rotate, to_local, to_parent, to_parent_array, wrap_angle
 from warmup_project.perception.background import StaticBackground
 from warmup_project.perception.legs import (COAST, CLUSTER_GAP_M, LEG, MAX_PERSON_SPEED_MPS,
                                             MIN_RANGE_M, PAIR_MAX_M, PersonEstimate, detect)
@@ -365,8 +365,7 @@ class PersonTracker(object):
     def _local(self, p_odom, pose, time_s):
         t = self.track
         local = to_local(pose, p_odom)
-        c, s = math.cos(pose[2]), math.sin(pose[2])
-        vx, vy = c * t.v[0] + s * t.v[1], -s * t.v[0] + c * t.v[1]
+        vx, vy = rotate(-pose[2], t.v)
         unseen = max(0.0, time_s - t.last_seen_s)
         seen = t.last_seen_s == self.last_time_s
         return PersonEstimate(float(local[0]), float(local[1]), float(vx), float(vy), seen,

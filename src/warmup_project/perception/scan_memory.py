@@ -21,20 +21,15 @@ wall fit or the potential field changes smoothly from one scan to the next.
 
 import numpy as np
 
-from warmup_project.geometry import to_local_array, to_parent_array
+from warmup_project.geometry import finite_points, to_local_array, to_parent_array
 
 MEMORY_S = 1.0                 # scans remembered for this long (about 5 Neato scans)
 MEMORY_SCANS = 8               # and at most this many
 
 
-def _as_points(points_xy):
-    pts = np.asarray(points_xy, dtype=float).reshape(-1, 2)
-    return pts[np.isfinite(pts).all(axis=1)]
-
-
 def to_odom(points_xy, pose):
     """Points in base_link at pose, in odom (the non-finite ones dropped)."""
-    return to_parent_array(pose, _as_points(points_xy))
+    return to_parent_array(pose, finite_points(points_xy))
 
 
 def from_odom(points_xy, pose):

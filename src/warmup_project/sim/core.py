@@ -80,7 +80,7 @@ def every(period_s, tick_s):
 
 class SimCore(object):
     """One simulated Neato in a world. params: a dict with DEFAULTS' keys (missing ones
-    take the default); world: a sim.world.World; log(level, text): 'info' or 'warn'."""
+    take the default); world: a world_geometry.World; log(level, text): 'info' or 'warn'."""
 
     def __init__(self, params, world, log=None):
         p = DEFAULTS._asdict()

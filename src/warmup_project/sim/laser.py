@@ -62,7 +62,7 @@ import numpy as np
 from warmup_project.geometry import compose
 from warmup_project.neato import (LASER_POSE, MIN_VISIBLE_RANGE_M, NO_RETURN, SCAN_ANGLE_MIN_RAD,
                                   SCAN_BEAMS, SCAN_INCREMENT_RAD, SCAN_RANGE_MAX_M)
-from warmup_project.sim.world import NO_SURFACE
+from warmup_project.world_geometry import NO_SURFACE
 
 RANGE_NOISE_SIGMA_M = 0.002       # a still robot's returns scatter 1.7 mm about each beam's median
 RANGE_RESOLUTION_M = 0.001

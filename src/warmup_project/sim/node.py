@@ -1,24 +1,22 @@
 """neato_sim: the ROS face of the simulator, speaking like the Neato's Noetic driver.
 
-All the physics lives in world.py, robot.py, person.py and laser.py, and the messages are
-built by core.py's SimCore (which the evaluator's lockstep runner uses without ROS); this
-node only reads parameters, paces the clock, publishes and answers services.
+All the physics lives in robot.py, odometry.py, person.py and laser.py (the world's
+geometry in ../world_geometry.py), and the messages are built by core.py's SimCore (which
+the evaluator's lockstep runner uses without ROS); this node only reads parameters
+(node_params.py), paces the clock, publishes and answers services.
 
-Parameters (private, read once at start; a bad one is fatal, named in the log):
+Parameters (private, read once at start; a bad one is fatal, named in the log; the table
+with every valid range: sim/node_params.py):
   ~world          'room'   a name from the package's worlds/ or a path to a YAML world
   ~speed          1.0      real-time factor; 0 or negative = as fast as possible
   ~seed           0        seed of every random draw (laser noise, dropouts, odometry)
+  ~noise          true     false: exact ranges, every beam in range returns, exact odometry
   ~profile        'neato'  what to imitate: 'neato' (the real robot and its Noetic driver) or
                            'gazebo' (the course's Gazebo Neato: inf for no return, a return on
                            every beam that hits, 10 mm noise, frames laser_link and
                            base_footprint, no speed cap, any contact presses all four switches)
-  ~noise          true     false: exact ranges, every beam in range returns, exact odometry
   ~no_return      ''       what a missing beam reads: 'zero' (0.0, the robot), 'inf' (Gazebo);
                            '' the profile's
-  ~odom_start     [0,0,0]  the odometry pose [x, y, yaw] at the start (and after sim/reset), as
-                           on a robot that has driven before the node starts
-  ~stale_repeat   0.0      the share of a still robot's readings repeated from the last scan, as
-                           the 2017 driver did (0.66 in the recordings); 0 = the Noetic driver
   ~cmd_timeout_s  0.0      stop when no command came for this long (sim s); 0 = never (the driver)
   ~tick_s         0.01     simulation step, sim s, in (0, 0.05]
   ~clock_every    1        publish /clock every this many ticks (it must divide the ticks
@@ -31,6 +29,10 @@ Parameters (private, read once at start; a bad one is fatal, named in the log):
                            dark stretches of the surfaces, so they persist as on the robot; a
                            wall may stay dark for seconds, which the behaviours do not cope
                            with yet), 'none'; '' the profile's
+  ~odom_start     [0,0,0]  the odometry pose [x, y, yaw] at the start (and after sim/reset), as
+                           on a robot that has driven before the node starts
+  ~stale_repeat   0.0      the share of a still robot's readings repeated from the last scan, as
+                           the 2017 driver did (0.66 in the recordings); 0 = the Noetic driver
   ~link_delay_s   0.0      the Wi-Fi link: scans, odometry, TF, bump, accel, encoders and the
                            commands arrive this late (sim s)
   ~link_loss      0.0      and this share of them is lost, in bursts of 3 on average
@@ -93,7 +95,6 @@ back, a clock_stop fault pauses it); with ~speed > 0 it follows the wall clock
 times the speed (when the machine cannot keep up, it runs as fast as it can without bursts).
 """
 import logging
-import math
 import os
 import signal
 import sys
@@ -111,18 +112,15 @@ from std_srvs.srv import Empty, EmptyResponse, Trigger, TriggerResponse
 from visualization_msgs.msg import Marker, MarkerArray
 
 from warmup_project import ros_node
+from warmup_project.params import ParamError
 from warmup_project.sim import faults as sim_faults
-from warmup_project.sim import link, profiles
-from warmup_project.sim.core import NO_RETURN_VALUES, ODOM_PERIOD_S, SimCore, every
-from warmup_project.sim.laser import DROPOUT_MODELS
-from warmup_project.sim.world import WorldError, load_world
+from warmup_project.sim.core import SimCore
+from warmup_project.sim.node_params import sim_params
+from warmup_project.world import WorldError, load_world
 
-MAX_TICK_S = 0.05               # beyond this odometry would fall under 20 Hz
-MAX_SPEED = 1000.0
 MAX_CATCHUP_S = 0.5             # wall s of lag after which the clock stops trying to catch up
 WARN_PERIOD_S = 2.0
 PAUSE_POLL_WALL_S = 0.05        # how often a clock_stop pause checks for shutdown
-MAX_PACE_WAIT_S = 10.0
 PACE_LOG_PERIOD_S = 10.0        # wall s between the notes on how long a late driver was waited for
 QUEUE_SIZE = 10
 # every topic SimCore.step() returns, with its type (tf goes through the broadcaster)
@@ -132,95 +130,6 @@ TOPICS = (
     ('bump', Int8MultiArray), ('accel', Float32MultiArray), ('encoders', Float32MultiArray),
     ('sim/person', PoseStamped), ('sim/person_marker', Marker), ('sim/contact', Int8MultiArray),
 )
-
-
-class ParamError(ValueError):
-    """A private parameter with a value the node cannot use."""
-
-
-def _param(name, default, convert, valid, valid_text):
-    raw = rospy.get_param('~' + name, default)
-    try:
-        value = convert(raw)
-    except (TypeError, ValueError):
-        raise ParamError('~%s: %r is not usable (want %s)' % (name, raw, valid_text))
-    if not valid(value):
-        raise ParamError('~%s: %r is out of range (want %s)' % (name, raw, valid_text))
-    return value
-
-
-def _to_bool(raw):
-    if isinstance(raw, bool):
-        return raw
-    if isinstance(raw, str) and raw.lower() in ('true', 'false'):
-        return raw.lower() == 'true'
-    raise ValueError(raw)
-
-
-def _to_pose(raw):
-    if isinstance(raw, str):
-        raw = raw.replace(',', ' ').split()
-    values = [float(v) for v in raw]
-    if len(values) != 3 or not all(math.isfinite(v) for v in values):
-        raise ValueError(raw)
-    return tuple(values)
-
-
-def _to_int(raw):
-    if isinstance(raw, bool) or float(raw) != int(float(raw)):
-        raise ValueError(raw)
-    return int(float(raw))
-
-
-def read_params():
-    """Every private parameter, checked; raises ParamError naming the bad one."""
-    p = dict(
-        world=_param('world', 'room', str, lambda v: bool(v), 'a world name or a YAML path'),
-        speed=_param('speed', 1.0, float, lambda v: math.isfinite(v) and v <= MAX_SPEED,
-                     'a finite real-time factor <= %g; <= 0 = as fast as possible' % MAX_SPEED),
-        seed=_param('seed', 0, _to_int, lambda v: v >= 0, 'an integer >= 0'),
-        noise=_param('noise', True, _to_bool, lambda v: True, 'true or false'),
-        profile=_param('profile', profiles.DEFAULT_PROFILE, str, lambda v: v in profiles.PROFILES,
-                       ' or '.join(repr(n) for n in sorted(profiles.PROFILES))),
-        no_return=_param('no_return', '', str, lambda v: v in NO_RETURN_VALUES or v == '',
-                         "'zero', 'inf' or '' (the profile's)") or None,
-        cmd_timeout_s=_param('cmd_timeout_s', 0.0, float, lambda v: math.isfinite(v) and v >= 0,
-                             'seconds >= 0, 0 = no timeout'),
-        tick_s=_param('tick_s', 0.01, float, lambda v: 0.0 < v <= MAX_TICK_S,
-                      'seconds in (0, %g]' % MAX_TICK_S),
-        clock_every=_param('clock_every', 1, _to_int, lambda v: v >= 1, 'an integer >= 1'),
-        dropouts=_param('dropouts', '', str, lambda v: v in DROPOUT_MODELS or v == '',
-                        ' or '.join(repr(m) for m in DROPOUT_MODELS) + " or '' (the profile's)")
-        or None,
-        odom_start=_param('odom_start', [0.0, 0.0, 0.0], _to_pose, lambda v: True,
-                          'a list [x, y, yaw] of finite numbers'),
-        stale_repeat=_param('stale_repeat', 0.0, float, lambda v: 0.0 <= v <= 1.0,
-                            'a share in [0, 1]'),
-        link_delay_s=_param('link_delay_s', 0.0, float,
-                            lambda v: 0.0 <= v <= sim_faults.MAX_LINK_DELAY_S,
-                            'seconds in [0, %g]' % sim_faults.MAX_LINK_DELAY_S),
-        link_loss=_param('link_loss', 0.0, float, lambda v: 0.0 <= v <= link.MAX_LOSS,
-                         'a share in [0, %g]' % link.MAX_LOSS),
-        pace_lag_s=_param('pace_lag_s', 0.0, float, lambda v: math.isfinite(v) and v >= 0.0,
-                          'sim seconds >= 0, 0 = never wait'),
-        pace_wait_s=_param('pace_wait_s', 0.5, float, lambda v: 0.0 < v <= MAX_PACE_WAIT_S,
-                           'wall seconds in (0, %g]' % MAX_PACE_WAIT_S),
-        faults=_faults_param(),
-    )
-    odom_every = every(ODOM_PERIOD_S, p['tick_s'])
-    if odom_every % p['clock_every']:
-        raise ParamError('~clock_every = %d: must divide the %d ticks between odometry messages'
-                         % (p['clock_every'], odom_every))
-    return p
-
-
-def _faults_param():
-    raw = rospy.get_param('~faults', [])
-    try:
-        return sim_faults.faults_from_param(raw)
-    except sim_faults.FaultError as err:
-        raise ParamError('~faults: %s (want a list of {at_s >= 0, fault in %s, duration_s, arg})'
-                         % (err, '|'.join(sorted(sim_faults.FAULTS))))
 
 
 def _log(level, text):
@@ -239,12 +148,12 @@ class NeatoSim(object):
         self.world = world
         self.core = SimCore(params, world, log=_log)
         self.lock = threading.Lock()
-        self.clock_every = params.get('clock_every', 1)
+        self.clock_every = params['clock_every']
         self.stopping = False           # set by SIGINT/SIGTERM; the loop ends at its next tick
         # ~pace_lag_s: the sim time of the latest command (None before the first), whether the
         # last wait for one timed out (then no waiting until a command comes), and the total
-        self.pace_lag_s = params.get('pace_lag_s', 0.0)
-        self.pace_wait_s = params.get('pace_wait_s', 0.5)
+        self.pace_lag_s = params['pace_lag_s']
+        self.pace_wait_s = params['pace_wait_s']
         self.cmd_sim_s = None
         self.pace_off = False
         self.cmd_came = threading.Event()
@@ -427,7 +336,7 @@ def main():
     # NeatoSim.stop only raises a flag, and the loop shuts rospy down between ticks
     ros_node.init_node('neato_sim', disable_signals=True)
     try:
-        params = read_params()
+        params = sim_params(rospy.get_param)
     except ParamError as err:
         rospy.logfatal('neato_sim: %s' % err)
         sys.exit(2)

@@ -47,11 +47,8 @@ base. So a pinned robot's odometry stands still, a turning one turns, and a
 robot scraping along a wall at an angle sees in its odometry only the part of
 the slide along its heading (the lateral skid is invisible to it, as on a real
 robot). Odometry integrates the encoders; with noise each wheel's distance has
-a fixed scale error per run and a random walk, both drawn from a numpy
-Generator, so a seed gives the same run. The walk is a function of the distance each
-wheel has rolled (DistanceWalk), not of the ticks: when the robot starts or stops a tick
-later, as it does through a transport, it meets the same odometry error along the same
-path (so a run through ROS and the same run in lockstep agree).
+a fixed scale error per run and a random walk in the distance rolled
+(sim/odometry.py), drawn from the robot's numpy Generator, so a seed gives the same run.
 
 No rospy here. Units: m, s, rad; the pose is in the world frame.
 """
@@ -61,8 +58,8 @@ from collections import namedtuple
 import numpy as np
 
 from warmup_project.geometry import Pose2D, wrap_angle
-from warmup_project.neato import (Bump, NO_BUMP, ROBOT_RADIUS_M, WHEEL_BASE_M, HALF_WHEEL_BASE_M,
-                                  body_twist)
+from warmup_project.neato import Bump, NO_BUMP, ROBOT_RADIUS_M, HALF_WHEEL_BASE_M, body_twist
+from warmup_project.sim import odometry
 
 WHEEL_ACCEL_MPS2 = 2.0          # a wheel reaches 0.3 m/s in 0.15 s
 CONTACT_TOLERANCE_M = 0.005     # a gap below this counts as touching
@@ -79,47 +76,11 @@ FRONT_HALF_ANGLE_RAD = math.radians(45.0)
 SIDE_HALF_ANGLE_RAD = math.radians(135.0)
 GRAVITY_MPS2 = 9.80665
 STRAIGHT_EPS_RADPS = 1e-9       # below this the arc is a straight line
-# Odometry error with noise on. "The pose is good" on the real robot (NEATO.md):
-ODOM_SCALE_SIGMA = 0.005        # both wheels' common distance scale error for a run, fraction
-# each wheel's own scale error on top (a difference between the wheels turns odometry's heading:
-# 0.0005 gives about 0.2 deg of heading drift per metre, a Neato whose "path lengths agree with
-# the commands" and whose squares close by odometry within centimetres)
-ODOM_WHEEL_SCALE_SIGMA = 0.0005
-ODOM_WALK_SIGMA_M = 0.001       # random walk of a wheel's distance, m per sqrt(m) travelled
-ODOM_WALK_STEP_M = 0.01         # ...drawn once per this much rolled, linear in between
-WALK_SEED_BITS = 63             # each wheel's walk has its own stream, seeded from the robot's
 ACCEL_NOISE_SIGMA_G = 0.005     # accelerometer noise, g
 BUMP_MODELS = ('neato', 'gazebo')   # switches by bearing / any contact closes all four
 ALL_PRESSED = Bump(True, True, True, True)
 # Where on the body a contact is: the bumper's four switch sectors, and the rear (no switch)
 CONTACT_SECTORS = ('leftFront', 'leftSide', 'rightFront', 'rightSide', 'rear')
-
-class DistanceWalk(object):
-    """A random walk in distance rolled: W(0) = 0, W(s + step) - W(s) ~ N(0, sigma^2 step),
-    linear between the knots. advance(d) rolls |d| further and returns the change of W."""
-
-    def __init__(self, rng, sigma_m_per_sqrt_m, step_m=ODOM_WALK_STEP_M):
-        self.rng = rng
-        self.knot_sigma_m = sigma_m_per_sqrt_m * math.sqrt(step_m)
-        self.step_m = step_m
-        self.rolled_m = 0.0
-        self.knot = 0                   # index of the knot at or before rolled_m
-        self.w_knot = 0.0               # W there...
-        self.w_next = self._draw(0.0)   # ...and at the next knot
-        self.w = 0.0                    # W at rolled_m
-
-    def _draw(self, w):
-        return w + float(self.rng.normal(0.0, self.knot_sigma_m))
-
-    def advance(self, d_m):
-        self.rolled_m += abs(d_m)
-        while self.rolled_m >= (self.knot + 1) * self.step_m:
-            self.knot += 1
-            self.w_knot, self.w_next = self.w_next, self._draw(self.w_next)
-        frac = self.rolled_m / self.step_m - self.knot
-        w = self.w_knot + frac * (self.w_next - self.w_knot)
-        change, self.w = w - self.w, w
-        return change
 
 
 Contact = namedtuple('Contact', 'bearing_rad x y')
@@ -174,14 +135,7 @@ class Robot(object):
         self._pressed_until_s = -math.inf
         self._static_ref = None     # (x, y, gap) of the last exact clearance; None forces one
         self._nearest_cache = None  # (x, y, distances, points) of the last world query
-        if self.noise:
-            self._odom_scale = (1.0 + self.rng.normal(0.0, ODOM_SCALE_SIGMA)
-                                + self.rng.normal(0.0, ODOM_WHEEL_SCALE_SIGMA, size=2))
-            self._walks = [DistanceWalk(np.random.default_rng(seed), ODOM_WALK_SIGMA_M)
-                           for seed in self.rng.integers(0, 2 ** WALK_SEED_BITS, size=2)]
-        else:
-            self._odom_scale = np.ones(2)
-            self._walks = None
+        self._encoder_errors = odometry.EncoderErrors(self.rng, self.noise)
         self.reset_odom()
 
     def reset_odom(self, pose=(0.0, 0.0, 0.0)):
@@ -316,14 +270,9 @@ class Robot(object):
     # --- sensors -------------------------------------------------------------------------
 
     def _update_odometry(self, dl_m, dr_m, dt_s):
-        if self._walks is not None and (dl_m or dr_m):
-            dl_m = dl_m * self._odom_scale[0] + self._walks[0].advance(dl_m)
-            dr_m = dr_m * self._odom_scale[1] + self._walks[1].advance(dr_m)
-        ds, dth = 0.5 * (dl_m + dr_m), (dr_m - dl_m) / WHEEL_BASE_M
-        o = self.odom_pose
-        mid = o.yaw + 0.5 * dth
-        self.odom_pose = Pose2D(o.x + ds * math.cos(mid), o.y + ds * math.sin(mid),
-                                wrap_angle(o.yaw + dth))
+        """The encoders count the wheels' distances (with their errors); odometry integrates them."""
+        dl_m, dr_m = self._encoder_errors.counted(dl_m, dr_m)
+        self.odom_pose, ds, dth = odometry.integrate(self.odom_pose, dl_m, dr_m)
         self.odom_twist_mps_radps = (ds / dt_s, dth / dt_s) if dt_s > 0 else (0.0, 0.0)
         self.encoders_m = (self.encoders_m[0] + dl_m, self.encoders_m[1] + dr_m)
 

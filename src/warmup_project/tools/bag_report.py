@@ -3,12 +3,12 @@
     rosbag-free of a master: rosrun warmup_project bag_report BAG [--out DIR]
                                                   [--scan-topic /scan|/stable_scan]
 
-Writes DIR/report.csv (one row per scan, columns COLUMNS), DIR/report.png (a map of the
-scans' points in odom with the robot's path, the wall fits by side and the person track by
-time; the estimates against time; the summary) and prints the summary. DIR is checked before
-the bag is read, and the two files are written to a temporary folder inside DIR and moved
-into place together: a run that fails leaves the previous report whole (or none). Any error,
-of the bag or of DIR, is one line on stderr and exit status 2.
+Writes DIR/report.csv (one row per scan, columns COLUMNS), DIR/report.png (bag_report_plot:
+a map of the scans' points in odom with the robot's path, the wall fits by side and the
+person track by time; the estimates against time; the summary) and prints the summary. DIR
+is checked before the bag is read, and the two files are written to a temporary folder
+inside DIR and moved into place together: a run that fails leaves the previous report whole
+(or none). Any error, of the bag or of DIR, is one line on stderr and exit status 2.
 
 The perception is the very code the nodes run: neato.scan_from_msg,
 perception.wall.WallFinder, perception.person.PersonTracker, perception.field.PotentialField,
@@ -26,18 +26,17 @@ import tempfile
 import numpy as np
 
 from warmup_project import neato
-from warmup_project.geometry import Pose2D, all_finite, to_parent_array, yaw_from_quaternion
+from warmup_project.geometry import Pose2D, all_finite, yaw_from_quaternion
 from warmup_project.perception.field import PotentialField
 from warmup_project.perception.person import PersonTracker
 from warmup_project.perception.wall import LEFT, RIGHT, SIDE_SECTORS, WallFinder
+from warmup_project.tools.bag_report_plot import PLOT_EVERY_N_SCANS, PLOT_RANGE_M, draw
 
 COLUMNS = ('t', 'valid_beams', 'wall_side', 'wall_distance_m', 'wall_angle_rad',
            'person_x_m', 'person_y_m', 'obstacle_force_x', 'obstacle_force_y', 'bump')
 SCAN_TOPICS = ('/scan', '/stable_scan')
 BUMP_TOPIC, ODOM_TOPIC, TF_TOPIC, TF_STATIC_TOPIC = '/bump', '/odom', '/tf', '/tf_static'
 REPORT_FILES = ('report.csv', 'report.png')
-PLOT_EVERY_N_SCANS = 5          # the map draws every Nth scan
-PLOT_RANGE_M = 3.0              # and only points this near the robot
 
 
 class ReportError(Exception):
@@ -329,143 +328,6 @@ def write_csv(rows, path):
         for r in rows:
             w.writerow({k: ('%.4f' % v if isinstance(v, float) else v) for k, v in r.items()})
 
-
-WALL_COLOURS = {LEFT: 'tab:blue', RIGHT: 'tab:orange'}
-
-
-def in_odom(pose, xy):
-    """Points (N, 2) of base_link at pose, in odom (as given when pose is None)."""
-    xy = np.asarray(xy, dtype=float).reshape(-1, 2)
-    return xy if pose is None else to_parent_array(pose, xy)
-
-
-def draw(analysis, path, title, summary_text=''):
-    """The report's picture: the map (left), distances and beams against time (right), and
-    the summary text along the bottom."""
-    import matplotlib
-    matplotlib.use('Agg')
-    import matplotlib.pyplot as plt
-    fig = plt.figure(figsize=(14, 7.5))
-    grid = fig.add_gridspec(2, 2, width_ratios=(1.1, 1.0), height_ratios=(1.4, 1.0),
-                            left=0.06, right=0.97, top=0.90, bottom=0.20, hspace=0.12,
-                            wspace=0.30)
-    draw_map(analysis, fig.add_subplot(grid[:, 0]), fig)
-    dist = fig.add_subplot(grid[0, 1])
-    beams = fig.add_subplot(grid[1, 1], sharex=dist)
-    draw_time(analysis, dist, beams)
-    fig.suptitle(title)
-    if summary_text:
-        fig.text(0.06, 0.02, summary_text, family='monospace', fontsize=9, va='bottom',
-                 bbox=dict(boxstyle='round', facecolor='0.95', edgecolor='0.7'))
-    fig.savefig(path, dpi=90)
-    plt.close(fig)
-
-
-def draw_map(analysis, ax, fig):
-    """Scan points, wall fits and the person track in odom, with the robot's path; in
-    base_link, as seen from the robot, when the bag has no odometry."""
-    have_odom = bool(analysis.path)
-    frame = 'odom' if have_odom else 'base_link'
-
-    def usable(pose):
-        return pose is not None or not have_odom
-    clouds = [in_odom(pose, xy) for _, pose, xy in analysis.points if usable(pose)]
-    if clouds:
-        xy = np.vstack(clouds)
-        ax.plot(xy[:, 0], xy[:, 1], ',' if len(xy) > 20000 else '.', color='0.55',
-                markersize=1.5, label='scan points (every %dth scan)' % PLOT_EVERY_N_SCANS)
-    for side in (LEFT, RIGHT):
-        lines = [in_odom(pose, (start, end)) for pose, s, start, end in analysis.wall_lines
-                 if s == side and usable(pose)]
-        for k, line in enumerate(lines):
-            ax.plot(line[:, 0], line[:, 1], color=WALL_COLOURS[side], linewidth=1.2,
-                    label='wall fit, %s side' % side if k == 0 else None)
-        if lines:   # the side written on the middle fit too
-            mid = lines[len(lines) // 2].mean(axis=0)
-            ax.annotate('%s wall' % side, mid, color=WALL_COLOURS[side], fontsize=9,
-                        fontweight='bold', xytext=(4, 4), textcoords='offset points',
-                        bbox=dict(boxstyle='round,pad=0.1', facecolor='white', alpha=0.7,
-                                  edgecolor='none'))
-    if have_odom:
-        robot = np.array([(p.x, p.y) for _, p in analysis.path])
-        ax.plot(robot[:, 0], robot[:, 1], '-', color='k', linewidth=1.2, label='robot path')
-        ax.plot(robot[0, 0], robot[0, 1], 'o', color='k', markersize=6, label='robot start')
-        last = analysis.path[-1][1]
-        ax.plot(last.x, last.y, marker=(3, 0, math.degrees(last.yaw) - 90), color='k',
-                markersize=10, linestyle='none', label='robot end')
-    else:
-        ax.plot([0], [0], marker=(3, 0, -90), color='k', markersize=10, linestyle='none',
-                label='robot (base_link)')
-    people = [(t, in_odom(pose, xy)[0]) for t, pose, xy in analysis.people if usable(pose)]
-    if people:
-        t = np.array([p[0] for p in people])
-        xy = np.array([p[1] for p in people])
-        dots = ax.scatter(xy[:, 0], xy[:, 1], c=t, cmap='viridis', s=10, zorder=3,
-                          label='person estimate (colour: time)')
-        bar = fig.colorbar(dots, ax=ax, fraction=0.04, pad=0.02)
-        bar.set_label('person estimate at t (s)')
-    ax.set_aspect('equal', adjustable='datalim')
-    if not have_odom:
-        ax.set_xlim(-PLOT_RANGE_M, PLOT_RANGE_M)
-        ax.set_ylim(-PLOT_RANGE_M, PLOT_RANGE_M)
-    ax.set_xlabel('x in %s (m)' % frame)
-    ax.set_ylabel('y in %s (m)' % frame)
-    ax.set_title('map in %s: points within %.0f m of the robot' % (frame, PLOT_RANGE_M)
-                 if have_odom else 'no /odom in the bag: seen from the robot (base_link)')
-    ax.grid(True, alpha=0.3)
-    # the map's key below the figure, beside the summary: on the map it would hide points
-    handles, labels = ax.get_legend_handles_labels()
-    fig.legend(handles, labels, loc='lower right', bbox_to_anchor=(0.97, 0.01), ncol=3,
-               fontsize='small', title='map')
-
-
-def draw_time(analysis, dist, beams):
-    """Distances (m) above, valid beams (count) below, against time; bump presses shaded."""
-    rows = analysis.rows
-    t = np.array([r['t'] for r in rows])
-
-    def series(key):
-        return np.array([r[key] if r[key] != '' else np.nan for r in rows], dtype=float)
-    for side in (LEFT, RIGHT):
-        d = np.array([r['wall_distance_m'] if r['wall_side'] == side else np.nan
-                      for r in rows], dtype=float)
-        if np.isfinite(d).any():
-            dist.plot(t, d, '.', markersize=3, color=WALL_COLOURS[side],
-                      label='wall distance, %s side' % side)
-    rng = np.hypot(series('person_x_m'), series('person_y_m'))
-    if np.isfinite(rng).any():
-        dist.plot(t, rng, '.', markersize=3, color='tab:green', label='person range')
-    dist.set_ylabel('distance (m)')
-    dist.set_ylim(bottom=0.0)
-    dist.set_title('estimates against time')
-    beams.plot(t, [r['valid_beams'] for r in rows], color='0.4', linewidth=0.8,
-               label='valid beams')
-    beams.set_ylabel('valid beams (count)')
-    beams.set_ylim(bottom=0)
-    beams.set_xlabel('t since the start of the bag (s)')
-    pressed = [r['bump'] for r in rows]
-    for ax in (dist, beams):
-        shade_presses(ax, t, pressed)
-        ax.grid(True, alpha=0.3)
-        handles, _ = ax.get_legend_handles_labels()
-        if handles:
-            ax.legend(loc='upper right', fontsize='small', framealpha=0.8)
-    dist.tick_params(labelbottom=False)
-
-
-def shade_presses(ax, t, pressed):
-    """A red band over each stretch of scans with the bumper pressed."""
-    k, first = 0, True
-    while k < len(t):
-        if not pressed[k]:
-            k += 1
-            continue
-        j = k
-        while j + 1 < len(t) and pressed[j + 1]:
-            j += 1
-        ax.axvspan(t[k], t[j] if j > k else t[k] + 0.1, color='tab:red', alpha=0.25,
-                   label='bumper pressed' if first else None)
-        first, k = False, j + 1
 
 
 def format_summary(s, name):

@@ -132,7 +132,7 @@ def main(argv=None):
         return 1
     world = None
     if args.world:
-        from warmup_project.sim.world import load_world
+        from warmup_project.world import load_world
         world = load_world(args.world)
     if not len(run.truth):
         print('plot_run: %s has no /sim/ground_truth messages' % args.bag, file=sys.stderr)

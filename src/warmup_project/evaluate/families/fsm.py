@@ -9,7 +9,7 @@ import os
 import yaml
 
 from warmup_project.evaluate.scene import Scene
-from warmup_project.sim.world import resolve_world_path
+from warmup_project.world import resolve_world_path
 
 PRESSES = (1, 3)
 FIRST_S = (6.0, 20.0)

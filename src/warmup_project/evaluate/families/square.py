@@ -9,6 +9,7 @@ import math
 from warmup_project.evaluate.families.common import (
     ROBOT_R, box, obstacle_dicts, path_clearance, redraw, robot_pose, segments_of)
 from warmup_project.evaluate.scene import Scene
+from warmup_project.geometry import rotate
 
 SIDE_M = 1.0
 ROOM_M = 6.0
@@ -45,8 +46,7 @@ def _scene(rng, index, family, obstacles=()):
             along = rng.uniform(-half + 1.0, half - 2.0)
             # the wall on the robot's right: -y side when heading +x, and so on round the room
             x, y = along, -half + gap
-            c, s = math.cos(yaw), math.sin(yaw)
-            x, y = c * x - s * y, s * x + c * y
+            x, y = rotate(yaw, (x, y))
         else:
             x, y = rng.uniform(-half + 0.5, half - 0.5), rng.uniform(-half + 0.5, half - 0.5)
         path = square_corners(x, y, yaw)
