@@ -40,6 +40,7 @@ class BumpRelay(object):
 
 
 def main():
-    ros_node.init_node('bump_relay')
-    BumpRelay()
-    rospy.spin()
+    def build():
+        BumpRelay()
+        return rospy.spin
+    ros_node.run_node('bump_relay', build)

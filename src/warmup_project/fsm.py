@@ -31,7 +31,7 @@ from warmup_project.controllers.base import ABORTED, BUMPED, DONE, PREEMPTED
 from warmup_project.controllers.drive_square import DriveSquare
 from warmup_project.controllers.io import RosIO
 from warmup_project.controllers.person_follow import PersonFollow
-from warmup_project.params import Param, ParamError, read_params
+from warmup_project.params import Param, read_params
 
 PERSON_FOLLOW = 'PERSON_FOLLOW'
 DRIVE_SQUARE = 'DRIVE_SQUARE'
@@ -159,13 +159,8 @@ def plug_smach_into_ros():
 
 
 def main():
-    ros_node.init_node('fsm')
-    plug_smach_into_ros()
-    try:
-        params = read_params(PARAMS, rospy.get_param)
-        machine = WarmupMachine(params)
-    except ParamError as err:
-        rospy.logfatal('fsm: %s' % err)
-        sys.exit(2)
-    outcome = machine.run()
+    def build():
+        plug_smach_into_ros()
+        return WarmupMachine(read_params(PARAMS, rospy.get_param)).run
+    outcome = ros_node.run_node('fsm', build)
     sys.exit(0 if outcome == PREEMPTED else 1)

@@ -8,7 +8,6 @@ publishes cmd_vel (to the robot). Params (read once):
   ~max_angular_radps (default 2.42) clamp
   ~rate_hz (default 20)             how often the timeout is checked
 """
-import sys
 
 import rospy
 from geometry_msgs.msg import Twist
@@ -16,7 +15,7 @@ from std_msgs.msg import Int8MultiArray
 
 from warmup_project import neato, ros_node
 from warmup_project.guard import CommandGuard, STOP
-from warmup_project.params import Param, ParamError, read_params
+from warmup_project.params import Param, read_params
 
 PARAMS = (
     Param('timeout_s', 0.5, 'stop when no command came for this long, s', low=0.05, high=10.0),
@@ -83,10 +82,4 @@ class GuardNode(object):
 
 
 def main():
-    ros_node.init_node('cmd_guard')
-    try:
-        params = read_params(PARAMS, rospy.get_param)
-    except ParamError as err:
-        rospy.logfatal('cmd_guard: %s' % err)
-        sys.exit(2)
-    GuardNode(params).spin()
+    ros_node.run_node('cmd_guard', lambda: GuardNode(read_params(PARAMS, rospy.get_param)).spin)

@@ -96,9 +96,3 @@ def read_params(table, getter, prefix='~', overrides=None):
         raw = overrides[p.name] if p.name in overrides else getter(prefix + p.name, p.default)
         values[p.name] = p.convert(raw, prefix)
     return Params(values)
-
-
-def describe(table):
-    """Lines `name (default D): doc; valid range R` for docs and --help."""
-    return ['%s (default %r): %s; valid %s' % (p.name, p.default, p.doc, p.valid_range())
-            for p in table]

@@ -27,7 +27,6 @@ Params (read once; see score.py for what each figure means):
 import json
 import math
 import os
-import sys
 import threading
 
 import rospy
@@ -189,14 +188,8 @@ class ScoreNode(object):
 
 
 def main():
-    ros_node.init_node('score')
-    try:
+    def build():
         node = ScoreNode()
-    except ParamError as err:
-        rospy.logfatal('score: %s' % err)
-        sys.exit(2)
-    except (ValueError, OSError) as err:     # a world that cannot be loaded
-        rospy.logfatal('score: %s' % err)
-        sys.exit(2)
-    node.spin()
-    node.finish()
+        return lambda: (node.spin(), node.finish())
+    # ValueError, OSError: a world that cannot be loaded or read
+    ros_node.run_node('score', build, refused=(ParamError, ValueError, OSError))

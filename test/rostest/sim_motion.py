@@ -25,11 +25,12 @@ FRONT_POST_X_M = 0.8984
 # (index, range from the laser to the post's surface) for the four posts
 POSTS = [(0, 1.0 - POST_RADIUS_M), (90, 1.0 - POST_RADIUS_M), (180, 2.0 - POST_RADIUS_M),
          (270, 1.5 - POST_RADIUS_M)]
-# The wheels ramp at 2 m/s^2: a start from rest loses v^2 / (2 a) of distance
-RAMP_LOSS = lambda v: v * v / (2 * 2.0)  # noqa: E731
-# Commands reach the sim within a few ms of wall time, i.e. a few sim ticks at speed 5
-TIMING_M = 0.02
-TIMING_RAD = 0.05
+# The wheels ramp at 2 m/s^2 (0.3 m/s in 0.15 s): the speed is judged after this much
+RAMP_S = 0.3
+# ...over this much sim time, from the ground truth's own stamps: how long a command took to
+# arrive (a few wall ms, many sim ticks at speed 5 on a busy machine) does not count
+RATE_WINDOW_S = 1.0
+RATE_TOL = 0.01                # the true speed within 1 % of the command
 # ~pace_lag_s (0.25 in the .test, speed 5): a driver commanding every PACE_PERIOD_WALL_S wall s
 # holds the clock to about pace_lag_s sim s per command, 1 sim s per wall s, not 5
 PACE_LAG_S = 0.25
@@ -62,22 +63,34 @@ class TestMotion(unittest.TestCase):
         near = lambda i: min(min(abs(i - j), 360 - abs(i - j)) for j, _ in POSTS) <= 4  # noqa: E731
         self.assertTrue(all(near(i) for i in hits), hits)
 
+    def rates_while(self, linear_mps, angular_radps):
+        """Command a motion; the true (v, w) over RATE_WINDOW_S of ground truth (its stamps)
+        once the wheels are up to speed; then stop and return ((v, w), the last true pose)."""
+        self.cmd.publish(simtest.twist(linear_mps, angular_radps))
+        simtest.sleep_sim(RAMP_S)
+        self.truth.clear()
+        simtest.sleep_sim(RATE_WINDOW_S)
+        path = self.truth.path()
+        self.cmd.publish(simtest.twist())
+        (t0, x0, y0, yaw0), (t1, x1, y1, yaw1) = path[0], path[-1]
+        dt = t1 - t0
+        return (math.hypot(x1 - x0, y1 - y0) / dt, (yaw1 - yaw0) / dt), (x1, y1, yaw1)
+
     def test_ground_truth_follows_a_straight_command(self):
-        simtest.drive(self.cmd, 0.2, 0.0, 2.0)
-        simtest.sleep_sim(0.5)
-        x, y, yaw = self.truth.pose()
-        self.assertAlmostEqual(x, 0.4 - RAMP_LOSS(0.2), delta=TIMING_M)
+        (v, w), (x, y, yaw) = self.rates_while(0.2, 0.0)
+        self.assertAlmostEqual(v, 0.2, delta=0.2 * RATE_TOL)
+        self.assertAlmostEqual(w, 0.0, places=6)
         self.assertAlmostEqual(y, 0.0, places=6)
         self.assertAlmostEqual(yaw, 0.0, places=6)
+        simtest.sleep_sim(0.5)
+        x, y, yaw = self.truth.pose()
         ox, oy, oyaw = simtest.pose_of(self.odom.wait_for(self.odom.count() + 1))
         self.assertAlmostEqual(ox, x, places=3)      # exact odometry without noise
 
     def test_ground_truth_follows_a_turn(self):
-        simtest.drive(self.cmd, 0.0, 1.0, math.pi / 2)
-        simtest.sleep_sim(0.5)
-        x, y, yaw = self.truth.pose()
-        self.assertAlmostEqual(yaw, math.pi / 2, delta=TIMING_RAD)
-        self.assertAlmostEqual(math.hypot(x, y), 0.0, places=6)
+        (v, w), (x, y, yaw) = self.rates_while(0.0, 1.0)
+        self.assertAlmostEqual(w, 1.0, delta=RATE_TOL)
+        self.assertAlmostEqual(math.hypot(x, y), 0.0, places=6)   # on the spot
 
     def test_keeps_the_last_command_until_a_zero_twist(self):
         self.cmd.publish(simtest.twist(0.1, 0.0))

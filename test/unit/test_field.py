@@ -10,7 +10,8 @@ import numpy as np
 import pytest
 
 from warmup_project import neato
-from warmup_project.control.field_law import BumpReaction, FieldLaw
+from warmup_project.control.bump_reaction import BumpReaction
+from warmup_project.control.field_law import FieldLaw
 from warmup_project.geometry import to_local
 from warmup_project.perception import field
 from warmup_project.perception.field import LEFT, RIGHT

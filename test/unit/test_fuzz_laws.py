@@ -23,7 +23,7 @@ import numpy as np
 from hypothesis import HealthCheck, assume, given, settings, strategies as st
 
 from warmup_project import neato
-from warmup_project.control import clearance, field_law, person_law, square, wall_law
+from warmup_project.control import bump_reaction, clearance, field_law, person_law, square, wall_law
 from warmup_project.geometry import Pose2D
 from warmup_project.perception import field, person, scan_memory, wall
 
@@ -280,7 +280,7 @@ def test_field_law_any_input(force, clearance_m, goal_m):
                                            np.ndindex(2, 2, 2, 2)])), max_size=10),
        st.floats(-5.0, 30.0), st.sampled_from((1, -1, 0)))
 def test_bump_reaction_commands_are_bounded(triggers, query_s, free_side):
-    r = field_law.BumpReaction()
+    r = bump_reaction.BumpReaction()
     for t, bump in sorted(triggers):
         r.trigger(t, neato.Bump(*[bool(x) for x in bump]), free_side)
         cmd = r.command(t + 0.1)

@@ -306,16 +306,8 @@ class Controller(object):
 def run_node(controller_class, node_name):
     """The whole of a behaviour's script: init the node, build the controller, run it.
 
-    A bad parameter ends the node with a message naming it and exit status 2.
+    A bad parameter ends the node with a message naming it and exit status 2 (ros_node).
     """
-    import sys
-    from warmup_project.params import ParamError
-    ros_node.init_node(node_name)
-    try:
-        controller = controller_class()
-    except ParamError as err:
-        rospy.logfatal('%s: %s' % (node_name, err))
-        sys.exit(2)
-    outcome = controller.run()
+    outcome = ros_node.run_node(node_name, lambda: controller_class().run)
     rospy.loginfo('%s: finished (%s)' % (node_name, outcome))
     return outcome

@@ -6,7 +6,7 @@ reset(). Each step: the obstacle points and the goal, in base_link, go through
 perception.field (attraction + repulsion; with method 'improved' the points of the last
 ~memory_s of scans, the dead-ahead steering onto a free corridor and the local-minimum
 escape), and control.field_law turns the force into (v, w). A pressed bump switch starts
-the reflex of control.field_law.BumpReaction (back off, into free space only, then turn away;
+the reflex of control.bump_reaction.BumpReaction (back off, into free space only, then turn away;
 switches that stay pressed ~bump_stuck_s through it are stuck, and are ignored, with a
 warning, until they release); with method 'baseline'
 (the original's plain field, on the latest scan alone) there is no reflex. step() returns 'done'
@@ -39,8 +39,10 @@ from nav_msgs.msg import OccupancyGrid, Path
 from warmup_project import markers, neato
 from warmup_project.control.clearance import BACKOFF_REAR_MARGIN_M, rear_clearance
 from warmup_project.control.field_law import (
-    APPROACH_M, BACKOFF_MPS, BACKOFF_S, BUMP_STUCK_S, BUMP_TURN_RADPS, BUMP_TURN_S, CRUISE_MPS,
-    MAX_TURN_RADPS, SLOW_CLEARANCE_M, STOP_CLEARANCE_M, TURN_GAIN, BumpReaction, FieldLaw)
+    APPROACH_M, CRUISE_MPS, MAX_TURN_RADPS, SLOW_CLEARANCE_M, STOP_CLEARANCE_M, TURN_GAIN,
+    FieldLaw)
+from warmup_project.control.bump_reaction import (
+    BACKOFF_MPS, BACKOFF_S, BUMP_STUCK_S, BUMP_TURN_RADPS, BUMP_TURN_S, BumpReaction)
 from warmup_project.control.local_planner import MARGIN_M, SAFE_MARGIN_M, LocalPlanner
 from warmup_project.control.pursuit import PurePursuit
 from warmup_project.controllers.base import DONE, UNREACHABLE, WARN_PERIOD_S, Controller

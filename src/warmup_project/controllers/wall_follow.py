@@ -41,6 +41,7 @@ import math
 import rospy
 
 from warmup_project import markers, neato
+from warmup_project.control.bump_reaction import BumpReaction
 from warmup_project.control.clearance import BACKOFF_REAR_MARGIN_M, rear_clearance
 from warmup_project.control import wall_law
 from warmup_project.controllers.base import Controller, run_node
@@ -118,7 +119,9 @@ class WallFollow(Controller):
         self.wall = None            # the followed wall now, base_link (for draw())
         self.front_wall = None
         self.ahead_m = float('inf')
-        self._backoff_until_s = None
+        # the shared reflex, backing off only (the wall law turns away from the wall itself)
+        self.reflex = BumpReaction(p.backoff_s, p.backoff_mps, turn_s=0.0, turn_radps=0.0,
+                                   stuck_s=0.0)
         self.reset()
 
     def reset(self):
@@ -126,7 +129,7 @@ class WallFollow(Controller):
         self.side = None if self.params.side == 'auto' else self.params.side
         self.machine = self._machine(self.side) if self.side else None
         self.wall = self.front_wall = None
-        self._backoff_until_s = None
+        self.reflex.reset()
         self.memory.reset()
 
     def _machine(self, side):
@@ -141,7 +144,7 @@ class WallFollow(Controller):
 
     def on_bump_pressed(self):
         if self.params.backoff_s > 0.0:
-            self._backoff_until_s = self.io.now_s() + self.params.backoff_s
+            self.reflex.trigger(self.io.now_s(), self.bump)
 
     # --- the behaviour --------------------------------------------------------------------
 
@@ -154,14 +157,13 @@ class WallFollow(Controller):
 
     def step(self, now_s):
         xy = self.points_now(now_s, self.memory)
-        if self._backoff_until_s is not None:
-            if now_s < self._backoff_until_s:
-                # back off only into free space: a stuck switch would otherwise back the
-                # robot into whatever is behind it (the Neato has no rear switch)
-                if rear_clearance(xy, neato.ROBOT_RADIUS_M) < BACKOFF_REAR_MARGIN_M:
-                    return 0.0, 0.0
-                return -self.params.backoff_mps, 0.0
-            self._backoff_until_s = None
+        backing = self.reflex.command(now_s)
+        if backing is not None:
+            # back off only into free space: a stuck switch would otherwise back the
+            # robot into whatever is behind it (the Neato has no rear switch)
+            if rear_clearance(xy, neato.ROBOT_RADIUS_M) < BACKOFF_REAR_MARGIN_M:
+                return 0.0, 0.0
+            return backing
         if self.side is None:
             self.side = self.choose_side(xy)
             if self.side is None:

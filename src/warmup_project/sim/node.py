@@ -112,7 +112,6 @@ from std_srvs.srv import Empty, EmptyResponse, Trigger, TriggerResponse
 from visualization_msgs.msg import Marker, MarkerArray
 
 from warmup_project import ros_node
-from warmup_project.params import ParamError
 from warmup_project.sim import faults as sim_faults
 from warmup_project.sim.core import SimCore
 from warmup_project.sim.node_params import sim_params
@@ -331,20 +330,13 @@ class NeatoSim(object):
         self.tf_static.sendTransform(transforms)
 
 
-def main():
-    # rospy's own signal handlers would shut it down from inside whatever the loop is doing;
-    # NeatoSim.stop only raises a flag, and the loop shuts rospy down between ticks
-    ros_node.init_node('neato_sim', disable_signals=True)
-    try:
-        params = sim_params(rospy.get_param)
-    except ParamError as err:
-        rospy.logfatal('neato_sim: %s' % err)
-        sys.exit(2)
+def build():
+    """Read the params, load the world, build the node; returns its loop (for run_node)."""
+    params = sim_params(rospy.get_param)
     try:
         world = load_world(params['world'])
     except WorldError as err:
-        rospy.logfatal('neato_sim: ~world = %r is not usable: %s' % (params['world'], err))
-        sys.exit(2)
+        raise WorldError('~world = %r is not usable: %s' % (params['world'], err))
     sim = NeatoSim(params, world)
     for signum in (signal.SIGINT, signal.SIGTERM):
         signal.signal(signum, sim.stop)
@@ -354,6 +346,10 @@ def main():
                       params['seed'], params['noise'], params['no_return'] or "the profile's",
                       params['dropouts'] or "the profile's", params['tick_s'],
                       params['clock_every']))
+    return lambda: _run_and_exit(sim)
+
+
+def _run_and_exit(sim):
     try:
         sim.run()
     finally:
@@ -364,3 +360,9 @@ def main():
     sys.stdout.flush()
     sys.stderr.flush()
     os._exit(0)
+
+
+def main():
+    # rospy's own signal handlers would shut it down from inside whatever the loop is doing;
+    # NeatoSim.stop only raises a flag, and the loop shuts rospy down between ticks
+    ros_node.run_node('neato_sim', build, disable_signals=True)

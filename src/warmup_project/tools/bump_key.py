@@ -20,7 +20,7 @@ import rospy
 from std_srvs.srv import Trigger
 
 from warmup_project import ros_node
-from warmup_project.params import Param, ParamError, read_params
+from warmup_project.params import Param, read_params
 
 PARAMS = (
     Param('keys', 'b ', 'the keys that press the bumper'),
@@ -67,10 +67,7 @@ def run(params, stream):
 
 
 def main():
-    ros_node.init_node('bump_key')
-    try:
+    def build():
         params = read_params(PARAMS, rospy.get_param)
-    except ParamError as err:
-        rospy.logfatal('bump_key: %s' % err)
-        sys.exit(2)
-    run(params, sys.stdin)
+        return lambda: run(params, sys.stdin)
+    ros_node.run_node('bump_key', build)
