@@ -86,6 +86,17 @@ def finite_points(xy):
     return pts[np.isfinite(pts).all(axis=1)]
 
 
+def fit_line(xy):
+    """The total-least-squares line through points (N, 2): (centre, unit direction, rms
+    distance of the points to it). The direction's sign is arbitrary; one point gives +x."""
+    pts = np.asarray(xy, dtype=float).reshape(-1, 2)
+    c = pts.mean(axis=0)
+    if len(pts) < 2:
+        return c, np.array([1.0, 0.0]), 0.0
+    _, s, vt = np.linalg.svd(pts - c, full_matrices=False)
+    return c, vt[0], float(s[-1] / math.sqrt(len(pts)))
+
+
 def rotate_array(yaw_rad, xy):
     """Vectors (N, 2) turned by yaw: an (N, 2) array."""
     xy = np.asarray(xy, dtype=float).reshape(-1, 2)

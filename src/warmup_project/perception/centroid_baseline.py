@@ -10,7 +10,8 @@ import math
 
 import numpy as np
 
-from warmup_project.perception.legs import CENTROID, MIN_RANGE_M, PersonEstimate, as_points
+from warmup_project.geometry import finite_points
+from warmup_project.perception.legs import CENTROID, MIN_RANGE_M, PersonEstimate
 
 
 def in_window(xy, half_width_rad, max_range_m, min_range_m=MIN_RANGE_M, centre_rad=0.0):
@@ -25,7 +26,7 @@ def in_window(xy, half_width_rad, max_range_m, min_range_m=MIN_RANGE_M, centre_r
 def window_centroid(xy, half_width_rad, max_range_m, min_range_m=MIN_RANGE_M):
     """The original's person: the centre of mass (x, y) of the points in the front window,
     or None when the window is empty."""
-    xy = as_points(xy)
+    xy = finite_points(xy)
     sel = xy[in_window(xy, half_width_rad, max_range_m, min_range_m)]
     if len(sel) == 0:
         return None

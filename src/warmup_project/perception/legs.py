@@ -22,8 +22,9 @@ from collections import namedtuple
 
 import numpy as np
 
+from warmup_project.geometry import finite_points, fit_line
 from warmup_project.neato import MIN_VISIBLE_RANGE_M
-from warmup_project.perception.wall_runs import SENSOR_XY, _fit_line, find_walls
+from warmup_project.perception.wall_runs import SENSOR_XY, find_walls
 
 # --- the person, as the recordings and the simulator show one ----------------------------
 LEG_RADIUS_M = 0.06                 # a leg, seen by the laser at shin height
@@ -79,12 +80,6 @@ alone), xy (its (K, 2) points)."""
 
 
 # --- pure steps -------------------------------------------------------------------------
-
-def as_points(scan_xy):
-    """An (N, 2) float array of the finite points of scan_xy."""
-    xy = np.asarray(scan_xy, dtype=float).reshape(-1, 2)
-    return xy[np.all(np.isfinite(xy), axis=1)]
-
 
 
 def sort_by_bearing(xy, origin=SENSOR_XY):
@@ -173,7 +168,7 @@ def is_big_round(pts, max_radius_m=MAX_ROUND_RADIUS_M, rms_m=ROUND_RMS_M,
 
 def is_straight(pts, rms_m=STRAIGHT_RMS_M, min_points=STRAIGHT_MIN_POINTS):
     """True for points lying on a line (a piece of a flat surface); legs are round."""
-    return len(pts) >= min_points and _fit_line(pts)[2] < rms_m
+    return len(pts) >= min_points and fit_line(pts)[2] < rms_m
 
 
 def person_candidates(groups, leg_max_width_m=LEG_MAX_WIDTH_M, pair_min_m=PAIR_MIN_M,
@@ -216,7 +211,7 @@ def person_candidates(groups, leg_max_width_m=LEG_MAX_WIDTH_M, pair_min_m=PAIR_M
 def detect(scan_xy, cluster_gap_m=CLUSTER_GAP_M, remove_walls=True):
     """One scan's person candidates and walls: (candidates, walls, wall mask over the sorted
     points, the sorted points)."""
-    xy = sort_by_bearing(as_points(scan_xy))
+    xy = sort_by_bearing(finite_points(scan_xy))
     xy = xy[np.hypot(xy[:, 0], xy[:, 1]) >= MIN_RANGE_M] if len(xy) else xy
     if remove_walls:
         mask, walls = find_walls(xy)

@@ -20,7 +20,7 @@ from warmup_project.perception.legs import (  # noqa: F401
     LEG_RADIUS_M, LEG_SEPARATION_M, MAX_PERSON_SPEED_MPS, MAX_ROUND_RADIUS_M, MIN_RANGE_M,
     PAIR, PAIR_MAX_M, PAIR_MIN_M, ROUND_MIN_POINTS, ROUND_RMS_M, STRAIGHT_MIN_POINTS,
     STRAIGHT_RMS_M, STRONG_LEG_ALONE_POINTS, STRONG_LEG_POINTS, STRONG_WIDE_POINTS, WIDE,
-    WIDE_MAX_M, WIDE_MIN_M, Candidate, PersonEstimate, as_points, clusters, detect,
+    WIDE_MAX_M, WIDE_MIN_M, Candidate, PersonEstimate, clusters, detect,
     fit_circle, is_big_round, is_straight, person_candidates, sort_by_bearing)
 from warmup_project.perception.person_tracker import (  # noqa: F401
     ACQUIRE_BEARING_RAD, ACQUIRE_RANGE_M, ALPHA, BETA, COAST_HOLD_S, COAST_S,

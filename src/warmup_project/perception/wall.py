@@ -33,7 +33,7 @@ from collections import namedtuple
 
 import numpy as np
 
-from warmup_project.geometry import wrap_half_turn
+from warmup_project.geometry import fit_line, wrap_half_turn
 
 WallEstimate = namedtuple('WallEstimate', 'side distance_m angle_rad start_xy end_xy nearest_xy '
                                           'foot_xy inliers')
@@ -69,15 +69,6 @@ def in_sector(xy, sector_rad):
     if hi - lo >= 2.0 * math.pi:
         width = 2.0 * math.pi
     return ((bearing - lo) % (2.0 * math.pi)) <= width
-
-
-def tls_line(xy):
-    """Total least squares line through points: (centroid, unit direction)."""
-    c = xy.mean(axis=0)
-    d = xy - c
-    cov = d.T.dot(d)
-    w, v = np.linalg.eigh(cov)
-    return c, v[:, np.argmax(w)]
 
 
 def point_line_distance(xy, c, direction):
@@ -184,12 +175,12 @@ class WallFinder(object):
         if counts[best] < self.min_inliers:
             return None
         inliers = near[dist[best] <= self.inlier_m]
-        c, direction = tls_line(inliers)
+        c, direction, _ = fit_line(inliers)
         # one refinement: inliers of the refitted line, fitted again
         refined = near[point_line_distance(near, c, direction) <= self.inlier_m]
         if len(refined) >= self.min_inliers:
             inliers = refined
-            c, direction = tls_line(inliers)
+            c, direction, _ = fit_line(inliers)
         return line_estimate(inliers, c, direction, self.front_half_angle_rad)
 
 

@@ -12,6 +12,7 @@ from collections import namedtuple
 
 import numpy as np
 
+from warmup_project.geometry import fit_line
 from warmup_project.neato import LASER_X_M, LASER_Y_M
 
 # --- walls --------------------------------------------------------------------------------
@@ -41,17 +42,6 @@ SENSOR_XY = (LASER_X_M, LASER_Y_M)
 
 Wall = namedtuple('Wall', 'start end points')
 Wall.__doc__ = """A straight run of points: its end points (x, y) in base_link, point count."""
-
-def _fit_line(pts):
-    """(centre, unit direction, rms distance to the line) by total least squares."""
-    c = pts.mean(axis=0)
-    if len(pts) < 2:
-        return c, np.array([1.0, 0.0]), 0.0
-    d = pts - c
-    _, s, vt = np.linalg.svd(d, full_matrices=False)
-    rms = s[-1] / math.sqrt(len(pts)) if len(s) > 1 else 0.0
-    return c, vt[0], float(rms)
-
 
 def find_walls(xy, tol_m=WALL_TOL_M, min_length_m=WALL_MIN_LENGTH_M,
                min_points=WALL_MIN_POINTS, max_gap_m=WALL_MAX_GAP_M, extend_m=WALL_EXTEND_M,
@@ -177,7 +167,7 @@ def _legs_in_line(t):
 def _wall_run(pts, inlier, tol_m, min_length_m, min_points, max_gap_m):
     """The longest gap-limited run of a line's inliers, refitted; None if it is no wall."""
     sel = np.nonzero(inlier)[0]
-    centre, direction, _ = _fit_line(pts[sel])
+    centre, direction, _ = fit_line(pts[sel])
     t = (pts[sel] - centre) @ direction
     order = np.argsort(t)
     best = None
@@ -190,7 +180,7 @@ def _wall_run(pts, inlier, tol_m, min_length_m, min_points, max_gap_m):
                 best = run
     if best is None:
         return None
-    centre, direction, _ = _fit_line(pts[best])
+    centre, direction, _ = fit_line(pts[best])
     rel = pts - centre
     t = rel @ direction
     off = np.abs(rel @ np.array([-direction[1], direction[0]]))

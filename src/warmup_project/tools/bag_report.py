@@ -18,6 +18,7 @@ std_msgs/Int8MultiArray of the Noetic robot).
 import argparse
 import csv
 import math
+from collections import Counter
 import os
 import shutil
 import sys
@@ -150,7 +151,9 @@ class Analysis(object):
         s = {'scans': n, 'scan_errors': self.scan_errors,
              'wall_share': len(walls) / n if n else 0.0,
              'person_share': len(people) / n if n else 0.0,
-             'wall_side': max(set(sides), key=sides.count) if sides else '',
+             # the commonest side; a tie goes to the side seen first (not to the order of a
+             # set, which changes from run to run with Python's string hashing)
+             'wall_side': Counter(sides).most_common(1)[0][0] if sides else '',
              'wall_distance_m': float(np.median([r['wall_distance_m'] for r in walls]))
              if walls else None,
              'person_range_m': float(np.median([math.hypot(r['person_x_m'], r['person_y_m'])
