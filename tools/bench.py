@@ -56,6 +56,7 @@ def controller_steps():
     from warmup_project.control.clearance import rear_clearance
     from warmup_project.control.person_law import PersonLaw
     from warmup_project.control.wall_law import WallFollowMachine
+    from warmup_project.control import field_navigator
     from warmup_project.perception import field, wall
     from warmup_project.perception.person import PersonTracker
     from warmup_project.perception.scan_memory import ScanMemory
@@ -64,7 +65,8 @@ def controller_steps():
     tracker, person_law = PersonTracker(), PersonLaw()
     memory, law = ScanMemory(), FieldLaw()
     wall_memory = ScanMemory(window_s=wall.DEFAULT_MEMORY_S)
-    navigator = field.FieldNavigator(field.PotentialField(), field.ProgressMonitor())
+    navigator = field_navigator.FieldNavigator(field.PotentialField(),
+                                               field_navigator.ProgressMonitor())
     goal = np.array((3.0, 0.0))
 
     def wall_step(scan, t, pose):

@@ -13,6 +13,7 @@ from warmup_project import neato
 from warmup_project.control.bump_reaction import BumpReaction
 from warmup_project.control.field_law import FieldLaw
 from warmup_project.geometry import to_local
+from warmup_project.control import field_navigator
 from warmup_project.perception import field
 from warmup_project.perception.field import LEFT, RIGHT
 
@@ -134,7 +135,7 @@ def test_final_approach_goes_straight_to_a_goal_whose_way_is_free():
 # --- improvement 2: local minima -------------------------------------------------------------
 
 def test_progress_monitor_flags_a_stall_only_after_its_window():
-    m = field.ProgressMonitor(window_s=2.0, min_progress_m=0.2)
+    m = field_navigator.ProgressMonitor(window_s=2.0, min_progress_m=0.2)
     assert not any(m.update(0.1 * k, 3.0) for k in range(15))   # 1.4 s: too early to say
     assert any(m.update(0.1 * k, 3.0) for k in range(15, 30))
     m.reset()
@@ -187,12 +188,13 @@ def drive(navigator, points_world, goal_world, limit_s=150.0, dt_s=0.1):
 
 
 def test_the_improved_field_escapes_a_u_shaped_trap_the_original_sticks_in():
-    improved = field.FieldNavigator(field.PotentialField())
+    improved = field_navigator.FieldNavigator(field.PotentialField())
     reached, t, clearance = drive(improved, U_TRAP, U_GOAL)
     assert reached, 'improved field did not escape the U trap in %.0f s' % t
     assert improved.escapes >= 1
     assert clearance > 0.05
-    original = field.FieldNavigator(field.PotentialField(break_symmetry=False), improved=False)
+    original = field_navigator.FieldNavigator(field.PotentialField(break_symmetry=False),
+                                              improved=False)
     reached, _, _ = drive(original, U_TRAP, U_GOAL)
     assert not reached
 
@@ -263,7 +265,7 @@ def bag_scans(path):
 
 def test_field_on_every_scan_of_the_obstacle_recording():
     pf = field.PotentialField()
-    nav = field.FieldNavigator(field.PotentialField())
+    nav = field_navigator.FieldNavigator(field.PotentialField())
     scans = away = pushed = 0
     for k, scan in enumerate(bag_scans(OBSTACLE_BAG)):
         scans += 1

@@ -23,7 +23,8 @@ import numpy as np
 from hypothesis import HealthCheck, assume, given, settings, strategies as st
 
 from warmup_project import neato
-from warmup_project.control import bump_reaction, clearance, field_law, person_law, square, wall_law
+from warmup_project.control import (bump_reaction, clearance, field_law, field_navigator,
+                                     person_law, square, wall_law)
 from warmup_project.geometry import Pose2D
 from warmup_project.perception import field, person, scan_memory, wall
 
@@ -297,7 +298,7 @@ def test_bump_reaction_commands_are_bounded(triggers, query_s, free_side):
        st.booleans())
 def test_potential_field_navigator_on_any_scans(steps, improved):
     pf = field.PotentialField()
-    nav = field.FieldNavigator(pf, improved=improved)
+    nav = field_navigator.FieldNavigator(pf, improved=improved)
     law = field_law.FieldLaw()
     t = 0.0
     for ranges, goal, dt in steps:

@@ -15,7 +15,8 @@ the closed loop is about critically damped (s^2 + kp_angle s + kp_dist v).
 
 Corners (WallFollowMachine):
   SEARCH   no wall known on the side: drive straight until one is seen.
-  FOLLOW   the law on the tracked wall (TrackedWall: the followed wall kept in odom; a fit
+  FOLLOW   the law on the tracked wall (perception/wall_track.TrackedWall: the followed
+           wall kept in odom; a fit
            that agrees with it is blended in, a glimpse of another wall is ignored, a wall
            lost to missing beams is still followed). A wall ahead within look_ahead_m ->
            INSIDE. Once the robot has driven past the farthest end seen on the wall by
@@ -33,6 +34,8 @@ Corners (WallFollowMachine):
 import math
 
 from warmup_project.geometry import angle_diff, clamp, to_local, to_parent, wrap_half_turn
+from warmup_project.perception.wall_track import (DEFAULT_BLEND, DEFAULT_GATE_ANGLE_RAD,
+                                                  DEFAULT_GATE_OFFSET_M, TrackedWall)
 
 SEARCH, FOLLOW, INSIDE, OUTSIDE = 'search', 'follow', 'inside', 'outside'
 STATES = (SEARCH, FOLLOW, INSIDE, OUTSIDE)
@@ -53,9 +56,6 @@ DEFAULT_CORNER_LINEAR_MPS = 0.1   # top speed while turning at an inside corner
 DEFAULT_EXIT_ANGLE_RAD = math.radians(8.0)    # a wall this parallel ends a corner
 DEFAULT_EXIT_AHEAD_M = 0.3        # ...if it runs at least this far ahead (outside corners)
 DEFAULT_PASS_M = 0.0              # drive this far past the wall's end before circling it
-DEFAULT_GATE_ANGLE_RAD = math.radians(8.0)   # a fit within this angle...
-DEFAULT_GATE_OFFSET_M = 0.08                 # ...and this offset of the tracked wall: same wall
-DEFAULT_BLEND = 0.5               # weight of a new fit in the tracked wall (still in odom)
 DEFAULT_CLEAR_STEPS = 3           # the way ahead must look clear this many steps in a row (beams
                                   # go missing in runs: one scan may miss the wall ahead)
 DEFAULT_SWITCH_STEPS = 5          # a different wall while following is believed after this many
@@ -73,90 +73,6 @@ MIN_INSIDE_TURN_RAD = math.radians(45.0)  # ...at an inside corner only after th
                                           # the wall followed into the corner never qualifies)
 SWITCH_MAX_ANGLE_RAD = math.radians(35.0)   # ...and only if it runs roughly along the heading
                                             # (a wall across the way is a corner, not a switch)
-YOUNG_UPDATES = 5                 # a track's first fits are gated YOUNG_GATE_FACTOR times wider:
-YOUNG_GATE_FACTOR = 2.5           # the fit it started from, at a corner, may be rough
-
-
-class TrackedWall(object):
-    """The wall being followed, kept in odom: a line through `point` along unit `direction`
-    (oriented the way the robot drives along it), and the farthest forward end seen on it.
-
-    Fits that agree with it (gates) are blended in; it is read back from any pose as the
-    (distance_m, angle_rad) pair the law wants. The wall is still in odom, so blending
-    adds no lag, only odometry's slow drift.
-    """
-
-    def __init__(self, pose, wall, gate_angle_rad=DEFAULT_GATE_ANGLE_RAD,
-                 gate_offset_m=DEFAULT_GATE_OFFSET_M, blend=DEFAULT_BLEND):
-        self.gate_angle_rad = gate_angle_rad
-        self.gate_offset_m = gate_offset_m
-        self.blend = blend
-        self.point, self.direction, end = self._odom_line(pose, wall)
-        self.end_along_m = self._along(end)
-        self.end_was_ahead = self.passed_end_m(pose) < 0.0
-        self.updates = 0
-
-    @staticmethod
-    def _odom_line(pose, wall):
-        start, end = to_parent(pose, wall.start_xy), to_parent(pose, wall.end_xy)
-        heading = pose.yaw + wall.angle_rad
-        return start, (math.cos(heading), math.sin(heading)), end
-
-    def _along(self, p):
-        dx, dy = p[0] - self.point[0], p[1] - self.point[1]
-        return dx * self.direction[0] + dy * self.direction[1]
-
-    def _offset(self, p):
-        dx, dy = p[0] - self.point[0], p[1] - self.point[1]
-        return dx * self.direction[1] - dy * self.direction[0]
-
-    @property
-    def end_xy(self):
-        return (self.point[0] + self.direction[0] * self.end_along_m,
-                self.point[1] + self.direction[1] * self.end_along_m)
-
-    def agrees(self, pose, wall):
-        """Whether a fit (base_link, seen from pose) is this wall."""
-        start, u, end = self._odom_line(pose, wall)
-        angle = math.atan2(self.direction[0] * u[1] - self.direction[1] * u[0],
-                           self.direction[0] * u[0] + self.direction[1] * u[1])
-        mid = (0.5 * (start[0] + end[0]), 0.5 * (start[1] + end[1]))
-        widen = YOUNG_GATE_FACTOR if self.updates < YOUNG_UPDATES else 1.0
-        return (abs(angle) <= widen * self.gate_angle_rad and
-                abs(self._offset(mid)) <= widen * self.gate_offset_m)
-
-    def update(self, pose, wall):
-        """Blend in a fit that agrees (call agrees() first); the end moves only forward."""
-        start, u, end = self._odom_line(pose, wall)
-        old_end = self.end_xy
-        # blend the feet of the perpendicular from the robot, and the directions
-        foot_old = self.foot(pose)
-        foot_new = to_parent(pose, wall.foot_xy)
-        angle = math.atan2(self.direction[0] * u[1] - self.direction[1] * u[0],
-                           self.direction[0] * u[0] + self.direction[1] * u[1])
-        heading = math.atan2(self.direction[1], self.direction[0]) + self.blend * angle
-        self.direction = (math.cos(heading), math.sin(heading))
-        self.point = (foot_old[0] + self.blend * (foot_new[0] - foot_old[0]),
-                      foot_old[1] + self.blend * (foot_new[1] - foot_old[1]))
-        self.end_along_m = max(self._along(old_end), self._along(end))
-        self.updates += 1
-        if self.passed_end_m(pose) < 0.0:
-            self.end_was_ahead = True
-
-    def foot(self, pose):
-        t = self._along((pose.x, pose.y))
-        return (self.point[0] + self.direction[0] * t, self.point[1] + self.direction[1] * t)
-
-    def seen_from(self, pose):
-        """(distance_m, angle_rad) of the tracked line from pose, as a WallEstimate gives them."""
-        distance = abs(self._offset((pose.x, pose.y)))
-        heading = math.atan2(self.direction[1], self.direction[0])
-        angle = wrap_half_turn(heading - pose.yaw)
-        return distance, angle
-
-    def passed_end_m(self, pose):
-        """How far the robot's centre is past the farthest end seen, along the wall."""
-        return self._along((pose.x, pose.y)) - self.end_along_m
 
 
 class WallLaw(object):

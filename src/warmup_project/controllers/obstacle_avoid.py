@@ -37,12 +37,13 @@ from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import OccupancyGrid, Path
 
 from warmup_project import markers, neato
+from warmup_project.control import field_navigator
+from warmup_project.control.bump_reaction import (
+    BACKOFF_MPS, BACKOFF_S, BUMP_STUCK_S, BUMP_TURN_RADPS, BUMP_TURN_S, BumpReaction)
 from warmup_project.control.clearance import BACKOFF_REAR_MARGIN_M, rear_clearance
 from warmup_project.control.field_law import (
     APPROACH_M, CRUISE_MPS, MAX_TURN_RADPS, SLOW_CLEARANCE_M, STOP_CLEARANCE_M, TURN_GAIN,
     FieldLaw)
-from warmup_project.control.bump_reaction import (
-    BACKOFF_MPS, BACKOFF_S, BUMP_STUCK_S, BUMP_TURN_RADPS, BUMP_TURN_S, BumpReaction)
 from warmup_project.control.local_planner import MARGIN_M, SAFE_MARGIN_M, LocalPlanner
 from warmup_project.control.pursuit import PurePursuit
 from warmup_project.controllers.base import DONE, UNREACHABLE, WARN_PERIOD_S, Controller
@@ -99,13 +100,13 @@ class ObstacleAvoid(Controller):
               low=0.2, high=5.0),
         Param('memory_s', MEMORY_S, 'improved: obstacle points are remembered this long '
               '(fills the missing beams), s', low=0.0, high=5.0),
-        Param('stuck_window_s', field.WINDOW_S, 'improved: progress is judged over this, s',
-              low=0.5, high=60.0),
-        Param('stuck_progress_m', field.MIN_PROGRESS_M, 'improved: less progress than this over '
-              'the window is a local minimum, m', low=0.0, high=5.0),
+        Param('stuck_window_s', field_navigator.WINDOW_S,
+              'improved: progress is judged over this, s', low=0.5, high=60.0),
+        Param('stuck_progress_m', field_navigator.MIN_PROGRESS_M, 'improved: less progress than '
+              'this over the window is a local minimum, m', low=0.0, high=5.0),
         Param('follow_m', field.FOLLOW_M, 'improved: escape keeps the boundary this far, m',
               low=0.2, high=2.0),
-        Param('escape_max_s', field.ESCAPE_MAX_S, 'improved: longest escape, s',
+        Param('escape_max_s', field_navigator.ESCAPE_MAX_S, 'improved: longest escape, s',
               low=1.0, high=300.0),
         Param('cruise_mps', CRUISE_MPS, 'forward speed with the way clear, m/s',
               low=0.0, high=neato.MAX_LINEAR_MPS, low_open=True),
@@ -150,8 +151,8 @@ class ObstacleAvoid(Controller):
             repel_gain=p.repel_gain, influence_m=p.influence_m,
             break_symmetry=self.improved, corridor_margin_m=p.corridor_margin_m,
             ahead_m=p.ahead_m)
-        self.navigator = field.FieldNavigator(
-            self.field, field.ProgressMonitor(p.stuck_window_s, p.stuck_progress_m),
+        self.navigator = field_navigator.FieldNavigator(
+            self.field, field_navigator.ProgressMonitor(p.stuck_window_s, p.stuck_progress_m),
             improved=self.improved, follow_m=p.follow_m, escape_max_s=p.escape_max_s)
         self.law = FieldLaw(cruise_mps=p.cruise_mps, turn_gain=p.turn_gain,
                             max_turn_radps=p.max_turn_radps, slow_clearance_m=p.slow_clearance_m,
@@ -180,7 +181,7 @@ class ObstacleAvoid(Controller):
         self.memory.reset()
         self._bump_latched = None
         self.forces = None
-        self.mode = field.FIELD
+        self.mode = field_navigator.FIELD
         self.goal_local = None
         if self.local is not None:
             self.local.reset()

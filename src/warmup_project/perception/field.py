@@ -30,12 +30,8 @@ a neighbouring obstacle). The controller feeds it a second of scans
 `clearance_ahead` (the free length of the body's swept strip) is what
 the speed law slows down for.
 
-Improvement 2, local minima (`FieldNavigator`): a `ProgressMonitor` watches the distance to the
-goal; when it has fallen by less than min_progress_m over window_s the robot is in a local
-minimum (a U-shaped trap, a dead end), and the navigator follows the obstacle
-boundary (`boundary_force`) on one side, as the Bug algorithms do, until it is nearer the goal
-than where it got stuck and the way to the goal is clear, or until escape_max_s. A second escape
-from the same trap goes the other way round.
+The navigator that uses the field over time, with its escape from local minima, is
+control/field_navigator.py.
 """
 import math
 from collections import namedtuple
@@ -63,27 +59,20 @@ SHORT_LOOK = 0.5               # the second, shorter corridor, as a fraction of 
 CANCEL_RATIO = 0.2             # forces "cancel" when the sum is weaker than this * attraction
 SIDE_LOOKAHEAD_M = 1.5         # free space is judged within this radius
 TIE_EPS = 1e-9                 # obstacle masses closer than this are a tie (-> LEFT)
-WINDOW_S = 4.0                 # progress is judged over this window
-MIN_PROGRESS_M = 0.15          # less progress toward the goal than this over the window = stuck
 FOLLOW_M = 0.45                # boundary following keeps the nearest point this far from base_link
 FOLLOW_GAIN = 3.0              # how hard boundary following corrects its distance (per m)
-ESCAPE_MIN_S = 2.0             # an escape lasts at least this long
-ESCAPE_MAX_S = 20.0            # and at most this long
-LEAVE_MARGIN_M = 0.05          # leave the boundary when this much nearer the goal than when stuck
-SAME_TRAP_M = 0.5              # a new minimum within this of the last one is the same trap
 SIDE_SCORE_TIE = 0.2           # escape ways whose heading to the goal differ less are a tie
-MIN_ESCAPE_FORCE = 0.5         # an escape drives at least at this fraction of full attraction
 AHEAD_SIDE_MARGIN_M = 0.05     # clearance_ahead: the swept strip is the body plus this each side
 AHEAD_REACH_M = 3.0            # clearance_ahead looks this far
 EPS = 1e-9
 
 
-def _norm(v):
+def norm(v):
     return float(math.hypot(v[0], v[1]))
 
 
 def _unit(v):
-    n = _norm(v)
+    n = norm(v)
     return np.zeros(2) if n < EPS else np.asarray(v, dtype=float) / n
 
 
@@ -99,7 +88,7 @@ def corridor_points(points_xy, direction_xy, length_m, half_width_m):
     """
     pts = finite_points(points_xy)
     u = _unit(direction_xy)
-    if not len(pts) or _norm(u) < EPS:
+    if not len(pts) or norm(u) < EPS:
         return pts[:0], np.zeros(0)
     along = pts @ u
     across = pts @ _perp_left(u)
@@ -115,7 +104,7 @@ def free_side(points_xy, direction_xy, lookahead_m=SIDE_LOOKAHEAD_M):
     """
     pts = finite_points(points_xy)
     u = _unit(direction_xy)
-    if not len(pts) or _norm(u) < EPS:
+    if not len(pts) or norm(u) < EPS:
         return LEFT
     d = np.hypot(pts[:, 0], pts[:, 1])
     near = d < lookahead_m
@@ -179,7 +168,7 @@ class PotentialField(object):
     def attractive(self, goal_xy):
         """attract_gain * tanh(|goal| / scale) along the goal's direction."""
         g = np.asarray(goal_xy, dtype=float).reshape(2)
-        dist = _norm(g)
+        dist = norm(g)
         if dist < EPS:
             return np.zeros(2)
         return g / dist * self.attract_gain * math.tanh(dist / self.attract_scale_m)
@@ -266,14 +255,14 @@ class PotentialField(object):
         """
         g = np.asarray(goal_xy, dtype=float).reshape(2)
         att = self.attractive(g)
-        if _norm(g) <= self.ahead_m and self.blocked(points_xy, g, _norm(g)) is None:
+        if norm(g) <= self.ahead_m and self.blocked(points_xy, g, norm(g)) is None:
             # the final approach: the whole way to the goal is free, so go straight there (near
             # the goal tanh leaves the attraction too weak to beat a neighbour's repulsion)
-            return _unit(g) * max(_norm(total), _norm(att)), 0
-        reference = total if _norm(total) > CANCEL_RATIO * _norm(att) else g
-        if _norm(reference) < EPS:
+            return _unit(g) * max(norm(total), norm(att)), 0
+        reference = total if norm(total) > CANCEL_RATIO * norm(att) else g
+        if norm(reference) < EPS:
             return total, 0
-        length = min(self.ahead_m, _norm(g))
+        length = min(self.ahead_m, norm(g))
         if self.blocked(points_xy, reference, length) is None:
             return total, 0
         heading, side = self.free_heading(points_xy, reference, length, side_hint)
@@ -285,7 +274,7 @@ class PotentialField(object):
                 heading, side = near, near_side
         if heading is None:
             return total, 0
-        return heading * max(_norm(total), _norm(att)), side
+        return heading * max(norm(total), norm(att)), side
 
     def compute(self, points_xy, goal_xy, side_hint=0):
         """Forces(attractive, repulsive, total) at the robot for obstacle points and a goal."""
@@ -330,121 +319,3 @@ def escape_side(points_xy, goal_xy, side_hint=0):
     if side_hint in (LEFT, RIGHT):
         return side_hint
     return free_side(points_xy, g)
-
-
-class ProgressMonitor(object):
-    """Stuck when the distance to the goal fell by less than min_progress_m over window_s."""
-
-    def __init__(self, window_s=WINDOW_S, min_progress_m=MIN_PROGRESS_M):
-        self.window_s = window_s
-        self.min_progress_m = min_progress_m
-        self.history = []        # (time_s, goal_distance_m), oldest first
-
-    def reset(self):
-        self.history = []
-
-    def update(self, now_s, goal_distance_m):
-        """Record one sample; True when stuck."""
-        if self.history and now_s < self.history[-1][0]:
-            self.history = []            # time went backwards (a sim reset)
-        self.history.append((now_s, goal_distance_m))
-        while len(self.history) > 1 and now_s - self.history[1][0] >= self.window_s:
-            self.history.pop(0)
-        t0, d0 = self.history[0]
-        if now_s - t0 < self.window_s:
-            return False
-        best = min(d for _, d in self.history)
-        return d0 - best < self.min_progress_m
-
-
-NavState = namedtuple('NavState', 'forces mode side')
-NavState.__doc__ = """One navigator step: forces (Forces; in ESCAPE mode total is the boundary
-direction scaled to the attraction), mode ('field' or 'escape'), side (LEFT/RIGHT/0)."""
-FIELD, ESCAPE = 'field', 'escape'
-
-
-class FieldNavigator(object):
-    """The field with its two fixes, over time: update(now_s, points_xy, goal_xy) -> NavState.
-
-    Holds the small state the fixes need: the side chosen for an obstacle dead ahead (kept
-    while the way stays blocked), the progress monitor and the escape in progress.
-    improved=False is the original: the plain field, no memory.
-    """
-
-    def __init__(self, field, monitor=None, improved=True, follow_m=FOLLOW_M,
-                 follow_gain=FOLLOW_GAIN, escape_min_s=ESCAPE_MIN_S, escape_max_s=ESCAPE_MAX_S,
-                 leave_margin_m=LEAVE_MARGIN_M, same_trap_m=SAME_TRAP_M):
-        self.field = field
-        self.monitor = monitor if monitor is not None else ProgressMonitor()
-        self.improved = improved
-        self.follow_m = follow_m
-        self.follow_gain = follow_gain
-        self.escape_min_s = escape_min_s
-        self.escape_max_s = escape_max_s
-        self.leave_margin_m = leave_margin_m
-        self.same_trap_m = same_trap_m
-        self.reset()
-
-    def reset(self):
-        self.mode = FIELD
-        self.side = 0                # the pinned side for an obstacle dead ahead
-        self.escape_side = 0
-        self.escape_start_s = None
-        self.stuck_distance_m = None
-        self.last_trap = None        # (goal distance at the trap, side used)
-        self.escapes = 0
-        self.monitor.reset()
-
-    def update(self, now_s, points_xy, goal_xy):
-        g = np.asarray(goal_xy, dtype=float).reshape(2)
-        dist = _norm(g)
-        if not self.improved:                 # the original: attraction plus repulsion, no more
-            att, rep = self.field.attractive(g), self.field.repulsive(points_xy)
-            return NavState(Forces(att, rep, att + rep), FIELD, 0)
-        if self.mode == ESCAPE:
-            state = self._escape_step(now_s, points_xy, g, dist)
-            if state is not None:
-                return state
-        forces = self._field_step(points_xy, g)
-        if self.monitor.update(now_s, dist):
-            self._start_escape(now_s, points_xy, g, dist)
-            state = self._escape_step(now_s, points_xy, g, dist)
-            if state is not None:
-                return state
-        return NavState(forces, FIELD, self.side)
-
-    def _field_step(self, points_xy, g):
-        rep = self.field.repulsive(points_xy)
-        att = self.field.attractive(g)
-        total, side = self.field.steer(points_xy, g, att + rep, self.side)
-        self.side = side                  # kept while blocked, forgotten once clear
-        return Forces(att, rep, total)
-
-    def _start_escape(self, now_s, points_xy, g, dist):
-        side = escape_side(points_xy, g, self.side)
-        if self.last_trap is not None and abs(self.last_trap[0] - dist) < self.same_trap_m:
-            side = -self.last_trap[1]         # the same trap again: go the other way round
-        self.mode = ESCAPE
-        self.escape_side = side
-        self.escape_start_s = now_s
-        self.stuck_distance_m = dist
-        self.last_trap = (dist, side)
-        self.escapes += 1
-
-    def _escape_step(self, now_s, points_xy, g, dist):
-        """The boundary-following force, or None (and back to FIELD) when the escape ends."""
-        elapsed = now_s - self.escape_start_s
-        direction = boundary_force(points_xy, self.escape_side, self.follow_m, self.follow_gain)
-        nearer = dist < self.stuck_distance_m - self.leave_margin_m
-        clear = self.field.blocked(points_xy, g, min(self.field.ahead_m, dist)) is None
-        if direction is None or elapsed < 0.0 or elapsed > self.escape_max_s or \
-                (elapsed >= self.escape_min_s and nearer and clear):
-            self.mode = FIELD
-            self.side = 0
-            self.monitor.reset()
-            return None
-        att = self.field.attractive(g)
-        rep = self.field.repulsive(points_xy)
-        total = direction * max(_norm(att), self.field.attract_gain * MIN_ESCAPE_FORCE)
-        return NavState(Forces(att, rep, total), ESCAPE, self.escape_side)
-
