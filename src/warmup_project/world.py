@@ -42,7 +42,7 @@ from collections import namedtuple
 import numpy as np
 import yaml
 
-from warmup_project.geometry import Pose2D
+from warmup_project.geometry import Pose2D, to_parent
 from warmup_project.neato import ROBOT_RADIUS_M
 from warmup_project.world_geometry import World
 
@@ -253,9 +253,8 @@ def furniture_legs(x, y, yaw, width_m, depth_m, leg_radius_m):
     """(4, 3) x, y, r of the legs at the corners of a width x depth rectangle about (x, y),
     its width along yaw; each leg's centre is leg_radius_m inside the corner."""
     half_w, half_d = 0.5 * width_m - leg_radius_m, 0.5 * depth_m - leg_radius_m
-    c, s = math.cos(yaw), math.sin(yaw)
     corners = [(half_w, half_d), (-half_w, half_d), (-half_w, -half_d), (half_w, -half_d)]
-    return np.array([[x + c * a - s * b, y + s * a + c * b, leg_radius_m] for a, b in corners])
+    return np.array([to_parent((x, y, yaw), corner) + (leg_radius_m,) for corner in corners])
 
 
 def _furniture(check, key, value):
