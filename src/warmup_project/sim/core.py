@@ -27,8 +27,9 @@ import genpy
 import numpy as np
 from geometry_msgs.msg import PoseStamped, TransformStamped
 from nav_msgs.msg import Odometry
-from sensor_msgs.msg import LaserScan, PointCloud2, PointField
-from std_msgs.msg import Float32MultiArray, Int8MultiArray, String
+from sensor_msgs import point_cloud2
+from sensor_msgs.msg import LaserScan
+from std_msgs.msg import Float32MultiArray, Header, Int8MultiArray, String
 
 from warmup_project import markers, neato
 from warmup_project.geometry import (Pose2D, compose, inverse, quaternion_from_yaw, to_parent,
@@ -50,7 +51,6 @@ POSE_COVARIANCE = 0.1           # the driver's, on x, y and z
 NO_RETURN_VALUES = {'zero': 0.0, 'inf': math.inf}
 WALL_HEIGHT_M = 0.4
 NOSE_WIDTH_M = 0.03
-FLOAT32_BYTES = 4
 
 Defaults = namedtuple('Defaults', 'seed noise no_return cmd_timeout_s tick_s faults dropouts '
                                    'profile odom_start stale_repeat link_delay_s link_loss')
@@ -360,20 +360,10 @@ class SimCore(object):
         """The scan's returns (a faults.ScanOut) as a PointCloud2 in odom, through odometry."""
         points = neato.scan_to_points(scan_out.ranges, scan_out.angle_min,
                                       scan_out.angle_increment)
-        xyz = np.zeros((len(points), 3), dtype=np.float32)
-        xyz[:, :2] = to_parent_array(self.robot.odom_pose, points.xy)
-        xyz[:, 2] = neato.LASER_Z_M
-        cloud = PointCloud2()
-        cloud.header.stamp, cloud.header.frame_id = stamp, neato.ODOM_FRAME
-        cloud.height, cloud.width = 1, len(xyz)
-        cloud.fields = [PointField(name=n, offset=FLOAT32_BYTES * i,
-                                   datatype=PointField.FLOAT32, count=1)
-                        for i, n in enumerate('xyz')]
-        cloud.is_bigendian, cloud.is_dense = False, True
-        cloud.point_step = 3 * FLOAT32_BYTES
-        cloud.row_step = cloud.point_step * len(xyz)
-        cloud.data = xyz.tobytes()
-        return cloud
+        xy = to_parent_array(self.robot.odom_pose, points.xy)
+        header = Header(stamp=stamp, frame_id=neato.ODOM_FRAME)
+        return point_cloud2.create_cloud_xyz32(
+            header, [(float(x), float(y), neato.LASER_Z_M) for x, y in xy])
 
     def static_transforms(self):
         """base_link -> the laser frame and world -> odom (tf_static keeps one message); in the
