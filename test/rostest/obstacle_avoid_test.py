@@ -35,8 +35,11 @@ RUN_LIMIT_SIM_S = 60.0        # a 3.5 m goal at 0.25 m/s with detours: well insi
 SETTLE_SIM_S = 0.5
 DEFAULT_GOAL = (3.5, 0.0)     # worlds/obstacles.yaml
 GOAL_TOLERANCE_M = 0.1        # the controller's default (odometry drifts up to ~0.1 m)
-PRESS_AFTER_SIM_S = 1.5       # bump reflex check: press the bumper this long after the start
-REFLEX_WATCH_SIM_S = 1.5      # and watch the true speed this long after
+MOVING_MPS = 0.1              # bump reflex check: press the bumper once the robot drives at this
+MOVING_WAIT_SIM_S = 10.0      # ...which it must within this of the start (at speed 8 the
+                              # controller's own start-up can take a few sim s)
+POLL_SIM_S = 0.1
+REFLEX_WATCH_SIM_S = 1.5      # and watch the true speed this long after the press
 BACKING_MPS = -0.05           # a true speed below this is backing off
 
 
@@ -129,9 +132,12 @@ class TestObstacleAvoid(unittest.TestCase):
         simtest.reset_sim()
         simtest.sleep_sim(SETTLE_SIM_S)
         runner = threading.Thread(target=run_controller, args=('improved', cls.goal),
-                                  kwargs={'limit_sim_s': PRESS_AFTER_SIM_S + REFLEX_WATCH_SIM_S})
+                                  kwargs={'limit_sim_s': MOVING_WAIT_SIM_S + REFLEX_WATCH_SIM_S})
         runner.start()
-        simtest.sleep_sim(PRESS_AFTER_SIM_S)
+        start = rospy.get_time()
+        while cls.judge.truth.twist()[0] < MOVING_MPS and \
+                rospy.get_time() < start + MOVING_WAIT_SIM_S:
+            simtest.sleep_sim(POLL_SIM_S)
         cls.judge.clear()
         simtest.press_bump()
         simtest.sleep_sim(REFLEX_WATCH_SIM_S)
