@@ -15,7 +15,7 @@ import simtest  # noqa: E402
 
 STORY = ['PERSON_FOLLOW', 'DRIVE_SQUARE', 'PERSON_FOLLOW']
 STORY_SIM_S = 60.0
-WALL_PER_SIM = 1.0          # at speed 4 a sim second takes a quarter; allow a loaded machine
+WALL_PER_SIM = 1.0          # at speed 2 a sim second takes half; allow a loaded machine
 
 
 class DemoTest(unittest.TestCase):

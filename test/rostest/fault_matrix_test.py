@@ -106,6 +106,13 @@ KNOWN_FAILURES = {
     ('person_follow', 'laser_frame'): FLAKY + 'not quite at rest (0.044 m/s, 0.13 rad/s) after '
                                       'the grace time while the scan had no transform; 1 run '
                                       'of 3',
+    ('fsm', 'laser_frame'): FLAKY + 'still driving at 0.259 m/s after the grace time while the '
+                            'scan had no transform (as person_follow above); 1 fresh-clone '
+                            'run of 3 on 2026-12-15, with four rostests running beside it',
+    ('obstacle_avoid', 'clock_stop'): FLAKY + 'after 2 wall s of stopped clock the node ended '
+                                      "'done' 0.336 m from its goal by ground truth (its "
+                                      'odometry said within 0.1 m); 1 fresh-clone run of 3 on '
+                                      '2026-12-15, with four rostests running beside it',
 }
 
 

@@ -32,7 +32,9 @@ STOPPED_MPS = 0.01
 GUARD_PERIOD_S = 1.0 / 20.0   # cmd_guard's ~rate_hz default
 TRUTH_PERIOD_S = 0.05
 RAMP_S = neato.MAX_LINEAR_MPS / WHEEL_ACCEL_MPS2
-SLACK_S = 0.1                 # the kill's sim instant is read from a clock message
+SLACK_S = 0.25                # the kill's sim instant is read from a clock message, and the
+                              # guard's timer reads /clock too: each may be late by up to the
+                              # simulator's pace_lag_s under load, once nobody commands
 DRIVES_ON_S = 3.0
 START_WALL_S = 40.0
 BAD_COMMANDS = ((math.nan, 0.0), (0.0, math.inf), (-math.inf, 0.0), (math.nan, math.nan))

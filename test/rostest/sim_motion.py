@@ -25,12 +25,13 @@ FRONT_POST_X_M = 0.8984
 # (index, range from the laser to the post's surface) for the four posts
 POSTS = [(0, 1.0 - POST_RADIUS_M), (90, 1.0 - POST_RADIUS_M), (180, 2.0 - POST_RADIUS_M),
          (270, 1.5 - POST_RADIUS_M)]
-# The wheels ramp at 2 m/s^2 (0.3 m/s in 0.15 s): the speed is judged after this much
-RAMP_S = 0.3
-# ...over this much sim time, from the ground truth's own stamps: how long a command took to
-# arrive (a few wall ms, many sim ticks at speed 5 on a busy machine) does not count
+# A motion is judged once the true speed is the command's (the wheels ramp at 2 m/s^2), over
+# this much sim time, from the ground truth's own stamps: how long a command took to arrive
+# (a few wall ms, many sim ticks at speed 5 on a busy machine) does not count
 RATE_WINDOW_S = 1.0
 RATE_TOL = 0.01                # the true speed within 1 % of the command
+EXACT = 1e-6                   # exact sensors: speeds to the micro
+REACH_WALL_S = 5.0             # a command's effect must show within this (wall)
 # ~pace_lag_s (0.25 in the .test, speed 5): a driver commanding every PACE_PERIOD_WALL_S wall s
 # holds the clock to about pace_lag_s sim s per command, 1 sim s per wall s, not 5
 PACE_LAG_S = 0.25
@@ -63,11 +64,17 @@ class TestMotion(unittest.TestCase):
         near = lambda i: min(min(abs(i - j), 360 - abs(i - j)) for j, _ in POSTS) <= 4  # noqa: E731
         self.assertTrue(all(near(i) for i in hits), hits)
 
+    def wait_twist(self, linear_mps, angular_radps, tol=EXACT):
+        """Until the true (v, w) is the given one (the command arrived, the wheels ramped)."""
+        simtest.wait_until(lambda: all(abs(a - b) < tol for a, b in zip(
+            self.truth.twist(), (linear_mps, angular_radps))), REACH_WALL_S,
+            'true speed (%g, %g)' % (linear_mps, angular_radps))
+
     def rates_while(self, linear_mps, angular_radps):
         """Command a motion; the true (v, w) over RATE_WINDOW_S of ground truth (its stamps)
         once the wheels are up to speed; then stop and return ((v, w), the last true pose)."""
         self.cmd.publish(simtest.twist(linear_mps, angular_radps))
-        simtest.sleep_sim(RAMP_S)
+        self.wait_twist(linear_mps, angular_radps)
         self.truth.clear()
         simtest.sleep_sim(RATE_WINDOW_S)
         path = self.truth.path()
@@ -98,8 +105,7 @@ class TestMotion(unittest.TestCase):
         v, _ = self.truth.twist()
         self.assertAlmostEqual(v, 0.1, places=6)
         self.cmd.publish(simtest.twist())
-        simtest.sleep_sim(0.3)
-        self.assertAlmostEqual(self.truth.twist()[0], 0.0, places=6)
+        self.wait_twist(0.0, 0.0)
 
     def test_contact_stops_the_robot_and_closes_front_switches(self):
         self.cmd.publish(simtest.twist(0.3, 0.0))
@@ -149,13 +155,9 @@ class TestMotion(unittest.TestCase):
         self.assertAlmostEqual(self.truth.twist()[0], 0.1, places=6)   # still the last good one
         # a finite command, however large, is the driver's: wheel speeds scaled down together
         self.cmd.publish(simtest.twist(1e6, 0.0))
-        simtest.sleep_sim(1.0)
-        self.assertAlmostEqual(self.truth.twist()[0], neato.MAX_LINEAR_MPS, places=6)
+        self.wait_twist(neato.MAX_LINEAR_MPS, 0.0)
         self.cmd.publish(simtest.twist(0.0, 1e6))
-        simtest.sleep_sim(1.0)
-        v, w = self.truth.twist()
-        self.assertAlmostEqual(v, 0.0, places=6)
-        self.assertAlmostEqual(w, neato.limit_twist(0.0, 1e6)[1], places=4)
+        self.wait_twist(0.0, neato.limit_twist(0.0, 1e6)[1], tol=1e-4)
         self.cmd.publish(simtest.twist())
 
     def test_holds_the_clock_for_a_late_driver_and_not_for_a_silent_one(self):

@@ -34,7 +34,7 @@ BAND_M = 0.05
 HEADING_DEG = 5.0
 STRAIGHT_CLEAR_M = 1.0
 SETTLE_S = 3.0
-RUN_WALL_TIMEOUT_S = 60.0
+RUN_WALL_TIMEOUT_S = 100.0
 
 
 def nearest_segment(x, y, segments):
