@@ -33,6 +33,9 @@ MIN_IN_BAND = 0.8           # share of samples within the band while following
 SQUARE_WALL_S = 120.0       # wall time allowed for one square at the test's speed factor
 CLOSURE_M = 0.05
 CORNER_TOL_DEG = 3.0
+REST_MPS = 0.005            # speeds this near the slowest count as the same rest
+TURN_WEIGHT_M = 0.2         # slowness = |v| + this * |w| (a turn at 1 rad/s counts as 0.2 m/s)
+SEEN_LATE_S = 1.0           # a transition is looked for within this of when it was seen
 
 
 class StateWatcher(simtest.Recorder):
@@ -81,11 +84,49 @@ def in_band_share(distances):
     return inside / float(len(distances)) if distances else 0.0
 
 
-def square_figures(truth, t0, t1):
+def rest_runs(samples):
+    """The runs of consecutive samples [(t, v, w)] at the slowest the robot gets among them
+    (within REST_MPS): [[t, ...], ...]."""
+    def slowness(sample):
+        return abs(sample[1]) + TURN_WEIGHT_M * abs(sample[2])
+    least = min(slowness(x) for x in samples)
+    runs, last = [], False
+    for x in samples:
+        still = slowness(x) <= least + REST_MPS
+        if still and not last:
+            runs.append([])
+        if still:
+            runs[-1].append(x[0])
+        last = still
+    return runs
+
+
+def nearest_run(runs, t):
+    return min(runs, key=lambda run: 0.0 if run[0] <= t <= run[-1] else
+               min(abs(run[0] - t), abs(run[-1] - t)))
+
+
+def square_span(samples, t_bump, t_square, t_done):
+    """(start, end) stamps of the square in the ground truth [(t, v, w)]. The machine stops
+    the robot at each transition: the square starts where the rest nearest to when it was
+    seen to start ends, and ends where the rest nearest to when it was seen to end begins.
+    The states are latched and unstamped, so when the test sees them says only roughly when
+    the transitions were: by then the robot may have moved on (0.2 sim s for a 100 ms wall
+    lag at speed 2)."""
+    before = [x for x in samples if t_bump <= x[0] <= t_square + SEEN_LATE_S]
+    after = [x for x in samples if t_done - SEEN_LATE_S <= x[0] <= t_done + SEEN_LATE_S]
+    if not before or not after:
+        return None
+    return nearest_run(rest_runs(before), t_square)[-1], nearest_run(rest_runs(after), t_done)[0]
+
+
+def square_figures(truth, t_bump, t_square, t_done):
+    msgs = [(m.header.stamp.to_sec(), m) for _, m in truth.snapshot()]
+    span = square_span([(t, m.twist.twist.linear.x, m.twist.twist.angular.z) for t, m in msgs],
+                       t_bump, t_square, t_done)
     s = Scorer(ScoreConfig(task='square', side_m=SIDE_M))
-    for _, m in truth.snapshot():
-        t = m.header.stamp.to_sec()
-        if t0 <= t <= t1:
+    for t, m in msgs:
+        if span is not None and span[0] <= t <= span[1]:
             x, y, yaw = simtest.pose_of(m)
             s.add_pose(t, x, y, yaw, m.twist.twist.linear.x, m.twist.twist.angular.z)
     return s.figures()
@@ -123,7 +164,7 @@ class FsmTest(unittest.TestCase):
         self.assertEqual(states.states_since(t_bump), ['DRIVE_SQUARE', 'PERSON_FOLLOW'],
                          'the second bump must not restart or end the square')
 
-        fig = square_figures(truth, t_square, t_done)
+        fig = square_figures(truth, t_bump, t_square, t_done)
         rospy.loginfo('fsm_test: square closure %.3f m, corners %s deg, sides %s m'
                       % (fig['closure_error_m'], fig['corners_deg'], fig['sides_m']))
         self.assertLessEqual(fig['closure_error_m'], CLOSURE_M)
