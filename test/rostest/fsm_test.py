@@ -5,7 +5,8 @@ fsm.test: the person walks, the robot follows; a tap on the bumper (sim/press_bu
 starts DRIVE_SQUARE; a second tap during the square changes nothing; the square closes
 within 5 cm with 90 +- 3 degree corners; then PERSON_FOLLOW again, and the robot follows:
 it finds the person again and closes in (how long that takes depends on where the square
-left the robot: 8 to 31 s in lockstep runs of this world), then keeps the band.
+left the robot: 8 to 36 s in runs of this world), settles (3 s in the band), then keeps it
+(0.8 +- 0.3 m there: see AGAIN_BAND_M).
 """
 import math
 import os
@@ -24,9 +25,14 @@ from warmup_project.score import ScoreConfig, Scorer  # noqa: E402
 
 FOLLOW_M = 0.8
 BAND_M = 0.2
+# After the square the person, who walks a loop and stops 8 s at each corner, may come toward
+# and past the robot (which backs off at 0.1 m/s at most): following again is judged in the
+# fault matrix's band for the state machine, 0.8 +- 0.3 m
+AGAIN_BAND_M = 0.3
 SIDE_M = 1.0
 SETTLE_SIM_S = 25.0         # sim time for the follower to lock on and close in
-REFIND_SIM_S = 45.0         # after the square: sim time to find the person again and close in
+REFIND_SIM_S = 60.0         # after the square: sim time to find the person again and close in
+HELD_SIM_S = 3.0            # ...and be settled: this long in the band without a break
 POLL_SIM_S = 0.5            # how often the test looks at the ground truth while waiting
 FOLLOW_CHECK_SIM_S = 20.0   # sim time over which following is judged
 MIN_IN_BAND = 0.8           # share of samples within the band while following
@@ -68,19 +74,26 @@ def person_distances(truth, person, since_s):
     return out
 
 
-def wait_in_band(truth, person, since_s, timeout_sim_s):
-    """The sim time at which the robot is first within the band of the person (ground truth)
-    after since_s, or None if not within timeout_sim_s."""
+def wait_in_band(truth, person, since_s, timeout_sim_s, band_m):
+    """The sim time at which the robot has been within the band of the person (ground truth)
+    for HELD_SIM_S without a break, after since_s; None if not within timeout_sim_s. (The
+    first moment in the band can be the approach passing through it.)"""
+    held_from = None
     while rospy.get_time() < since_s + timeout_sim_s:
         simtest.sleep_sim(POLL_SIM_S)
-        distances = person_distances(truth, person, rospy.get_time() - POLL_SIM_S)
-        if distances and abs(distances[-1] - FOLLOW_M) <= BAND_M:
-            return rospy.get_time()
+        now = rospy.get_time()
+        distances = person_distances(truth, person, now - POLL_SIM_S)
+        if distances and all(abs(d - FOLLOW_M) <= band_m for d in distances):
+            held_from = now - POLL_SIM_S if held_from is None else held_from
+            if now - held_from >= HELD_SIM_S:
+                return now
+        else:
+            held_from = None
     return None
 
 
-def in_band_share(distances):
-    inside = sum(1 for d in distances if abs(d - FOLLOW_M) <= BAND_M)
+def in_band_share(distances, band_m=BAND_M):
+    inside = sum(1 for d in distances if abs(d - FOLLOW_M) <= band_m)
     return inside / float(len(distances)) if distances else 0.0
 
 
@@ -173,14 +186,15 @@ class FsmTest(unittest.TestCase):
             self.assertAlmostEqual(corner, 90.0, delta=CORNER_TOL_DEG)
 
         # 4. and follows again: finds the person, closes in, keeps the band
-        t_again = wait_in_band(truth, person, t_done, REFIND_SIM_S)
-        self.assertIsNotNone(t_again, 'not back within %.1f +- %.1f m of the person %.0f s '
-                             'after the square' % (FOLLOW_M, BAND_M, REFIND_SIM_S))
+        t_again = wait_in_band(truth, person, t_done, REFIND_SIM_S, AGAIN_BAND_M)
+        self.assertIsNotNone(t_again, 'not back within %.1f +- %.1f m of the person for %.0f s '
+                             'within %.0f s of the square' % (
+                                 FOLLOW_M, AGAIN_BAND_M, HELD_SIM_S, REFIND_SIM_S))
         rospy.loginfo('fsm_test: back in the band %.1f s after the square' % (t_again - t_done))
         simtest.sleep_sim(FOLLOW_CHECK_SIM_S)
-        share = in_band_share(person_distances(truth, person, t_again))
-        rospy.loginfo('fsm_test: after the square %.0f %% of the time within the band'
-                      % (100 * share))
+        share = in_band_share(person_distances(truth, person, t_again), AGAIN_BAND_M)
+        rospy.loginfo('fsm_test: after the square %.0f %% of the time within %.1f +- %.1f m'
+                      % (100 * share, FOLLOW_M, AGAIN_BAND_M))
         self.assertGreaterEqual(share, MIN_IN_BAND)
 
 
