@@ -144,13 +144,16 @@ class FsmEventsTest(unittest.TestCase):
             m.kill()
 
     def test_a_click_on_the_robot_starts_the_square(self):
+        # connected before the person walks again: at speed 4 a second of wall time spent
+        # connecting let the person reach the robot, whose contact started the square first
+        pub = rospy.Publisher('/clicked_point', PointStamped, queue_size=1, latch=True)
+        simtest.wait_until(lambda: pub.get_num_connections() > 0, 10, 'neato_sim to listen')
+
         def click():
             x, y, _ = self.truth.pose()
-            pub = rospy.Publisher('/clicked_point', PointStamped, queue_size=1, latch=True)
             msg = PointStamped()
             msg.header.frame_id, msg.header.stamp = 'world', rospy.Time.now()
             msg.point.x, msg.point.y = x, y
-            simtest.wait_until(lambda: pub.get_num_connections() > 0, 10, 'neato_sim to listen')
             pub.publish(msg)
         self.press_starts_the_square('fsm_click', click)
 
