@@ -43,7 +43,6 @@ NO_RETURN = 0.0                 # what the robot sends for a missing beam
 # --- Bump switches ---------------------------------------------------------------
 Bump = namedtuple('Bump', 'left_front left_side right_front right_side')
 NO_BUMP = Bump(False, False, False, False)
-BUMP_TYPE_NOETIC = 'std_msgs/Int8MultiArray'
 BUMP_TYPE_2017 = 'neato_node/Bump'
 # neato_node/Bump exactly as the 2017 driver declares it (NEATO.md), and its md5 sum
 BUMP_2017_DEFINITION = 'uint8 leftFront\nuint8 leftSide\nuint8 rightFront\nuint8 rightSide\n'
