@@ -1,5 +1,6 @@
 <!-- Wall following: keep ~distance_m from the nearest wall, turning at inside and outside corners.
      roslaunch warmup_project wall_follow.launch sim:=true              in the corridor world
+     roslaunch warmup_project wall_follow.launch sim:=true method:=corners   the corner states
      roslaunch warmup_project wall_follow.launch sim:=true side:=left   follow the inner island
      roslaunch warmup_project wall_follow.launch                        on a real Neato's driver -->
 <launch>
@@ -18,6 +19,7 @@
   <arg name="score" default="false" doc="judge the run by ground truth (sim only): scorer node, figures on score/figures"/>
   <arg name="result" default="" doc="JSON file to write the figures to at shutdown ('' = none)"/>
 
+  <arg name="method" default="contour" doc="contour: keep the nearest surface on the side at distance_m (control/wall_contour.py); corners: the wall law and its corner states (control/wall_law.py)"/>
   <arg name="distance_m" default="0.5" doc="distance to keep from the wall, m"/>
   <arg name="side" default="auto" doc="side of the wall: left, right, or auto (the nearest at start)"/>
   <arg name="linear_mps" default="0.2" doc="cruising speed, m/s"/>
@@ -25,7 +27,7 @@
   <arg name="kp_angle" default="2.0" doc="turn rate per rad of angle error"/>
   <arg name="look_ahead_m" default="0.65" doc="a wall ahead nearer than this is an inside corner, m"/>
   <arg name="corner_turn_radps" default="1.0" doc="turn rate at an inside corner, rad/s"/>
-  <arg name="memory_s" default="0.5" doc="the wall is fitted to this long of scans, s (0: the latest only)"/>
+  <arg name="memory_s" default="1.0" doc="the returns of this long of scans are used, s"/>
   <arg name="rate_hz" default="10.0" doc="control loop rate, Hz"/>
 
   <include if="$(arg sim)" file="$(find warmup_project)/launch/sim.launch">
@@ -48,6 +50,7 @@
 
   <node pkg="warmup_project" type="wall_follow" name="wall_follow" output="screen" required="true">
     <remap if="$(arg guard)" from="cmd_vel" to="cmd_vel_in"/>
+    <param name="method" value="$(arg method)"/>
     <param name="distance_m" value="$(arg distance_m)"/>
     <param name="side" value="$(arg side)"/>
     <param name="linear_mps" value="$(arg linear_mps)"/>

@@ -28,7 +28,7 @@ import simtest  # noqa: E402
 from warmup_project.score_path import heading_error_to_line  # noqa: E402
 from warmup_project.world import load_world  # noqa: E402
 
-RUN_SIM_S = 130.0            # 5 corners or more on either side of the corridor at 0.2 m/s
+RUN_SIM_S = 160.0            # 5 corners or more on either side of the corridor at 0.2 m/s
 MIN_CORNERS = 4
 BAND_M = 0.05
 HEADING_DEG = 5.0

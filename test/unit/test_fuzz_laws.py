@@ -11,6 +11,7 @@ Refusals allowed, by step:
   SquareSequencer()          a bad config: ValueError (the node's params are checked first)
   PersonLaw()                follow_m under 0.3 m: ValueError
   WallFollowMachine()        side_sign not +-1: ValueError
+  ContourFollower()          side_sign not +-1: ValueError
   everything else            none: non-finite input gives a stop or "nothing seen"
 Known and accepted: WallLaw and WallFollowMachine do not cap their turn rate at the robot's
 limit (WallFollow's publish() does, through neato.clamp_twist); WallLaw gives a non-finite
@@ -24,7 +25,7 @@ from hypothesis import HealthCheck, assume, given, settings, strategies as st
 
 from warmup_project import neato
 from warmup_project.control import (bump_reaction, clearance, field_law, field_navigator,
-                                     person_law, square, wall_law)
+                                     person_law, square, wall_contour, wall_law)
 from warmup_project.geometry import Pose2D
 from warmup_project.perception import field, person, scan_memory, wall
 
@@ -181,6 +182,21 @@ def test_wall_perception_and_machine_on_any_scans(steps, side):
         assert math.isfinite(v) and math.isfinite(w), (v, w)
         assert abs(v) <= neato.MAX_LINEAR_MPS + SLACK
         assert_command(*neato.clamp_twist(v, w))
+
+
+@SETTINGS
+@given(st.lists(scans, min_size=1, max_size=6), st.sampled_from((1.0, -1.0)),
+       st.floats(0.2, 1.2))
+def test_contour_follower_on_any_scans(steps, side, distance_m):
+    f = wall_contour.ContourFollower(side, distance_m, 0.2, 0.25, math.radians(60.0), 0.25,
+                                     wall.DEFAULT_MAX_RANGE_M)
+    for ranges in steps:
+        got = f.compute(scan_xy(ranges))
+        if got is None:
+            continue                        # nothing in range: the controller drives on
+        assert_finite_tuple([got.v, got.w, got.foot_xy, got.carrot_xy, got.distance_m])
+        assert 0.0 <= got.v <= 0.2 + SLACK
+        assert_command(*neato.clamp_twist(got.v, got.w))
 
 
 @SETTINGS

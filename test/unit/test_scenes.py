@@ -113,3 +113,38 @@ def test_bad_arguments_are_refused_with_a_message(capsys):
             cli.parse_args(argv)
         assert err.value.code == 2
     assert 'error' in capsys.readouterr().err
+
+
+def _fast_recorder(estimate_off_s=(), estimate_none_s=(), far_s=()):
+    """A fast walker's recording at 5 Hz for 20 s: the person 1 m ahead of the robot (3 m
+    in far_s), the follower's estimate on them except in the given spans."""
+    from warmup_project.evaluate.episode import _Recorder
+    rec = _Recorder()
+    inside = lambda t, spans: any(a <= t < b for a, b in spans)    # noqa: E731
+    for i in range(100):
+        t = round(0.2 * i, 3)
+        gap = 3.0 if inside(t, far_s) else 1.0
+        rec.path.append([t, 0.1 * t, 0.0])
+        rec.person.append([t, 0.1 * t + gap, 0.0])
+        if inside(t, estimate_none_s):
+            rec.estimate.append([t, None, None])
+        elif inside(t, estimate_off_s):
+            rec.estimate.append([t, 0.1 * t + gap, 1.0])            # on something 1 m aside
+        else:
+            rec.estimate.append([t, 0.1 * t + gap + 0.05, 0.0])
+    return rec
+
+
+def test_a_fast_walker_is_judged_on_the_track_while_within_reach():
+    from warmup_project.evaluate.episode import _track_figures
+    kept = _track_figures(None, _fast_recorder())
+    assert kept == {'track_losses': 0, 'track_share': 1.0}
+    # off the person for 3 s, and no estimate for 3 s: two losses
+    lost = _track_figures(None, _fast_recorder(estimate_off_s=[(2.0, 5.0)],
+                                               estimate_none_s=[(10.0, 13.0)]))
+    assert lost['track_losses'] == 2 and lost['track_share'] == pytest.approx(0.7)
+    # a second's glimpse of something else is no loss (score.LOSS_S)
+    assert _track_figures(None, _fast_recorder(estimate_off_s=[(2.0, 3.0)]))['track_losses'] == 0
+    # out of reach (3 m away, beyond the follower's window), nothing is judged
+    far = _track_figures(None, _fast_recorder(estimate_none_s=[(2.0, 8.0)], far_s=[(2.0, 8.0)]))
+    assert far['track_losses'] == 0

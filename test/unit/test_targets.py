@@ -61,22 +61,20 @@ def test_square_closes_in_every_scene_and_on_every_seed():
     assert share(results) == 1.0, report(results)
 
 
-WALL_FLOOR = 0.3            # rooms passed today (target 0.95: the wall follower loses walls
-                            # followed at 0.8 to 1 m and in acute corners, see doc/results.md)
-CORRIDOR_BAND_FLOOR = 0.9   # the corridor's samples within 5 cm: 0.92 to 0.93 over five seeds
-                            # today (target 0.95; the rostest's own judge, the error on the
-                            # settled straights, passes)
+WALL_ROOMS = 20
+WALL_SHARE = 0.95           # the target: rooms in the band (95 % of the samples)
+CORRIDOR_BAND = 0.95        # the corridor's samples within 5 cm (0.98 to 1.0 over five seeds)
 
 
 def test_wall_following_in_rooms_and_in_the_corridor():
-    rooms = generate('wall', 'rooms', TEST_SEED, 6)
+    rooms = generate('wall', 'rooms', TEST_SEED, WALL_ROOMS)
     corridor = world_scene('corridor', 'wall', 60.0, {'distance_m': 0.5},
                            {'task': 'wall', 'distance_m': 0.5})
     results = run_all([(s, TEST_SEED) for s in rooms] + [(corridor, n) for n in NOISE_SEEDS])
     assert all(r['figures']['touches'] == 0 for r in results), report(results)
     bands = [r['figures']['wall_within_band_fraction'] for r in results[len(rooms):]]
-    assert min(bands) >= CORRIDOR_BAND_FLOOR, bands
-    assert share(results[:len(rooms)]) >= WALL_FLOOR, report(results[:len(rooms)])
+    assert min(bands) >= CORRIDOR_BAND, bands
+    assert share(results[:len(rooms)]) >= WALL_SHARE, report(results[:len(rooms)])
 
 
 PERSON_FLOOR = 0.9          # scenes in the band today: 10 of 11 (target 0.95 of the scenes;

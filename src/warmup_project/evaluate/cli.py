@@ -22,7 +22,7 @@ import sys
 import time
 
 from warmup_project.evaluate import report
-from warmup_project.evaluate.episode import METHODS_2017, run_scene
+from warmup_project.evaluate.episode import methods, run_scene
 from warmup_project.evaluate.families import FAMILIES, SEED_STRIDE
 from warmup_project.evaluate.scene import TASK_SUFFIX, WORLD_SUFFIX, load_scene
 
@@ -74,8 +74,9 @@ def parse_args(argv):
                                                           ', '.join(sorted(families))))
     if args.n < 1 or args.jobs < 1 or args.seed < 0:
         parser.error('--n and --jobs must be >= 1, --seed >= 0')
-    if args.method is not None and args.behaviour not in METHODS_2017:
-        parser.error('%s has one method only' % args.behaviour)
+    if args.method is not None and args.method not in methods(args.behaviour):
+        parser.error('--method %r: %s has %s' % (args.method, args.behaviour, ', '.join(
+            methods(args.behaviour)) or 'one method only'))
     if args.scenes is not None and not os.path.isdir(args.scenes):
         parser.error('--scenes %s: no such folder' % args.scenes)
     if args.out is None:

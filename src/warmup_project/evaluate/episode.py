@@ -7,7 +7,9 @@ run_scene(scene, method=None, seed=0) returns a plain dict (JSON-ready):
 The success criteria (CRITERIA) are the targets of the evaluator's issue:
   square     closure_error_m <= 0.05
   wall       wall_within_band_fraction >= 0.95, no touch
-  person     person_within_band_fraction >= 0.90, no touch (fast walkers: the track kept,
+  person     person_within_band_fraction >= 0.90, no touch (fast walkers: the track kept:
+             the follower's estimate within TRACK_M of the person while they are within
+             TRACK_REACH_M, never off them for longer than score.LOSS_S;
              in the band at the end of every pause)
   obstacles  within 0.2 m of the goal at the end by ground truth, no touch, min clearance
              >= 0.05 m
@@ -17,6 +19,7 @@ import math
 import time
 
 from warmup_project import score
+from warmup_project.geometry import to_parent
 from warmup_project.controllers.base import PREEMPTED
 from warmup_project.controllers.drive_square import DriveSquare
 from warmup_project.controllers.obstacle_avoid import ObstacleAvoid
@@ -29,20 +32,33 @@ SQUARE_CLOSURE_M = 0.05
 WALL_BAND_FRACTION = 0.95
 PERSON_BAND_FRACTION = 0.90
 GOAL_M = 0.2
+TRACK_M = 0.3                   # fast walkers: an estimate this near the person is on them
+TRACK_REACH_M = 2.0             # ...judged while they are this near the robot (the follower's
+                                # window is 2 m deep: a walker who outruns it is out of reach)
 CLEARANCE_M = 0.05
 PATH_PERIOD_S = 0.2             # the path kept for the picture
 AFTER_DONE_S = 1.0              # the world runs on this long after a behaviour ends
 CONTROLLERS = {'square': DriveSquare, 'wall': WallFollow, 'person': PersonFollow,
                'obstacles': ObstacleAvoid}
-# the original 2017 method of each behaviour that has one (its `method` param's value)
-METHODS_2017 = {'person': 'baseline', 'obstacles': 'baseline'}
+
+
+def methods(behaviour):
+    """The values of the behaviour's `method` param (() if its controller has none): person
+    and obstacles have 'baseline', the original 2017 method; wall has 'corners'."""
+    for param in getattr(CONTROLLERS.get(behaviour), 'PARAMS', ()):
+        if param.name == 'method':
+            return tuple(param.choices)
+    return ()
 
 
 class _Recorder(object):
-    """A probe: the robot's true path and the person's, every PATH_PERIOD_S."""
+    """A probe: the robot's true path and the person's, every PATH_PERIOD_S; given a
+    controller to watch (watch), also where its person estimate (base_link) lies in the
+    world, by the robot's true pose (None while it has none)."""
 
     def __init__(self):
-        self.path, self.person, self.next_s = [], [], 0.0
+        self.path, self.person, self.estimate, self.next_s = [], [], [], 0.0
+        self.watch = None
 
     def __call__(self, runner):
         t = runner.core.now_s
@@ -54,6 +70,13 @@ class _Recorder(object):
         person = runner.core.person
         if person is not None:
             self.person.append([round(t, 3), round(person.x, 4), round(person.y, 4)])
+        if self.watch is not None:
+            seen = getattr(self.watch, 'person', None)
+            if seen is None:
+                self.estimate.append([round(t, 3), None, None])
+            else:
+                x, y = to_parent(pose, seen.xy)
+                self.estimate.append([round(t, 3), round(x, 4), round(y, 4)])
 
 
 def score_config(scene, world):
@@ -76,8 +99,8 @@ def run_scene(scene, method=None, seed=0):
     world = scene.world()
     params = dict(scene.params)
     if method is not None:
-        if scene.behaviour not in METHODS_2017:
-            raise ValueError('%s has no other method' % scene.behaviour)
+        if method not in methods(scene.behaviour):
+            raise ValueError('%s has no method %r' % (scene.behaviour, method))
         params['method'] = method
     recorder = _Recorder()
     runner = Lockstep(world, sim_params={'seed': seed}, duration_s=scene.duration_s,
@@ -93,6 +116,8 @@ def run_scene(scene, method=None, seed=0):
         runner.run(machine.run)
     else:
         controller = CONTROLLERS[scene.behaviour](io=runner.io)
+        if scene.behaviour == 'person':
+            recorder.watch = controller
         outcome = runner.run(controller.run)
         if outcome != PREEMPTED:
             runner.advance_to(min(scene.duration_s, runner.now_s() + AFTER_DONE_S))
@@ -132,8 +157,9 @@ def _judge_person(scene, f, extra, runner, rec):
     why = _touch(f)
     if scene.family == 'fast':
         extra.update(_pause_figures(scene, f, rec))
-        if f['person_losses']:
-            why.append('lost the person %d times' % f['person_losses'])
+        extra.update(_track_figures(scene, rec))
+        if extra['track_losses']:
+            why.append('lost the track %d times' % extra['track_losses'])
         if extra['pauses_closed'] < extra['pauses']:
             why.append('closed the gap at %d of %d pauses' % (extra['pauses_closed'],
                                                               extra['pauses']))
@@ -142,6 +168,26 @@ def _judge_person(scene, f, extra, runner, rec):
     if band is None or band < PERSON_BAND_FRACTION:
         why.append('in band %s < %g' % (band, PERSON_BAND_FRACTION))
     return why
+
+
+def _track_figures(scene, rec):
+    """Fast walkers: is the follower's estimate on the person while they are within its
+    reach (TRACK_REACH_M of the robot)? track_losses: the times it was not (no estimate, or
+    one more than TRACK_M from the person) for longer than score.LOSS_S; track_share: the
+    share of the in-reach samples it was."""
+    robot = {p[0]: p for p in rec.path}
+    person = {p[0]: p for p in rec.person}
+    t, off = [], []
+    for e in rec.estimate:
+        r, q = robot.get(e[0]), person.get(e[0])
+        if r is None or q is None or math.hypot(q[1] - r[1], q[2] - r[2]) > TRACK_REACH_M:
+            continue
+        t.append(e[0])
+        off.append(e[1] is None or math.hypot(e[1] - q[1], e[2] - q[2]) > TRACK_M)
+    if not t:
+        return {'track_losses': 0, 'track_share': None}
+    return {'track_losses': score.count_excursions(t, off, score.LOSS_S),
+            'track_share': round(1.0 - sum(off) / float(len(off)), 4)}
 
 
 def _pause_figures(scene, f, rec):
