@@ -27,7 +27,7 @@
   <arg name="feedforward" default="1.0" doc="tracker: fraction of the person's forward speed added to the command (0: the original law)"/>
   <arg name="gate_m" default="0.35" doc="tracker: a candidate this near the track's prediction continues it, m"/>
   <arg name="coast_s" default="1.0" doc="tracker: keep the track this long unseen, s"/>
-  <arg name="max_reverse_mps" default="0.1" doc="fastest backing off, m/s"/>
+  <arg name="max_reverse_mps" default="0.3" doc="fastest backing off, m/s"/>
 
   <include if="$(arg sim)" file="$(find warmup_project)/launch/sim.launch">
     <arg name="world" value="$(arg world)"/>

@@ -344,10 +344,13 @@ def test_law_feeds_the_persons_speed_forward():
     assert law.compute(0.8, 0.0, person_forward_mps=0.2)[0] == pytest.approx(0.2)
 
 
-def test_law_backs_off_slowly_and_never_into_something():
-    law = PersonLaw(follow_m=0.8, k_distance=1.0, max_reverse_mps=0.1, rear_margin_m=0.15)
-    assert law.compute(0.4, 0.0)[0] == pytest.approx(-0.1)
+def test_law_backs_off_no_faster_than_the_space_behind_allows_and_never_into_something():
+    law = PersonLaw(follow_m=0.8, k_distance=1.0, max_reverse_mps=0.3, rear_margin_m=0.15)
+    assert law.compute(0.4, 0.0)[0] == pytest.approx(-0.3)
+    assert law.compute(0.3, 0.0, person_forward_mps=-0.28)[0] == pytest.approx(-0.3)
+    assert law.compute(0.4, 0.0, rear_clearance_m=0.25)[0] == pytest.approx(-0.1)
     assert law.compute(0.4, 0.0, rear_clearance_m=0.1)[0] == 0.0
+    assert law.compute(0.4, 0.0, rear_clearance_m=float('nan'))[0] == 0.0
     assert law.compute(float('nan'), 0.0) == (0.0, 0.0)
 
 

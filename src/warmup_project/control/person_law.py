@@ -10,9 +10,10 @@ For a person at range r and bearing b, walking at u m/s along the robot's headin
 The original's law is the same without the feed-forward (feedforward = 0). A proportional law
 alone lags a walking person by u / k_distance (0.25 / 1.2 = 0.2 m); the feed-forward takes
 that lag away. cos b slows the robot while the person is off to the side, so that it turns
-first. Backing off is limited: at most max_reverse_mps, and not at all when something behind
-the robot is nearer than rear_margin_m (the robot must not back into a wall it cannot bump-
-sense at its back).
+first. Backing off (from a person who comes nearer, or walks at the robot) is limited by
+the free space behind the body, which the 360-degree laser sees but no bumper feels: at
+most max_reverse_mps, and at most (rear clearance - rear_margin_m) / REAR_STOP_S, so that
+the robot slows as it nears whatever is behind it and stops rear_margin_m short of it.
 """
 import math
 
@@ -25,8 +26,10 @@ DEFAULT_K_BEARING = 2.0     # rad/s per rad of bearing
 DEFAULT_FEEDFORWARD = 1.0   # fraction of the person's forward speed added to v
 DEFAULT_MAX_LINEAR_MPS = 0.3
 DEFAULT_MAX_ANGULAR_RADPS = 2.0
-DEFAULT_MAX_REVERSE_MPS = 0.1
+DEFAULT_MAX_REVERSE_MPS = 0.3  # as fast as forward: a person walking at the robot at 0.28 m/s
+                               # reached it when it backed off at 0.1 m/s
 DEFAULT_REAR_MARGIN_M = 0.15   # no reversing with anything this close behind the body
+REAR_STOP_S = 1.0              # backing off at most (rear clearance - margin) / this
 
 
 class PersonLaw(object):
@@ -59,6 +62,7 @@ class PersonLaw(object):
         error = range_m - self.follow_m
         v = (self.feedforward * person_forward_mps + self.k_distance * error) \
             * max(0.0, math.cos(bearing_rad))
-        reverse = self.max_reverse_mps if rear_clearance_m > self.rear_margin_m else 0.0
+        reverse = clamp((rear_clearance_m - self.rear_margin_m) / REAR_STOP_S, 0.0,
+                        self.max_reverse_mps) if not math.isnan(rear_clearance_m) else 0.0
         v = clamp(v, -reverse, self.max_linear_mps)
         return v, w
