@@ -38,7 +38,7 @@ import math
 
 import numpy as np
 
-from warmup_project.geometry import angle_diff, clamp, finite_points, fit_line
+from warmup_project.geometry import angle_diff, clamp, finite_points, fit_line, wrap_angle
 
 DEFAULT_LOOKAHEAD_M = 0.3
 DEFAULT_MEMORY_S = 1.0           # the returns of this long of scans (about five Neato scans):
@@ -82,13 +82,14 @@ def surface_foot(pts, p, fit_radius_m=DEFAULT_FIT_RADIUS_M, fit_rms_m=DEFAULT_FI
     if side_sign is not None and tie_m > 0.0:
         rel = pts - np.asarray(p, dtype=float)
         tied = pts[np.hypot(rel[:, 0], rel[:, 1]) <= r + tie_m]
-        phi = np.arctan2(tied[:, 1] - p[1], tied[:, 0] - p[0]) - side_sign * math.pi / 2.0
-        phi = (phi + math.pi) % (2.0 * math.pi) - math.pi
+        phi = wrap_angle(np.arctan2(tied[:, 1] - p[1], tied[:, 0] - p[0])
+                         - side_sign * math.pi / 2.0)
         ahead = tied[int(np.argmin(side_sign * phi))]
         # only another surface: along one wall the tied returns lie within 25 degrees of
         # the nearest (acos(r / (r + tie_m)) at r >= 0.3 m), and the line fit finds the foot
-        turn = math.atan2(ahead[1] - p[1], ahead[0] - p[0]) - math.atan2(q[1] - p[1], q[0] - p[0])
-        if abs((turn + math.pi) % (2.0 * math.pi) - math.pi) > TIE_MIN_TURN_RAD:
+        turn = angle_diff(math.atan2(ahead[1] - p[1], ahead[0] - p[0]),
+                          math.atan2(q[1] - p[1], q[0] - p[0]))
+        if abs(turn) > TIE_MIN_TURN_RAD:
             q = ahead
     near = pts[(pts[:, 0] - q[0]) ** 2 + (pts[:, 1] - q[1]) ** 2 <= fit_radius_m ** 2]
     if len(near) < min_fit_points:
