@@ -44,7 +44,8 @@ bench: build
 
 eval: build
 	@$(SOURCE) && for b in square wall person obstacles fsm; do \
-	  m=""; case $$b in person|obstacles) m="--method baseline";; wall) m="--method corners";; esac; \
+	  m=""; case $$b in person) m="--method baseline";; wall) m="--method corners";; \
+	    obstacles) m="--method field --method field2017";; esac; \
 	  $(PY) scripts/evaluate $$b --n $(EVAL_N) --seed $(EVAL_SEED) --jobs $(EVAL_JOBS) \
 	    --out artifacts/eval/$$b --results $(RESULTS) $$m > artifacts/eval_$$b.md || exit 1; \
 	  echo "eval $$b: artifacts/eval/$$b/summary.md"; done

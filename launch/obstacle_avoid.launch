@@ -1,8 +1,8 @@
-<!-- Obstacle avoidance: drive to a goal (relative to the start) through obstacles on a potential field.
-     roslaunch warmup_project obstacle_avoid.launch sim:=true                     the obstacles world
-     roslaunch warmup_project obstacle_avoid.launch sim:=true method:=baseline    the original's plain field
-     roslaunch warmup_project obstacle_avoid.launch sim:=true method:=planner rviz:=true
+<!-- Obstacle avoidance: drive to a goal (relative to the start) through obstacles, along a planned path.
+     roslaunch warmup_project obstacle_avoid.launch sim:=true rviz:=true          the obstacles world
          A* over a local grid, pure pursuit along the path (rviz: tick "Obstacle avoid grid")
+     roslaunch warmup_project obstacle_avoid.launch sim:=true method:=field       the potential field
+     roslaunch warmup_project obstacle_avoid.launch sim:=true method:=field2017   the original's plain field
      roslaunch warmup_project obstacle_avoid.launch sim:=true world:=$(rospack find warmup_project)/worlds/fields/field_03.yaml
          goal_file:=$(rospack find warmup_project)/worlds/fields/goals/field_03.yaml
      roslaunch warmup_project obstacle_avoid.launch goal_x:=2.0 goal_y:=0.5      on a real Neato's driver -->
@@ -26,23 +26,23 @@
   <arg name="goal_x" default="3.5" doc="goal ahead of the start pose, m (the obstacles world's goal)"/>
   <arg name="goal_y" default="0.0" doc="goal left of the start pose, m"/>
   <arg name="goal_tolerance_m" default="0.1" doc="done within this of the goal, m"/>
-  <arg name="method" default="improved" doc="'improved' (symmetry break, escape, bump reflex), 'baseline' (the original's plain field) or 'planner' (A* over a local grid, pure pursuit along the path, bump reflex)"/>
+  <arg name="method" default="planner" doc="'planner' (A* over a local grid, pure pursuit along the path, bump reflex), 'field' (the potential field with symmetry break, escape and bump reflex) or 'field2017' (the original's plain field)"/>
   <arg name="attract_gain" default="1.0" doc="attraction far from the goal"/>
   <arg name="attract_scale_m" default="0.5" doc="attraction is gain*tanh(d/scale), m"/>
   <arg name="repel_gain" default="0.35" doc="repulsion per unit of 1/clearance"/>
   <arg name="influence_m" default="1.0" doc="obstacle points nearer than this repel, m"/>
-  <arg name="corridor_margin_m" default="0.09" doc="improved: the corridor to the goal is the body plus this each side, m"/>
-  <arg name="ahead_m" default="1.0" doc="improved: how far ahead the corridor is checked, m"/>
-  <arg name="memory_s" default="1.0" doc="improved: obstacle points are remembered this long (fills the missing beams), s"/>
-  <arg name="stuck_window_s" default="4.0" doc="improved: progress is judged over this, s"/>
-  <arg name="stuck_progress_m" default="0.15" doc="improved: less progress than this over the window is a local minimum, m"/>
-  <arg name="follow_m" default="0.45" doc="improved: escape keeps the boundary this far, m"/>
-  <arg name="escape_max_s" default="20.0" doc="improved: longest escape, s"/>
+  <arg name="corridor_margin_m" default="0.09" doc="field: the corridor to the goal is the body plus this each side, m"/>
+  <arg name="ahead_m" default="1.0" doc="field: how far ahead the corridor is checked, m"/>
+  <arg name="memory_s" default="1.0" doc="field: obstacle points are remembered this long (fills the missing beams), s"/>
+  <arg name="stuck_window_s" default="4.0" doc="field: progress is judged over this, s"/>
+  <arg name="stuck_progress_m" default="0.15" doc="field: less progress than this over the window is a local minimum, m"/>
+  <arg name="follow_m" default="0.45" doc="field: escape keeps the boundary this far, m"/>
+  <arg name="escape_max_s" default="20.0" doc="field: longest escape, s"/>
   <arg name="cruise_mps" default="0.25" doc="forward speed with the way clear, m/s"/>
   <arg name="turn_gain" default="2.0" doc="turn rate per radian of bearing to the force, 1/s"/>
-  <arg name="backoff_s" default="0.6" doc="improved: on a bump, back off this long, s"/>
-  <arg name="bump_turn_s" default="0.8" doc="improved: then turn away this long, s"/>
-  <arg name="bump_stuck_s" default="3.0" doc="improved: switches pressed this long through the reflex are stuck: ignored until they release (0: never), s"/>
+  <arg name="backoff_s" default="0.6" doc="on a bump, back off this long, s"/>
+  <arg name="bump_turn_s" default="0.8" doc="then turn away this long, s"/>
+  <arg name="bump_stuck_s" default="3.0" doc="switches pressed this long through the reflex are stuck: ignored until they release (0: never), s"/>
   <arg name="planner_margin_m" default="0.02" doc="planner: paths keep the body plus at least this off what the grid holds, m"/>
   <arg name="planner_safe_margin_m" default="0.07" doc="planner: ... and this where there is a way so wide, m"/>
   <arg name="lookahead_m" default="0.3" doc="planner: pure pursuit steers for the point of the path this far ahead, m"/>

@@ -17,6 +17,9 @@
    change with the speed).
 5. lockstep: the evaluator's lockstep runner (no ROS): one episode of each behaviour's first
    family on one core (real-time factor), and a family's scenes with 2 jobs (s per 200).
+6. control: the compute time of each controller's whole control step (step(): perception,
+   planning, the law) in lockstep, on CONTROL_SCENES evaluator scenes of each family (seed 1),
+   one core: median and 99th percentile, ms; obstacles for each of its methods.
 --results FILE writes the whole output into FILE's 'bench' section (doc/results.md).
 Each simulated run is a roslaunch on a private port plus a small client process; the
 figures come back as JSON on the client's stdout.
@@ -36,6 +39,7 @@ sys.path.insert(0, os.path.join(ROOT, 'src'))
 BAGS = os.environ.get('WARMUP_BAGS') or os.path.join(ROOT, '..', 'shared', 'bags')
 SEEDS = (1, 2, 3, 4, 5)
 LOCKSTEP_SCENES = 20
+CONTROL_SCENES = 3
 START_WALL_S = 60.0
 
 
@@ -247,9 +251,11 @@ BEHAVIOURS = [
      ('person_distance_m', 'person_within_band_fraction', 'person_losses', 'bumps')),
     ('person, original baseline', 'person_follow.launch', {'method': 'baseline'}, 60.0, '',
      ('person_distance_m', 'person_within_band_fraction', 'person_losses', 'bumps')),
-    ('obstacles, ours', 'obstacle_avoid.launch', {'method': 'improved'}, 60.0,
+    ('obstacles, ours', 'obstacle_avoid.launch', {'method': 'planner'}, 60.0,
      'obstacle_avoid', ('goal_reached', 'time_to_goal_s', 'final_goal_distance_m', 'bumps')),
-    ('obstacles, original baseline', 'obstacle_avoid.launch', {'method': 'baseline'}, 60.0,
+    ('obstacles, field', 'obstacle_avoid.launch', {'method': 'field'}, 60.0,
+     'obstacle_avoid', ('goal_reached', 'time_to_goal_s', 'final_goal_distance_m', 'bumps')),
+    ('obstacles, original baseline', 'obstacle_avoid.launch', {'method': 'field2017'}, 60.0,
      'obstacle_avoid', ('goal_reached', 'time_to_goal_s', 'final_goal_distance_m', 'bumps')),
 ]
 
@@ -265,7 +271,7 @@ def fmt(v):
 def bench_latency():
     lines = ['| controller | scan to cmd_vel, median ms | p99 ms |', '|---|---|---|']
     for label, launch, args, sim_s, node, _ in BEHAVIOURS:
-        if 'baseline' in label or 'square' in label:
+        if 'baseline' in label or 'square' in label or label == 'obstacles, field':
             continue        # the square runs on odometry alone
         r = run_sim(launch, dict(args, sim='true', score='true', speed=1, seed=1),
                     ['--sim-s', '20', '--latency'], 40)
@@ -349,19 +355,46 @@ def bench_lockstep():
     return '\n'.join(lines)
 
 
+def bench_control():
+    from warmup_project.evaluate.episode import CONTROLLERS, methods, run_scene
+    from warmup_project.evaluate.families import FAMILIES, generate
+    lines = ['| behaviour | method | steps | step median ms | step p99 ms |', '|---|---|---|---|---|']
+    for behaviour, cls in sorted(CONTROLLERS.items()):
+        scenes = [s for family in sorted(FAMILIES[behaviour])
+                  for s in generate(behaviour, family, 1, CONTROL_SCENES)]
+        for method in (None,) + methods(behaviour):
+            ms, step = [], cls.step
+
+            def timed(self, now_s, _step=step, _ms=ms):
+                t0 = time.perf_counter()
+                out = _step(self, now_s)
+                _ms.append(1000.0 * (time.perf_counter() - t0))
+                return out
+            cls.step = timed
+            try:
+                for scene in scenes:
+                    run_scene(scene, method=method, seed=1)
+            finally:
+                cls.step = step
+            lines.append('| %s | %s | %d | %.2f | %.2f |' % (
+                behaviour, method or 'default', len(ms), percentile(ms, 50), percentile(ms, 99)))
+    return ('Each controller\'s step() in lockstep, %d scenes of each family (seed 1), one '
+            'core:\n\n' % CONTROL_SCENES + '\n'.join(lines))
+
+
 def main():
     if '--client' in sys.argv:
         return client(sys.argv[1:])
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument('--only', choices=('sim', 'perception', 'latency', 'behaviours', 'speed',
-                                      'lockstep'))
+                                      'lockstep', 'control'))
     p.add_argument('--results', help="write the output into this file's 'bench' section")
     p.add_argument('--speed', type=float, default=10.0, help='speed factor of the behaviour runs')
     a = p.parse_args()
     random.seed(0)
     parts = [('sim', bench_sim), ('perception', bench_perception), ('latency', bench_latency),
              ('behaviours', lambda: bench_behaviours(a.speed)), ('speed', bench_speed),
-             ('lockstep', bench_lockstep)]
+             ('lockstep', bench_lockstep), ('control', bench_control)]
     print('# warmup_project benchmark (%s, %d cores)\n' % (os.uname().nodename, os.cpu_count()))
     report = []
     for name, fn in parts:

@@ -1,13 +1,13 @@
 #!/usr/bin/python3
-"""ObstacleAvoid in the obstacles world (noise on), judged by ground truth; the baseline beside it.
+"""ObstacleAvoid in the obstacles world (noise on), judged by ground truth; the original beside it.
 
-The improved controller runs first, built in-process the way the state machine builds one
+The default method (the planner) runs first, built in-process the way the state machine builds one
 (its own param namespace, overrides); the scorer's figures (score/report, task goal) are taken
 when it ends. Acceptance (issue 3): it ends 'done', the true final position within 0.2 m of the
 goal, no bump. Then the simulator is reset and the original's plain potential field
-(method 'baseline') runs from the same start; its figures, computed here from
-sim/ground_truth and bump, are printed beside ours and not asserted. Last, the improved
-controller runs again and the bumper is pressed (sim/press_bump): it must back off.
+(method 'field2017') runs from the same start; its figures, computed here from
+sim/ground_truth and bump, are printed beside ours and not asserted. Last, the planner
+runs again and the bumper is pressed (sim/press_bump): it must back off.
 
 `Judge` (figures from ground truth, the world's geometry) is shared with obstacle_fields_test.py.
 """
@@ -104,7 +104,7 @@ class TestObstacleAvoid(unittest.TestCase):
         rospy.wait_for_service('score/report', timeout=simtest.DEFAULT_WAIT_WALL_S)
         simtest.sleep_sim(SETTLE_SIM_S)
         wall0 = time.time()
-        outcome, sim_s = run_controller('improved', cls.goal)
+        outcome, sim_s = run_controller('planner', cls.goal)
         simtest.sleep_sim(SETTLE_SIM_S)
         cls.ours = cls.judge.figures(outcome, sim_s)
         cls.scored = simtest.score_report()
@@ -113,25 +113,25 @@ class TestObstacleAvoid(unittest.TestCase):
         simtest.reset_sim()
         simtest.sleep_sim(SETTLE_SIM_S)
         cls.judge.clear()
-        outcome, sim_s = run_controller('baseline', cls.goal)
+        outcome, sim_s = run_controller('field2017', cls.goal)
         cls.baseline = cls.judge.figures(outcome, sim_s)
         cls.reflex_speeds = cls.bump_reflex()
         cls.judge.close()
         seed = rospy.get_param('~seed', '?')
-        rospy.loginfo('obstacle_avoid (obstacles world, seed %s, %.1f s wall): improved %s; '
+        rospy.loginfo('obstacle_avoid (obstacles world, seed %s, %.1f s wall): planner %s; '
                       'scorer %s' % (seed, cls.wall_s, json.dumps(cls.ours),
                                      json.dumps(cls.scored)))
         rospy.loginfo('obstacle_avoid baseline (original plain field, seed %s): %s'
                       % (seed, json.dumps(cls.baseline)))
-        print('OBSTACLE_AVOID seed=%s improved=%s baseline=%s scorer=%s'
+        print('OBSTACLE_AVOID seed=%s planner=%s field2017=%s scorer=%s'
               % (seed, json.dumps(cls.ours), json.dumps(cls.baseline), json.dumps(cls.scored)))
 
     @classmethod
     def bump_reflex(cls):
-        """Run the improved controller, press the bumper; the true speeds after the press."""
+        """Run the planner, press the bumper; the true speeds after the press."""
         simtest.reset_sim()
         simtest.sleep_sim(SETTLE_SIM_S)
-        runner = threading.Thread(target=run_controller, args=('improved', cls.goal),
+        runner = threading.Thread(target=run_controller, args=('planner', cls.goal),
                                   kwargs={'limit_sim_s': MOVING_WAIT_SIM_S + REFLEX_WATCH_SIM_S})
         runner.start()
         start = rospy.get_time()

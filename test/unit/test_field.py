@@ -293,7 +293,7 @@ def test_param_defaults_are_valid_and_the_launch_file_passes_the_same_defaults()
     from warmup_project.controllers.obstacle_avoid import ObstacleAvoid
     from warmup_project.params import read_params
     p = read_params(ObstacleAvoid.PARAMS, lambda name, default: default)
-    assert p.method == 'improved' and p.goal_tolerance_m == pytest.approx(0.1)
+    assert p.method == 'planner' and p.goal_tolerance_m == pytest.approx(0.1)
     assert (p.goal_x, p.goal_y) == (3.5, 0.0)            # worlds/obstacles.yaml's goal
     defaults = {q.name: q.default for q in ObstacleAvoid.PARAMS}
     launch = ET.parse(os.path.join(ROOT, 'launch', 'obstacle_avoid.launch')).getroot()

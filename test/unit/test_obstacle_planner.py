@@ -111,7 +111,7 @@ def test_the_grid_and_the_path_go_out_through_the_io_for_rviz():
 
 def test_only_the_planner_publishes_a_grid_and_a_path():
     _, _, runner, controller = run(load_world('obstacles'), (3.5, 0.0), duration_s=1.0,
-                                   io_class=RecordingIO, method='improved')
+                                   io_class=RecordingIO, method='field')
     assert controller.local is None and not runner.io.published
 
 
@@ -139,3 +139,21 @@ def test_the_path_message_holds_the_points_in_odom():
     assert [(p.pose.position.x, p.pose.position.y) for p in msg.poses] == \
         [(0.0, 0.0), (0.5, 0.1), (1.0, 0.3)]
     assert path_message(None).poses == []
+
+
+def test_a_scan_that_comes_before_the_first_odometry_goes_into_the_grid_from_the_first_pose():
+    import math
+    from nav_msgs.msg import Odometry
+    from sensor_msgs.msg import LaserScan
+    runner = Lockstep(load_world('obstacles'), {'seed': 1}, duration_s=1.0,
+                      params={'~method': 'planner'})
+    controller = ObstacleAvoid(io=runner.io)
+    scan = LaserScan(angle_min=0.0, angle_max=2.0 * math.pi, angle_increment=math.pi / 180.0,
+                     range_min=0.02, range_max=5.0, ranges=[2.0] * 361)
+    scan.header.frame_id = 'base_laser_link'
+    controller.on_scan(scan)                # on a real robot the laser may speak first
+    odom = Odometry()
+    odom.pose.pose.orientation.w = 1.0
+    controller.on_odom(odom)
+    controller.plan_on_scan(0.1)            # was a TypeError (no pose for the scan): exit 1
+    assert controller.local.grid.occupied().sum() > 100

@@ -243,3 +243,16 @@ def test_an_enclosed_goal_is_answered_at_once_from_inside_the_inflation_too():
     assert plan(cost, start, (70, 50)) is None
     assert plan(cost, start, (10, 50)) is not None
     assert plan(cost, start, (40, 50)) is not None      # round the wall
+
+
+def test_the_search_box_gives_the_same_way_and_the_whole_grid_finds_one_round_it():
+    free = costs(np.zeros((N, N), dtype=bool))
+    assert plan(free, (10, 50), (90, 50), pad_cells=5) == plan(free, (10, 50), (90, 50))
+    # a wall across all but the top: the box round start and goal (rows 15 to 25) holds no
+    # way, so the search runs again over the whole grid and goes round through the top
+    cost = costs(wall_across(50, [(88, N)]))
+    boxed = plan(cost, (30, 20), (70, 20), pad_cells=5)
+    assert_a_clear_path(boxed, cost, (30, 20), (70, 20))
+    assert boxed == plan(cost, (30, 20), (70, 20))
+    assert min(crossings(boxed, 50)) >= 88
+    assert plan(costs(wall_across(50)), (30, 20), (70, 20), pad_cells=5) is None

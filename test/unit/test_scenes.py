@@ -38,7 +38,7 @@ def test_scenes_are_worlds_the_simulator_opens_and_the_same_for_a_seed(tmp_path,
                                                          for s in scenes]
 
 
-@pytest.mark.parametrize('family', sorted(FAMILIES['obstacles']))
+@pytest.mark.parametrize('family', sorted(set(FAMILIES['obstacles']) - {'unreachable'}))
 def test_every_obstacle_scene_is_passable_for_the_robot(family):
     for s in generate('obstacles', family, 2, 5):
         world = s.world()
@@ -49,6 +49,20 @@ def test_every_obstacle_scene_is_passable_for_the_robot(family):
         assert length is not None
         assert length >= math.hypot(*goal) - 0.1
         assert s.extra['shortest_path_m'] == pytest.approx(length, rel=0.05)
+
+
+def test_every_unreachable_scene_is_shut_even_to_the_bare_body():
+    kinds = set()
+    for s in generate('obstacles', 'unreachable', 2, 12):
+        world = s.world()
+        goal = (s.params['goal_x'], s.params['goal_y'])
+        grid = FreeGrid(world.segments, world.obstacles, inflate_m=ROBOT_RADIUS_M,
+                        include=[(0, 0), goal])
+        assert grid.shortest_path_m((0.0, 0.0), goal) is None
+        assert grid.free[grid.cell((0.0, 0.0))]                     # the start is free
+        assert s.extra == {'unreachable': True}
+        kinds.add(s.comment.split(': ')[1])
+    assert len(kinds) == 3, kinds            # a closed box, a narrow doorway, inside an obstacle
 
 
 @pytest.mark.parametrize('family', sorted(FAMILIES['square']))
@@ -108,7 +122,8 @@ def test_the_summary_counts_rates_and_lists_every_failure(tmp_path):
 
 def test_bad_arguments_are_refused_with_a_message(capsys):
     for argv in (['square', '--family', 'nope'], ['square', '--n', '0'],
-                 ['wall', '--method', 'baseline'], ['nope']):
+                 ['wall', '--method', 'baseline'], ['nope'],
+                 ['obstacles', '--method', 'field', '--method', 'field']):
         with pytest.raises(SystemExit) as err:
             cli.parse_args(argv)
         assert err.value.code == 2

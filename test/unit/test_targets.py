@@ -109,6 +109,18 @@ def test_obstacle_avoidance_on_the_committed_fields():
     assert share(results) >= FIELD_SHARE, report(results)
 
 
+OBSTACLE_SCENES = 3         # of each family: round, clutter, barn and unreachable
+
+
+def test_obstacle_avoidance_arrives_in_every_family_and_stops_where_no_way_exists():
+    scenes = [s for f in ('round', 'clutter', 'barn', 'unreachable')
+              for s in generate('obstacles', f, TEST_SEED, OBSTACLE_SCENES)]
+    results = run_all([(s, TEST_SEED) for s in scenes])
+    assert share(results) == 1.0, report(results)
+    assert all(r['extra']['outcome'] == 'unreachable' for r in results
+               if r['family'] == 'unreachable')
+
+
 def test_the_state_machine_completes_every_cycle():
     results = run_all([(s, TEST_SEED) for s in generate('fsm', 'bumps', TEST_SEED, 3)])
     assert share(results) == 1.0, report(results)

@@ -26,6 +26,8 @@ body, inflated by a margin, never enters an occupied cell's inflation):
          little of whether the goal can be reached: its plans fail only when no way from the
          start reaches the border (the robot shut in); the goal itself is judged once it is in
          the window;
+  search control.planner.plan, first in the box round robot and goal grown by BOX_PAD_M
+         (1 m), then, if that box holds no way, over the whole window;
   keep   control.planner.PathKeeper: a new plan replaces the current path only when that one is
          blocked, left behind, leads elsewhere or costs clearly more; a failed plan keeps a current
          path that is still free.
@@ -48,6 +50,7 @@ MARGIN_M = 0.02             # the body plus at least this keeps off what the gri
 SAFE_MARGIN_M = 0.07        # ... and this where a way so wide exists: the evaluator's 0.05 m
                             # of clearance, with the grid's blur and the tracking error to spare
 START_SNAP_M = 0.15         # a start in a lethal cell moves to a free cell at most this far
+BOX_PAD_M = 1.0             # A* searches the box round robot and goal grown by this first
 
 
 class LocalPlanner(object):
@@ -59,11 +62,12 @@ class LocalPlanner(object):
 
     def __init__(self, margin_m=MARGIN_M, safe_margin_m=SAFE_MARGIN_M,
                  clearance_weight=planner.CLEARANCE_WEIGHT, prefer_m=planner.PREFER_M,
-                 start_snap_m=START_SNAP_M, grid_kwargs=None, keeper=None):
+                 start_snap_m=START_SNAP_M, box_pad_m=BOX_PAD_M, grid_kwargs=None, keeper=None):
         self.margin_m = margin_m
         self.safe_margin_m = max(safe_margin_m, margin_m)
         self.clearance_weight, self.prefer_m = clearance_weight, prefer_m
         self.start_snap_m = start_snap_m
+        self.box_pad_m = box_pad_m
         self.grid_kwargs = dict(grid_kwargs or {})      # LocalGrid's (size_m, resolution_m...)
         self.keeper = keeper if keeper is not None else planner.PathKeeper()
         self.reset()
@@ -138,7 +142,9 @@ class LocalPlanner(object):
         goal = self._goal_cell(cost, start, goal_xy)
         if goal is None:
             return None
-        return planner.plan(cost, start, goal)
+        pad = None if self.box_pad_m is None else int(math.ceil(self.box_pad_m /
+                                                                self.grid.resolution_m))
+        return planner.plan(cost, start, goal, pad)
 
     def no_path_s(self, now_s):
         """Seconds since the first of the plans that have all failed since; 0.0 after a success."""

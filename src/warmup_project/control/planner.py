@@ -26,11 +26,14 @@ corner, the octile distance as the heuristic (admissible: every multiplier is >=
 the cells from start to goal, or None when there is no way (the goal off the window, in an
 inflated cell, or enclosed; the start in a lethal cell). With scipy, a connected-components
 check answers an enclosed goal in a millisecond; without it the search exhausts all it can
-reach (40-150 ms for 100 x 100 cells). The rules are precomputed in numpy (which moves each cell
-allows) so that the loop in Python only adds and compares. It expands every cell whose cost so
-far plus distance to go is below the path's cost: over 160 x 160 cells a plan took 25-45 ms in
-the obstacles world and 60-90 ms round a 6 m wall, on a loaded 2-core machine (test_planner
-prints it).
+reach. Given pad_cells (LocalPlanner gives 1 m), it searches first in the box round start and
+goal grown by that many cells, and over the whole grid only when that box holds no way: most
+ways keep near the line between them, and the search and its set-up cost in proportion to the
+cells searched (in the evaluator's obstacle scenes a plan's median went from 8.6 to 3.0 ms).
+A way that leaves the box exists only through the whole grid's search, so a cheaper way round
+outside the box loses to one inside it; the box must be wide enough for the detours that
+matter. The loop in Python only adds and compares: the grid has a border of inf, so it needs
+no bounds checks.
 
 `PathKeeper.choose`: the path to drive. A new plan replaces the current path only when the
 current one is blocked (a point past its start is impassable now), the robot has strayed more
@@ -78,11 +81,13 @@ def passable(cost):
     return np.asarray(cost, dtype=float) < INFLATED_COST
 
 
-def plan(cost, start_cell, goal_cell):
+def plan(cost, start_cell, goal_cell, pad_cells=None):
     """A* from start_cell to goal_cell over cost: a list of (ix, iy), start first, or None.
 
     None: start or goal off the grid, the goal not passable (in an obstacle or its inflation),
-    the start lethal (the body touches an obstacle), or no way between them."""
+    the start lethal (the body touches an obstacle), or no way between them. With pad_cells,
+    the search runs first in the box round start and goal grown by that many cells, and over
+    the whole grid only when the box holds no way (see the module docstring)."""
     cost = np.asarray(cost, dtype=float)
     nx, ny = cost.shape
     (sx, sy), (gx, gy) = (int(c) for c in start_cell), (int(c) for c in goal_cell)
@@ -92,17 +97,44 @@ def plan(cost, start_cell, goal_cell):
         return [(sx, sy)]
     if not cost[gx, gy] < INFLATED_COST or not np.isfinite(cost[sx, sy]):
         return None
+    if pad_cells is not None:
+        lo = (max(min(sx, gx) - pad_cells, 0), max(min(sy, gy) - pad_cells, 0))
+        hi = (min(max(sx, gx) + pad_cells + 1, nx), min(max(sy, gy) + pad_cells + 1, ny))
+        if (hi[0] - lo[0]) * (hi[1] - lo[1]) < nx * ny:
+            box = cost[lo[0]:hi[0], lo[1]:hi[1]]
+            start, goal = (sx - lo[0], sy - lo[1]), (gx - lo[0], gy - lo[1])
+            if _ndimage is None or _connected(box, start, goal):
+                cells = _search(box, start, goal)
+                if cells is not None:
+                    return [(x + lo[0], y + lo[1]) for x, y in cells]
     if _ndimage is not None and not _connected(cost, (sx, sy), (gx, gy)):
         return None
-    width = ny + 2                          # flat indices into the grid with a border of inf
+    return _search(cost, (sx, sy), (gx, gy))
+
+
+def _search(cost, start_cell, goal_cell):
+    """The A* search itself (plan's checks done): the cells from start to goal, or None.
+
+    Over the grid with a border of inf, flattened, so that it needs no bounds checks. The move
+    rules are tested as the search meets each cell: out of a passable cell, into a passable
+    cell, and on a diagonal past two passable cells; out of an inflated (ring) cell, on the way
+    out of it, into and past any cell that is not lethal."""
+    nx, ny = cost.shape
+    width = ny + 2
+    padded = np.full((nx + 2, width), np.inf)
+    padded[1:-1, 1:-1] = cost
+    c = padded.ravel().tolist()
+    (sx, sy), (gx, gy) = start_cell, goal_cell
     start, goal = (sx + 1) * width + sy + 1, (gx + 1) * width + gy + 1
-    moves, allowed, c = _moves(cost)
-    h = _octile(nx + 2, ny + 2, gx + 1, gy + 1)
+    h = _octile(nx + 2, width, gx + 1, gy + 1)
+    # (offset, step length, the two cells a diagonal passes: offsets, 0 for a straight move)
+    moves = [(1, 1.0, 0, 0), (-1, 1.0, 0, 0), (width, 1.0, 0, 0), (-width, 1.0, 0, 0)]
+    moves += [(dx * width + dy, SQRT2, dx * width, dy) for dx in (-1, 1) for dy in (-1, 1)]
     g = [math.inf] * len(c)
     g[start] = 0.0
     parent = {start: None}
     heap = [(h[start], start)]
-    pop, push = heapq.heappop, heapq.heappush
+    pop, push, inf = heapq.heappop, heapq.heappush, math.inf
     while heap:
         f, here = pop(heap)
         if here == goal:
@@ -110,15 +142,18 @@ def plan(cost, start_cell, goal_cell):
         g_here = g[here]
         if f > g_here + h[here]:                # a stale entry: here was reached cheaper since
             continue
-        bits = allowed[here]
-        for offset, bit, length in moves:
-            if bits & bit:
-                there = here + offset
-                g_there = g_here + length * c[there]
-                if g_there < g[there]:
-                    g[there] = g_there
-                    parent[there] = here
-                    push(heap, (g_there + h[there], there))
+        limit = INFLATED_COST if c[here] < INFLATED_COST else inf   # passable, or the ring
+        for offset, length, side_a, side_b in moves:
+            there = here + offset
+            c_there = c[there]
+            if c_there >= limit or (side_a and (c[here + side_a] >= limit or
+                                                c[here + side_b] >= limit)):
+                continue
+            g_there = g_here + length * c_there
+            if g_there < g[there]:
+                g[there] = g_there
+                parent[there] = here
+                push(heap, (g_there + h[there], there))
     if goal not in parent:
         return None
     path, node = [], goal
@@ -152,40 +187,6 @@ def reachable(cost, start_cell):
         region |= ring == ring[start]
     labels, _ = _ndimage.label(region, structure=_EIGHT)
     return labels == labels[start]
-
-
-def _moves(cost):
-    """(moves, allowed, costs) over the grid with a border of inf, flattened.
-
-    moves: [(flat offset, bit, step length)] for the 8 moves; allowed: per cell, the bits of the
-    moves that may be taken out of it; costs: per cell, its cost. So the search needs no bounds
-    checks and no rules. Out of a passable cell: into a passable cell, and on a diagonal, past
-    two passable cells; out of an inflated (ring) cell, on the way out of it: into and past any
-    cell that is not lethal."""
-    nx, ny = cost.shape
-    padded = np.full((nx + 2, ny + 2), np.inf)
-    padded[1:-1, 1:-1] = cost
-    open_cells, usable = padded < INFLATED_COST, np.isfinite(padded)
-    open_here = open_cells[1:-1, 1:-1]
-    ring_here = usable[1:-1, 1:-1] & ~open_here
-    allowed = np.zeros(padded.shape, dtype=np.int64)
-    moves, bit = [], 1
-    for dx in (-1, 0, 1):
-        for dy in (-1, 0, 1):
-            if dx == dy == 0:
-                continue
-            there = (slice(1 + dx, nx + 1 + dx), slice(1 + dy, ny + 1 + dy))
-            side_a = (slice(1 + dx, nx + 1 + dx), slice(1, ny + 1))
-            side_b = (slice(1, nx + 1), slice(1 + dy, ny + 1 + dy))
-            from_open = open_here & open_cells[there]
-            from_ring = ring_here & usable[there]
-            if dx and dy:
-                from_open &= open_cells[side_a] & open_cells[side_b]
-                from_ring &= usable[side_a] & usable[side_b]
-            allowed[1:-1, 1:-1] |= np.where(from_open | from_ring, bit, 0)
-            moves.append((dx * (ny + 2) + dy, bit, math.hypot(dx, dy)))
-            bit <<= 1
-    return moves, allowed.ravel().tolist(), padded.ravel().tolist()
 
 
 def _octile(nx, ny, gx, gy):

@@ -1,28 +1,29 @@
-"""ObstacleAvoid: drive to a goal through obstacles on a potential field, or along a planned path.
+"""ObstacleAvoid: drive to a goal through obstacles along a planned path, or on a potential field.
 
 The goal is given relative to the robot's start (~goal_x ahead, ~goal_y to the left, in the
 start pose's frame) and fixed in odom at the first odometry message after construction or
-reset(). Each step: the obstacle points and the goal, in base_link, go through
-perception.field (attraction + repulsion; with method 'improved' the points of the last
-~memory_s of scans, the dead-ahead steering onto a free corridor and the local-minimum
-escape), and control.field_law turns the force into (v, w). A pressed bump switch starts
-the reflex of control.bump_reaction.BumpReaction (back off, into free space only, then turn away;
-switches that stay pressed ~bump_stuck_s through it are stuck, and are ignored, with a
-warning, until they release); with method 'baseline'
-(the original's plain field, on the latest scan alone) there is no reflex. step() returns 'done'
-within ~goal_tolerance_m of the goal.
+reset(). step() returns 'done' within ~goal_tolerance_m of the goal. ~method chooses how:
 
-With method 'planner' the way is planned, not found by the field alone
-(control/local_planner.py): every scan goes into a local occupancy grid in odom (8 m square
-round the robot, through the laser pose the scan was read with), and once a scan A* plans from
-the robot to the goal over it (to the window's border nearest the goal when the goal lies
-outside), the path kept unless a new one is clearly better or the old one is blocked. Paths
-keep the body ~planner_safe_margin_m off what the grid holds where a way so wide exists, else
-~planner_margin_m. Pure pursuit (control/pursuit.py, ~lookahead_m) drives along the path, at up
-to ~cruise_mps; the bump reflex is that of 'improved' (the field is not used: see
-follow_path). With no path at all the robot stands still; when every plan has failed for
-~unreachable_s (the goal enclosed, or in an obstacle's inflation) it logs why, stops, and
-step() returns 'unreachable'.
+'planner' (the default): the way is planned (control/local_planner.py). Every scan goes into
+a local occupancy grid in odom (8 m square round the robot, through the laser pose the scan
+was read with), and once a scan A* plans from the robot to the goal over it (to the window's
+border nearest the goal when the goal lies outside), the path kept unless a new one is clearly
+better or the old one is blocked. Paths keep the body ~planner_safe_margin_m off what the grid
+holds where a way so wide exists, else ~planner_margin_m. Pure pursuit (control/pursuit.py,
+~lookahead_m) drives along the path, at up to ~cruise_mps. With no path at all the robot stands
+still; when every plan has failed for ~unreachable_s (the goal enclosed, or in an obstacle's
+inflation) it logs why, stops, and step() returns 'unreachable'.
+
+'field': the obstacle points of the last ~memory_s of scans and the goal, in base_link, go
+through perception.field (attraction + repulsion, the dead-ahead steering onto a free corridor
+and the local-minimum escape), and control.field_law turns the force into (v, w).
+
+'field2017': the original's plain potential field, on the latest scan alone, with no reflex.
+
+In 'planner' and 'field' a pressed bump switch starts the reflex of
+control.bump_reaction.BumpReaction (back off, into free space only, then turn away; switches
+that stay pressed ~bump_stuck_s through it are stuck, and are ignored, with a warning, until
+they release).
 
 Markers on obstacle_avoid/markers: the goal (sphere, odom), and the attractive (green),
 repulsive (red) and summed (blue) forces as arrows from the robot (base_link); with 'planner'
@@ -52,7 +53,8 @@ from warmup_project.params import Param
 from warmup_project.perception import field
 from warmup_project.perception.scan_memory import MEMORY_S, ScanMemory
 
-IMPROVED, BASELINE, PLANNER = 'improved', 'baseline', 'planner'
+# the methods: the original 2017 potential field, today's navigator on the field, the planner
+FIELD2017, FIELD, PLANNER = 'field2017', 'field', 'planner'
 # The obstacles world's goal, relative to the robot's start (worlds/obstacles.yaml)
 DEFAULT_GOAL_X_M = 3.5
 DEFAULT_GOAL_Y_M = 0.0
@@ -83,9 +85,10 @@ class ObstacleAvoid(Controller):
         Param('goal_y', DEFAULT_GOAL_Y_M, 'goal left of the start pose, m', low=-50.0, high=50.0),
         Param('goal_tolerance_m', GOAL_TOLERANCE_M, 'done within this of the goal, m',
               low=0.02, high=2.0),
-        Param('method', IMPROVED, "'improved' (symmetry break, escape, bump reflex), "
-              "'baseline' (the original's plain field) or 'planner' (A* over a local grid, pure "
-              "pursuit along the path, bump reflex)", choices=(IMPROVED, BASELINE, PLANNER)),
+        Param('method', PLANNER, "'planner' (A* over a local grid, pure pursuit along the "
+              "path, bump reflex), 'field' (the potential field with symmetry break, escape and "
+              "bump reflex) or 'field2017' (the original's plain field)",
+              choices=(PLANNER, FIELD, FIELD2017)),
         Param('attract_gain', field.ATTRACT_GAIN, 'attraction far from the goal',
               low=0.0, high=100.0, low_open=True),
         Param('attract_scale_m', field.ATTRACT_SCALE_M, 'attraction is gain*tanh(d/scale), m',
@@ -94,19 +97,19 @@ class ObstacleAvoid(Controller):
               low=0.0, high=100.0),
         Param('influence_m', field.INFLUENCE_M, 'obstacle points nearer than this repel, m',
               low=0.3, high=5.0),
-        Param('corridor_margin_m', field.CORRIDOR_MARGIN_M, 'improved: the corridor to the '
+        Param('corridor_margin_m', field.CORRIDOR_MARGIN_M, 'field: the corridor to the '
               'goal is the body plus this each side, m', low=0.0, high=1.0),
-        Param('ahead_m', field.AHEAD_M, 'improved: how far ahead the corridor is checked, m',
+        Param('ahead_m', field.AHEAD_M, 'field: how far ahead the corridor is checked, m',
               low=0.2, high=5.0),
-        Param('memory_s', MEMORY_S, 'improved: obstacle points are remembered this long '
+        Param('memory_s', MEMORY_S, 'field: obstacle points are remembered this long '
               '(fills the missing beams), s', low=0.0, high=5.0),
         Param('stuck_window_s', field_navigator.WINDOW_S,
-              'improved: progress is judged over this, s', low=0.5, high=60.0),
-        Param('stuck_progress_m', field_navigator.MIN_PROGRESS_M, 'improved: less progress than '
+              'field: progress is judged over this, s', low=0.5, high=60.0),
+        Param('stuck_progress_m', field_navigator.MIN_PROGRESS_M, 'field: less progress than '
               'this over the window is a local minimum, m', low=0.0, high=5.0),
-        Param('follow_m', field.FOLLOW_M, 'improved: escape keeps the boundary this far, m',
+        Param('follow_m', field.FOLLOW_M, 'field: escape keeps the boundary this far, m',
               low=0.2, high=2.0),
-        Param('escape_max_s', field_navigator.ESCAPE_MAX_S, 'improved: longest escape, s',
+        Param('escape_max_s', field_navigator.ESCAPE_MAX_S, 'field: longest escape, s',
               low=1.0, high=300.0),
         Param('cruise_mps', CRUISE_MPS, 'forward speed with the way clear, m/s',
               low=0.0, high=neato.MAX_LINEAR_MPS, low_open=True),
@@ -120,15 +123,15 @@ class ObstacleAvoid(Controller):
               low=0.0, high=1.0),
         Param('approach_m', APPROACH_M, 'slow down inside this distance to the goal, m',
               low=0.0, high=5.0),
-        Param('backoff_s', BACKOFF_S, 'improved: on a bump, back off this long, s',
+        Param('backoff_s', BACKOFF_S, 'on a bump, back off this long, s',
               low=0.0, high=5.0),
-        Param('backoff_mps', BACKOFF_MPS, 'improved: ... at this speed, m/s',
+        Param('backoff_mps', BACKOFF_MPS, '... at this speed, m/s',
               low=0.0, high=neato.MAX_LINEAR_MPS),
-        Param('bump_turn_s', BUMP_TURN_S, 'improved: then turn away this long, s',
+        Param('bump_turn_s', BUMP_TURN_S, 'then turn away this long, s',
               low=0.0, high=5.0),
-        Param('bump_turn_radps', BUMP_TURN_RADPS, 'improved: ... at this rate, rad/s',
+        Param('bump_turn_radps', BUMP_TURN_RADPS, '... at this rate, rad/s',
               low=0.0, high=neato.MAX_ANGULAR_RADPS),
-        Param('bump_stuck_s', BUMP_STUCK_S, 'improved: switches pressed this long through the '
+        Param('bump_stuck_s', BUMP_STUCK_S, 'switches pressed this long through the '
               'reflex are stuck: ignored until they release (0: never), s',
               low=0.0, high=60.0),
         Param('planner_margin_m', MARGIN_M, 'planner: paths keep the body plus at least this '
@@ -144,7 +147,7 @@ class ObstacleAvoid(Controller):
     def __init__(self, param_ns='~', overrides=None, **kwargs):
         super(ObstacleAvoid, self).__init__(param_ns, overrides, **kwargs)
         p = self.params
-        self.improved = p.method == IMPROVED
+        self.improved = p.method == FIELD
         self.planner = p.method == PLANNER
         self.field = field.PotentialField(
             attract_gain=p.attract_gain, attract_scale_m=p.attract_scale_m,
@@ -278,6 +281,8 @@ class ObstacleAvoid(Controller):
             return
         self._planned_msg = latest
         msg, seen_from, laser_pose = latest
+        if seen_from is None:           # the scan came before the first odometry message
+            seen_from = self.pose
         self.local.add_scan(seen_from, laser_pose, msg.ranges, msg.angle_min,
                             msg.angle_increment, msg.range_max, msg.range_min)
         self.local.replan(now_s, self.pose, self.goal_odom)
@@ -310,8 +315,8 @@ class ObstacleAvoid(Controller):
             self.grid_pub.publish(grid_message(self.local.grid, stamp))
 
     def obstacle_points(self, now_s):
-        """The obstacle points in base_link: the latest scan (baseline) or the memory (others)."""
-        if self.params.method == BASELINE:
+        """The obstacle points in base_link: the latest scan (field2017) or the memory (others)."""
+        if self.params.method == FIELD2017:
             return self.scan.xy
         return self.points_now(now_s, self.memory)
 

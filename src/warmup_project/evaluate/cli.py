@@ -1,13 +1,14 @@
 """evaluate: run a behaviour on hundreds of generated scenes in lockstep and summarise.
 
     rosrun warmup_project evaluate BEHAVIOUR [--family F] [--n 200] [--seed S] [--jobs 2]
-                                   [--out DIR] [--method M] [--scenes DIR]
+                                   [--out DIR] [--method M ...] [--scenes DIR]
 
 BEHAVIOUR is square, wall, person, obstacles or fsm; --family one of its families (or
 'all', the default). The scenes are drawn from --seed (scene i of family F is the same on
 any machine), written to DIR/scenes/ (each opens with `sim.launch world:=`), and run with
 the simulator's noise on, seed --seed. --method M adds a row of the behaviour run with
-its `method` param set to M (e.g. 'baseline', the original 2017 method). --scenes DIR
+its `method` param set to M (e.g. person's 'baseline', the original 2017 method); repeated, a
+row each (obstacles: --method field --method field2017). --scenes DIR
 runs the scenes found there (NAME.yaml with NAME.task.yaml) instead of drawing new ones.
 Writes DIR/summary.md, DIR/summary.json and DIR/failures/*.png; prints progress to stderr
 and the summary to stdout; --results FILE also puts the table into FILE (doc/results.md,
@@ -62,7 +63,8 @@ def parse_args(argv):
     parser.add_argument('--seed', type=int, default=1)
     parser.add_argument('--jobs', type=int, default=DEFAULT_JOBS)
     parser.add_argument('--out', default=None, help='default: artifacts/eval/BEHAVIOUR')
-    parser.add_argument('--method', default=None, help='also run with this method param')
+    parser.add_argument('--method', action='append', default=[],
+                        help='also run with this method param (repeat for more rows)')
     parser.add_argument('--scenes', default=None, help='run the scene files in this folder')
     parser.add_argument('--results', default=None,
                         help="also write the summary table into this results document's "
@@ -74,9 +76,12 @@ def parse_args(argv):
                                                           ', '.join(sorted(families))))
     if args.n < 1 or args.jobs < 1 or args.seed < 0:
         parser.error('--n and --jobs must be >= 1, --seed >= 0')
-    if args.method is not None and args.method not in methods(args.behaviour):
-        parser.error('--method %r: %s has %s' % (args.method, args.behaviour, ', '.join(
-            methods(args.behaviour)) or 'one method only'))
+    for method in args.method:
+        if method not in methods(args.behaviour):
+            parser.error('--method %r: %s has %s' % (method, args.behaviour, ', '.join(
+                methods(args.behaviour)) or 'one method only'))
+    if len(set(args.method)) < len(args.method):
+        parser.error('--method: each method once')
     if args.scenes is not None and not os.path.isdir(args.scenes):
         parser.error('--scenes %s: no such folder' % args.scenes)
     if args.out is None:
@@ -96,8 +101,7 @@ def jobs_for(args):
         for family in families:
             scene_jobs += [(args.behaviour, family, args.seed, i, scenes_dir, None)
                            for i in range(args.n)]
-    methods = [None] + ([args.method] if args.method else [])
-    return [(sj, m, args.seed) for m in methods for sj in scene_jobs]
+    return [(sj, m, args.seed) for m in [None] + args.method for sj in scene_jobs]
 
 
 def evaluate(args, stream=sys.stderr):

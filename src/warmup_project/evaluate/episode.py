@@ -12,7 +12,9 @@ The success criteria (CRITERIA) are the targets of the evaluator's issue:
              TRACK_REACH_M, never off them for longer than score.LOSS_S;
              in the band at the end of every pause)
   obstacles  within 0.2 m of the goal at the end by ground truth, no touch, min clearance
-             >= 0.05 m
+             >= 0.05 m, never 'unreachable'; in a scene with no way to the goal (family
+             unreachable): outcome 'unreachable', then standing still (under STILL_M over
+             the AFTER_DONE_S after it), no touch
   fsm        every press during PERSON_FOLLOW gives DRIVE_SQUARE then PERSON_FOLLOW again
 """
 import math
@@ -20,7 +22,7 @@ import time
 
 from warmup_project import score
 from warmup_project.geometry import to_parent
-from warmup_project.controllers.base import PREEMPTED
+from warmup_project.controllers.base import PREEMPTED, UNREACHABLE
 from warmup_project.controllers.drive_square import DriveSquare
 from warmup_project.controllers.obstacle_avoid import ObstacleAvoid
 from warmup_project.controllers.person_follow import PersonFollow
@@ -36,6 +38,7 @@ TRACK_M = 0.3                   # fast walkers: an estimate this near the person
 TRACK_REACH_M = 2.0             # ...judged while they are this near the robot (the follower's
                                 # window is 2 m deep: a walker who outruns it is out of reach)
 CLEARANCE_M = 0.05
+STILL_M = 0.02                  # an unreachable goal: the robot moves less than this after it
 PATH_PERIOD_S = 0.2             # the path kept for the picture
 AFTER_DONE_S = 1.0              # the world runs on this long after a behaviour ends
 CONTROLLERS = {'square': DriveSquare, 'wall': WallFollow, 'person': PersonFollow,
@@ -44,7 +47,8 @@ CONTROLLERS = {'square': DriveSquare, 'wall': WallFollow, 'person': PersonFollow
 
 def methods(behaviour):
     """The values of the behaviour's `method` param (() if its controller has none): person
-    and obstacles have 'baseline', the original 2017 method; wall has 'corners'."""
+    has 'baseline', the original 2017 method; obstacles 'field' and 'field2017' (the
+    original); wall has 'corners'."""
     for param in getattr(CONTROLLERS.get(behaviour), 'PARAMS', ()):
         if param.name == 'method':
             return tuple(param.choices)
@@ -103,6 +107,7 @@ def run_scene(scene, method=None, seed=0):
             raise ValueError('%s has no method %r' % (scene.behaviour, method))
         params['method'] = method
     recorder = _Recorder()
+    outcome = ended_s = None
     runner = Lockstep(world, sim_params={'seed': seed}, duration_s=scene.duration_s,
                       score_config=score_config(scene, world), events=_events(scene),
                       probes=[recorder], params={'~' + k: v for k, v in params.items()})
@@ -119,11 +124,12 @@ def run_scene(scene, method=None, seed=0):
         if scene.behaviour == 'person':
             recorder.watch = controller
         outcome = runner.run(controller.run)
+        ended_s = runner.now_s()
         if outcome != PREEMPTED:
             runner.advance_to(min(scene.duration_s, runner.now_s() + AFTER_DONE_S))
     wall_s = time.perf_counter() - start
     figures = runner.scorer.figures()
-    extra = {}
+    extra = {} if outcome is None else {'outcome': outcome, 'ended_s': round(ended_s, 3)}
     why = JUDGES[scene.behaviour](scene, figures, extra, runner, recorder)
     return {'name': scene.name, 'behaviour': scene.behaviour, 'family': scene.family,
             'method': method or 'default', 'seed': seed, 'success': not why, 'why': why,
@@ -212,6 +218,19 @@ def _pause_figures(scene, f, rec):
 
 def _judge_obstacles(scene, f, extra, runner, rec):
     why = _touch(f)
+    if scene.extra.get('unreachable'):
+        if extra.get('outcome') != UNREACHABLE:
+            why.append('no way to the goal, but it ended %s' % extra.get('outcome'))
+        else:
+            after = [p for p in rec.path if p[0] >= rec.path[-1][0] - AFTER_DONE_S + 1e-6]
+            moved = max(math.hypot(p[1] - after[0][1], p[2] - after[0][2]) for p in after)
+            extra['moved_after_m'] = round(moved, 3)
+            extra['reported_s'] = extra['ended_s']
+            if moved > STILL_M:
+                why.append('moved %.3f m after saying unreachable' % moved)
+        return why
+    if extra.get('outcome') == UNREACHABLE:
+        why.append("said 'unreachable' where a way exists")
     final = f['final_goal_distance_m']
     if final is None or final > GOAL_M:
         why.append('ended %s m from the goal' % final)

@@ -17,7 +17,7 @@ FIGURES = {
     'person': ('person_within_band_fraction', 'person_distance_m', 'person_losses',
                'min_person_distance_m', 'touches'),
     'obstacles': ('final_goal_distance_m', 'time_to_goal_s', 'path_length_m', 'path_ratio',
-                  'min_clearance_m', 'touches'),
+                  'min_clearance_m', 'touches', 'reported_s'),
     'fsm': ('cycles', 'transitions', 'touches'),
 }
 

@@ -152,7 +152,8 @@ class LocalGrid(object):
         Moves the window first if the robot has left its centre. Returns the number of beams
         that held a return. A non-finite pose or angle is ignored (returns 0). range_min_m
         is never below neato.MIN_VISIBLE_RANGE_M (a LaserScan's range_min says 0.02 m)."""
-        if not (np.all(np.isfinite(robot_pose_odom)) and math.isfinite(angle_min_rad)
+        if robot_pose_odom is None or laser_pose_base is None or not (
+                np.all(np.isfinite(robot_pose_odom)) and math.isfinite(angle_min_rad)
                 and math.isfinite(angle_increment_rad)):
             return 0
         self.follow(robot_pose_odom)

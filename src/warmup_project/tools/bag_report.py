@@ -4,15 +4,18 @@
                                                   [--scan-topic /scan|/stable_scan]
 
 Writes DIR/report.csv (one row per scan, columns COLUMNS), DIR/report.png (bag_report_plot:
-a map of the scans' points in odom with the robot's path, the wall fits by side and the
-person track by time; the estimates against time; the summary) and prints the summary. DIR
+the occupancy map of the recording as obstacle_avoid's planner builds it, with the scans'
+points in odom, the robot's path, the wall fits by side and the person track by time; the
+estimates against time; the summary) and prints the summary. DIR
 is checked before the bag is read, and the two files are written to a temporary folder
 inside DIR and moved into place together: a run that fails leaves the previous report whole
 (or none). Any error, of the bag or of DIR, is one line on stderr and exit status 2.
 
 The perception is the very code the nodes run: neato.scan_from_msg,
 perception.wall.WallFinder, perception.person.PersonTracker, perception.field.PotentialField,
-and neato.bump_from_msg for both bump types (neato_node/Bump of the 2017-2018 recordings,
+perception.occupancy.LocalGrid (every scan, as seen from the odometry pose of the moment; a
+window of MAP_SIZE_M square, centred at the first pose, that moves only when the robot nears
+its edge), and neato.bump_from_msg for both bump types (neato_node/Bump of the 2017-2018 recordings,
 std_msgs/Int8MultiArray of the Noetic robot).
 """
 import argparse
@@ -29,6 +32,7 @@ import numpy as np
 from warmup_project import neato
 from warmup_project.geometry import Pose2D, all_finite, yaw_from_quaternion
 from warmup_project.perception.field import PotentialField
+from warmup_project.perception.occupancy import LocalGrid
 from warmup_project.perception.person import PersonTracker
 from warmup_project.perception.wall import LEFT, RIGHT, SIDE_SECTORS, WallFinder
 from warmup_project.tools.bag_report_plot import PLOT_EVERY_N_SCANS, PLOT_RANGE_M, draw
@@ -38,6 +42,8 @@ COLUMNS = ('t', 'valid_beams', 'wall_side', 'wall_distance_m', 'wall_angle_rad',
 SCAN_TOPICS = ('/scan', '/stable_scan')
 BUMP_TOPIC, ODOM_TOPIC, TF_TOPIC, TF_STATIC_TOPIC = '/bump', '/odom', '/tf', '/tf_static'
 REPORT_FILES = ('report.csv', 'report.png')
+MAP_SIZE_M = 20.0               # the recording's occupancy map: this square, 0.05 m cells
+MAP_EDGE_M = 2.0                # ... moved only when the robot comes this near its edge
 
 
 class ReportError(Exception):
@@ -94,6 +100,7 @@ class Analysis(object):
         self.pose = None
         self.laser_pose = neato.LASER_POSE
         self.scan_errors = 0
+        self.map = None           # LocalGrid, from the first scan with a pose
 
     def on_bump(self, msg):
         try:
@@ -123,6 +130,11 @@ class Analysis(object):
         person = self.tracker.update(scan.xy, t, self.pose)
         if self.pose is not None:
             self.path.append((t, self.pose))
+            if self.map is None:
+                self.map = LocalGrid(size_m=MAP_SIZE_M, centre_xy=self.pose,
+                                     recentre_margin_m=MAP_SIZE_M / 2.0 - MAP_EDGE_M)
+            self.map.update(self.pose, self.laser_pose, msg.ranges, msg.angle_min,
+                            msg.angle_increment, msg.range_max, msg.range_min)
         if person:
             self.people.append((t, self.pose, (person.x_m, person.y_m)))
         force = self.field.repulsive(scan.xy)

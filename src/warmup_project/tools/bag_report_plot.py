@@ -2,12 +2,13 @@
 
     draw(analysis, 'report.png', title, summary_text)   # matplotlib (Agg), imported only then
 
-The map (left) holds every PLOT_EVERY_N_SCANS-th scan's points within PLOT_RANGE_M of the
+The map (left) holds the occupancy grid (bag_report.Analysis.map: occupied dark, free white,
+unknown grey, as obstacle_avoid's planner reads it), every PLOT_EVERY_N_SCANS-th scan's points within PLOT_RANGE_M of the
 robot and those scans' wall fits by side, the person estimates coloured by time and the
 robot's path, all in odom (in base_link, as seen from the robot, when the bag has no
 odometry); on the right, the wall distance and person range above the valid beams, against
 time, with the bump presses shaded; the summary text along the bottom. What is drawn is what
-bag_report.Analysis collected: its points, wall_lines, path, people and rows.
+bag_report.Analysis collected: its map, points, wall_lines, path, people and rows.
 """
 import math
 
@@ -19,6 +20,7 @@ from warmup_project.perception.wall import LEFT, RIGHT
 PLOT_EVERY_N_SCANS = 5          # the map draws every Nth scan
 PLOT_RANGE_M = 3.0              # and only points this near the robot
 WALL_COLOURS = {LEFT: 'tab:blue', RIGHT: 'tab:orange'}   # wall fits and distances by side
+MAP_SHADES = {'occupied': 0.15, 'unknown': 0.85, 'free': 1.0}   # the grid's grey levels
 
 
 def in_odom(pose, xy):
@@ -57,6 +59,9 @@ def draw_map(analysis, ax, fig):
 
     def usable(pose):
         return pose is not None or not have_odom
+    grid = getattr(analysis, 'map', None)
+    if have_odom and grid is not None:
+        draw_grid(ax, grid)
     clouds = [in_odom(pose, xy) for _, pose, xy in analysis.points if usable(pose)]
     if clouds:
         xy = np.vstack(clouds)
@@ -98,13 +103,29 @@ def draw_map(analysis, ax, fig):
         ax.set_ylim(-PLOT_RANGE_M, PLOT_RANGE_M)
     ax.set_xlabel('x in %s (m)' % frame)
     ax.set_ylabel('y in %s (m)' % frame)
-    ax.set_title('map in %s: points within %.0f m of the robot' % (frame, PLOT_RANGE_M)
-                 if have_odom else 'no /odom in the bag: seen from the robot (base_link)')
+    ax.set_title('map in %s: occupancy grid, points within %.0f m of the robot'
+                 % (frame, PLOT_RANGE_M) if have_odom else 'no /odom in the bag: seen from the robot (base_link)')
     ax.grid(True, alpha=0.3)
     # the map's key below the figure, beside the summary: on the map it would hide points
     handles, labels = ax.get_legend_handles_labels()
     fig.legend(handles, labels, loc='lower right', bbox_to_anchor=(0.97, 0.01), ncol=3,
                fontsize='small', title='map')
+
+
+def draw_grid(ax, grid):
+    """A LocalGrid as a grey image in odom, cropped to the cells it has seen."""
+    shade = np.full(grid.logodds.shape, MAP_SHADES['unknown'])
+    shade[grid.free()] = MAP_SHADES['free']
+    shade[grid.occupied()] = MAP_SHADES['occupied']
+    seen = np.argwhere(grid.free() | grid.occupied())
+    if not len(seen):
+        return
+    (i0, j0), (i1, j1) = seen.min(axis=0), seen.max(axis=0) + 1
+    corner = (grid.origin_cell + (i0, j0)) * grid.resolution_m
+    far = (grid.origin_cell + (i1, j1)) * grid.resolution_m
+    ax.imshow(shade[i0:i1, j0:j1].T, origin='lower', cmap='gray', vmin=0.0, vmax=1.0,
+              extent=(corner[0], far[0], corner[1], far[1]), interpolation='nearest', zorder=0)
+    ax.plot([], [], 's', color=str(MAP_SHADES['occupied']), label='occupancy map: occupied')
 
 
 def draw_time(analysis, dist, beams):

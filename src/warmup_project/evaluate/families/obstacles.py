@@ -10,6 +10,10 @@ Families:
   barn     grid worlds grown by a cellular automaton, as in the BARN benchmark
            (Perille et al., 2020), scaled to the Neato: CELL_M cells, the start on one
            side, the goal on the other
+  unreachable  no way to the goal, proven by the same search with the body alone (no
+           margin): the goal in a closed box, behind a doorway narrower than the robot, or
+           inside a round obstacle; a few round obstacles about. The behaviour must stop and
+           say so (outcome 'unreachable'), not wander (extra.unreachable in the task)
 The robot starts facing +x; goal_x, goal_y are in its start frame (obstacle_avoid's params).
 """
 import math
@@ -52,6 +56,13 @@ FILL = (0.30, 0.40)
 SMOOTH_STEPS = (2, 4)
 BIRTH, SURVIVE = 5, 3              # a cell fills with >= BIRTH filled neighbours, stays with >= SURVIVE
 BARN_CLEAR_CELLS = 3               # cells kept free round the start and the goal
+
+# unreachable (in a room of CLUTTER_ROOM)
+UNREACHABLE_KINDS = ('box', 'doorway', 'inside')
+SHUT_BOX_SIDE_M = (0.6, 1.2)        # the closed box round the goal
+NARROW_DOOR_M = (0.1, 0.3)          # a doorway the body (0.33 m across) cannot pass
+INSIDE_R_M = (0.3, 0.5)             # the round obstacle the goal is inside
+UNREACHABLE_ROUND = (0, 4)          # round obstacles about, of ROUND_R_M
 
 
 def _shortest(segments, obstacles, start, goal):
@@ -206,4 +217,49 @@ def _barn(rng, index):
     return redraw(draw, 'BARN field')
 
 
-FAMILIES = {'round': _round, 'clutter': _clutter, 'barn': _barn}
+def _unreachable(rng, index):
+    length, width = CLUTTER_ROOM
+    x0, x1, y0, y1 = -0.6, length - 0.6, -width / 2.0, width / 2.0
+
+    def draw():
+        kind = rng.choice(UNREACHABLE_KINDS)
+        walls, obstacles = [box(x0, y0, x1, y1)], []
+        goal = (rng.uniform(length - 2.5, x1 - 0.8), rng.uniform(y0 + 0.8, y1 - 0.8))
+        if kind == 'box':
+            w, h = rng.uniform(*SHUT_BOX_SIDE_M), rng.uniform(*SHUT_BOX_SIDE_M)
+            walls.append(box(goal[0] - w / 2.0, goal[1] - h / 2.0,
+                             goal[0] + w / 2.0, goal[1] + h / 2.0))
+        elif kind == 'doorway':
+            px = rng.uniform(1.5, goal[0] - 0.6)
+            door = rng.uniform(*NARROW_DOOR_M)
+            d0 = rng.uniform(y0 + 0.3, y1 - 0.3 - door)
+            walls += [[[px, y0], [px, d0]], [[px, d0 + door], [px, y1]]]
+        else:
+            obstacles.append((goal[0], goal[1], rng.uniform(*INSIDE_R_M)))
+        for _ in range(rng.randint(*UNREACHABLE_ROUND)):
+            r = rng.uniform(*ROUND_R_M)
+            o = (rng.uniform(0.8, x1 - 0.3), rng.uniform(y0 + 0.3, y1 - 0.3), r)
+            if math.hypot(o[0], o[1]) > r + ROBOT_R + GOAL_CLEAR_M and \
+                    math.hypot(o[0] - goal[0], o[1] - goal[1]) > r + 1.0:
+                obstacles.append(o)
+        segs = segments_of(walls)
+        if clearance((0.0, 0.0), segs, obstacles) < ROBOT_R + GOAL_CLEAR_M:
+            return None
+        body = FreeGrid(segs, obstacles, inflate_m=ROBOT_R, include=((0.0, 0.0), goal))
+        if body.shortest_path_m((0.0, 0.0), goal) is not None:
+            return None                     # it must be shut even to the bare body
+        world = {'robot': {'x': 0.0, 'y': 0.0, 'yaw': 0.0}, 'walls': walls}
+        if obstacles:
+            world['obstacles'] = obstacle_dicts(obstacles)
+        return Scene('obstacles_unreachable_%03d' % index, 'obstacles', 'unreachable', world,
+                     DURATION_S, params={'goal_x': goal[0], 'goal_y': goal[1]},
+                     score={'task': 'goal', 'goal_x': goal[0], 'goal_y': goal[1]},
+                     extra={'unreachable': True},
+                     comment='No way to the goal (%.2f, %.2f): %s. It must stop and say so.' % (
+                         goal[0], goal[1], {'box': 'the goal is in a closed box',
+                                            'doorway': 'the doorway is narrower than the robot',
+                                            'inside': 'the goal is inside an obstacle'}[kind]))
+    return redraw(draw, 'unreachable scene')
+
+
+FAMILIES = {'round': _round, 'clutter': _clutter, 'barn': _barn, 'unreachable': _unreachable}
