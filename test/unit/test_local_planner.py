@@ -124,3 +124,37 @@ def test_a_gap_too_narrow_for_the_safe_margin_is_taken_with_the_tight_one():
     narrow = LocalPlanner(margin_m=0.02, safe_margin_m=0.07)
     wall_with_gap(narrow, 1.0, -0.15, 0.15)         # narrower than the body: no way at all
     assert narrow.replan(0.0, ROBOT, (2.0, 0.0)) is None and narrow.margin_used_m is None
+
+
+def test_a_plan_keeps_to_the_way_being_driven_unless_another_is_clearly_cheaper():
+    # a post at (2, 0) between start and goal: two ways round it, one each side
+    def side_of(path):
+        return np.sign(np.mean(path[:, 1][np.abs(path[:, 0] - 2.0) < 0.2]))
+    local = LocalPlanner()
+    occupy(local, ring((2.0, 0.0), 0.3))
+    first = local.replan(0.0, ROBOT, (4.0, 0.0))
+    side = side_of(first)
+    # then a second post beside that way makes it a little dearer than the other one
+    occupy(local, [(2.0, side * 1.3)])
+    local.keeper.reset()
+    assert side_of(local.replan(0.2, ROBOT, (4.0, 0.0))) == -side       # from scratch: swaps
+    local.keeper.path_xy = first                     # driving the first way: keeps to it
+    assert side_of(local.replan(0.4, ROBOT, (4.0, 0.0))) == side
+
+
+def test_the_give_up_watch_fires_only_after_no_new_best_for_its_timeout():
+    from warmup_project.control.local_planner import GiveUpWatch
+    watch = GiveUpWatch(timeout_s=10.0, progress_m=0.3)
+    assert not watch.update(0.0, 3.0)
+    # swinging between two ways in, never 0.3 m nearer than the first try got
+    t, fired = 0.0, None
+    while fired is None and t < 60.0:
+        t += 0.5
+        if watch.update(t, 2.0 + 0.25 * math.sin(t)) and fired is None:
+            fired = t
+    assert fired is not None and 10.0 <= fired <= 22.0
+    # a long detour that gets nearer in the end keeps it quiet
+    watch = GiveUpWatch(timeout_s=15.0, progress_m=0.3)
+    distances = [3.0 + 0.1 * k for k in range(28)] + [5.8 - 0.2 * k for k in range(25)]
+    assert not any(watch.update(0.25 * k, d) for k, d in enumerate(distances))
+    assert not GiveUpWatch(timeout_s=0.0, progress_m=0.3).update(100.0, 1.0)

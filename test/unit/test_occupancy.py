@@ -184,3 +184,22 @@ def test_an_update_of_361_beams_is_fast():
     print('\nLocalGrid.update, 361 beams in a 6.5 x 5 m room, %dx%d cells: %.2f ms (%.2f ms CPU); '
           'distance transform %.2f ms CPU (numpy fallback %.2f ms CPU)'
           % (grid.n, grid.n, update_ms, update_cpu_ms, edt_ms, numpy_edt_ms))
+
+
+def test_rays_clear_nothing_past_the_clearing_range():
+    grid = LocalGrid()
+    near = scan_of_segments(AT_ORIGIN, [wall(3.02, -0.1, 0.1), wall(4.02, -2.0, 2.0)])
+    grid.update(AT_ORIGIN, NO_OFFSET, near, **ANGLES)
+    assert cell_value(grid, grid.occupied(), (3.02, 0.0))
+    # the post is gone, and rays pass where it stood, 3 m out: beyond 2.5 m they clear nothing
+    gone = scan_of_segments(AT_ORIGIN, [wall(4.02, -2.0, 2.0)])
+    for _ in range(10):
+        grid.update(AT_ORIGIN, NO_OFFSET, gone, **ANGLES)
+    assert cell_value(grid, grid.occupied(), (3.02, 0.0))
+    assert cell_value(grid, grid.free(), (2.02, 0.0))
+    assert occupancy.CLEAR_RANGE_M == 2.5
+    wide = LocalGrid(clear_range_m=10.0)
+    wide.update(AT_ORIGIN, NO_OFFSET, near, **ANGLES)
+    for _ in range(10):
+        wide.update(AT_ORIGIN, NO_OFFSET, gone, **ANGLES)
+    assert not cell_value(wide, wide.occupied(), (3.02, 0.0))

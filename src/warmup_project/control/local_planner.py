@@ -10,12 +10,12 @@ Pure numpy, no rospy. Poses are (x, y, yaw) in odom, paths (N, 2) odom points; m
 
 One plan (`replan`), over control.planner's cost grid (beside obstacles steps cost more; the
 body, inflated by a margin, never enters an occupied cell's inflation):
-  margin safe_margin_m (default 0.07 m) when a way that wide exists, else margin_m (0.02 m): the
-         tight margin alone put paths round a corner or a table leg with little more than it to
-         spare, and the evaluator fails a run that comes within 0.05 m of anything; the safe one
-         alone would shut the narrowest ways its scenes have (0.43 m, blurred by the grid's
-         cells). The safe try costs a components check when it fails (with scipy), so there is
-         still one A* search a plan;
+  margin safe_margin_m (default 0.07 m) when a way that wide exists, else halfway between the
+         two, else margin_m (0.02 m): the tight margin alone put paths round a corner or a
+         table leg with little more than it to spare, and the evaluator fails a run that comes
+         within 0.05 m of anything; the safe one alone would shut the narrowest ways its scenes
+         have (0.43 m, blurred by the grid's cells). A margin with no way costs a components
+         check (with scipy), so there is still about one A* search a plan;
   start  the robot's cell; when the grid puts it in a lethal cell (an obstacle's cell within
          the body radius: the laser's noise, or a contact the bump reflex is backing out of), the
          nearest cell that is not, within START_SNAP_M (else the plan fails);
@@ -27,7 +27,10 @@ body, inflated by a margin, never enters an occupied cell's inflation):
          start reaches the border (the robot shut in); the goal itself is judged once it is in
          the window;
   search control.planner.plan, first in the box round robot and goal grown by BOX_PAD_M
-         (1 m), then, if that box holds no way, over the whole window;
+         (1 m), then, if that box holds no way, over the whole window; over a cost grid in
+         which every cell more than CORRIDOR_M (0.25 m) from the path being driven costs the
+         keeper's switch factor more, so that a plan keeps to the way being driven, even past a
+         spot just seen blocked, unless another way is clearly cheaper;
   keep   control.planner.PathKeeper: a new plan replaces the current path only when that one is
          blocked, left behind, leads elsewhere or costs clearly more; a failed plan keeps a current
          path that is still free.
@@ -42,7 +45,12 @@ import numpy as np
 
 from warmup_project import neato
 from warmup_project.control import planner
-from warmup_project.perception.occupancy import LocalGrid
+from warmup_project.perception.occupancy import LocalGrid, distance_transform
+
+try:
+    from scipy import ndimage as _ndimage
+except ImportError:
+    _ndimage = None
 
 MARGIN_M = 0.02             # the body plus at least this keeps off what the grid holds. Small:
                             # the evaluator's scenes are passable for the body plus 0.05 m, and the
@@ -51,6 +59,27 @@ SAFE_MARGIN_M = 0.07        # ... and this where a way so wide exists: the evalu
                             # of clearance, with the grid's blur and the tracking error to spare
 START_SNAP_M = 0.15         # a start in a lethal cell moves to a free cell at most this far
 BOX_PAD_M = 1.0             # A* searches the box round robot and goal grown by this first
+CORRIDOR_M = 0.25           # cells this near the current path are the way being driven
+
+
+class GiveUpWatch(object):
+    """update(now_s, goal_distance_m) -> True once the robot has not come progress_m nearer the
+    goal than ever before for timeout_s (0: never). A robot that swings between two ways in
+    comes no nearer than on its first try; one that follows a long detour gets nearer in the end.
+    """
+
+    def __init__(self, timeout_s, progress_m):
+        self.timeout_s, self.progress_m = timeout_s, progress_m
+        self.reset()
+
+    def reset(self):
+        self.best_m = self.since_s = None
+
+    def update(self, now_s, goal_distance_m):
+        if self.since_s is None or now_s < self.since_s or \
+                goal_distance_m < self.best_m - self.progress_m:
+            self.best_m, self.since_s = goal_distance_m, now_s      # a new best (or a restart)
+        return self.timeout_s > 0.0 and now_s - self.since_s >= self.timeout_s
 
 
 class LocalPlanner(object):
@@ -100,20 +129,21 @@ class LocalPlanner(object):
     def replan(self, now_s, robot_pose, goal_xy):
         """Plan from robot_pose to goal_xy over the grid now; returns the path to drive.
 
-        With the safe margin first, then, only if that finds no way, the tight one; at most one
-        A* search either way (with scipy a goal cut off is told by a components check)."""
+        With the safe margin first, then, only if that finds no way, one halfway to the tight
+        one, then the tight one (with scipy a goal cut off is told by a components check, so a
+        margin with no way costs no search)."""
         grid = self.grid
         grid.follow(robot_pose)
         distance_m = grid.distance_to_occupied()
         goal_xy = np.asarray(goal_xy[:2], dtype=float)
         self.clipped = not grid.contains(goal_xy)
-        margins = (self.safe_margin_m, self.margin_m) if self.safe_margin_m > self.margin_m \
-            else (self.margin_m,)
+        margins = (self.safe_margin_m, 0.5 * (self.safe_margin_m + self.margin_m),
+                   self.margin_m) if self.safe_margin_m > self.margin_m else (self.margin_m,)
         for margin_m in margins:
             cost = planner.cost_grid(distance_m, neato.ROBOT_RADIUS_M + margin_m,
                                      clearance_weight=self.clearance_weight,
                                      prefer_m=self.prefer_m)
-            cells = self._plan(cost, robot_pose, goal_xy)
+            cells = self._plan(self._keep_to_the_way(cost), robot_pose, goal_xy)
             if cells is not None:
                 break
         self.margin_used_m = margin_m if cells is not None else None
@@ -135,6 +165,31 @@ class LocalPlanner(object):
         self.path_xy = self.keeper.choose(candidate, cost, grid.world_to_cell, robot_pose)
         return self.path_xy
 
+    def _keep_to_the_way(self, cost):
+        """The cost grid with every passable cell more than CORRIDOR_M from the current path
+        dearer by the keeper's switch factor, so that a plan keeps to the way being driven
+        unless another is clearly cheaper: also the plan that replaces a path just blocked, which
+        else took the cheapest way of all, often one the grid had not yet seen shut, and the
+        robot swung between two ways round a block until it gave up."""
+        path = self.keeper.path_xy
+        if path is None or len(path) < 2:
+            return cost
+        cells = np.asarray(self.grid.world_to_cell(path)).reshape(-1, 2)
+        cells = cells[self.grid.in_bounds(cells)]
+        if not len(cells):
+            return cost
+        near = np.zeros(cost.shape, dtype=bool)
+        near[cells[:, 0], cells[:, 1]] = True
+        reach = int(math.ceil(CORRIDOR_M / self.grid.resolution_m))
+        if _ndimage is not None:
+            near = _ndimage.binary_dilation(near, iterations=reach)
+        else:
+            near = distance_transform(near) <= reach
+        out = np.array(cost, dtype=float)
+        far = ~near & (out < planner.INFLATED_COST)
+        out[far] *= 1.0 / (1.0 - self.keeper.switch_factor)
+        return out
+
     def _plan(self, cost, robot_pose, goal_xy):
         start = self._start_cell(cost, self.grid.world_to_cell(robot_pose[:2]))
         if start is None:
@@ -145,6 +200,14 @@ class LocalPlanner(object):
         pad = None if self.box_pad_m is None else int(math.ceil(self.box_pad_m /
                                                                 self.grid.resolution_m))
         return planner.plan(cost, start, goal, pad)
+
+    def clearance_m(self, robot_xy):
+        """Metres from the body's edge at robot_xy to the grid's nearest occupied cell (inf
+        off the window or with nothing occupied; may be negative)."""
+        cell = self.grid.world_to_cell(robot_xy[:2])
+        if not self.grid.in_bounds(cell):
+            return math.inf
+        return float(self.grid.distance_to_occupied()[cell[0], cell[1]]) - neato.ROBOT_RADIUS_M
 
     def no_path_s(self, now_s):
         """Seconds since the first of the plans that have all failed since; 0.0 after a success."""

@@ -38,7 +38,7 @@ no bounds checks.
 `PathKeeper.choose`: the path to drive. A new plan replaces the current path only when the
 current one is blocked (a point past its start is impassable now), the robot has strayed more
 than rejoin_m (default 0.3 m) from it, the goal has moved (ends over same_goal_m, 0.1 m, apart),
-or the new one is cheaper by switch_factor (default 15 %). Otherwise the robot would swap ways
+or the new one is cheaper by switch_factor (default 25 %). Otherwise the robot would swap ways
 round an obstacle whenever the noise in a scan made the other one a little cheaper.
 """
 import heapq
@@ -56,7 +56,7 @@ except ImportError:
 INFLATED_COST = 1000.0          # the inflated ring: impassable, except to leave it
 CLEARANCE_WEIGHT = 3.0
 PREFER_M = 0.6
-SWITCH_FACTOR = 0.15
+SWITCH_FACTOR = 0.25
 REJOIN_M = 0.3
 SAME_GOAL_M = 0.1
 SQRT2 = math.sqrt(2.0)

@@ -12,7 +12,10 @@ better or the old one is blocked. Paths keep the body ~planner_safe_margin_m off
 holds where a way so wide exists, else ~planner_margin_m. Pure pursuit (control/pursuit.py,
 ~lookahead_m) drives along the path, at up to ~cruise_mps. With no path at all the robot stands
 still; when every plan has failed for ~unreachable_s (the goal enclosed, or in an obstacle's
-inflation) it logs why, stops, and step() returns 'unreachable'.
+inflation), or the robot has not once come GIVE_UP_PROGRESS_M nearer the goal than ever before
+in ~give_up_s (each way the grid offered, through what it had not seen, closed as it was seen),
+it logs why,
+stops, and step() returns 'unreachable'.
 
 'field': the obstacle points of the last ~memory_s of scans and the goal, in base_link, go
 through perception.field (attraction + repulsion, the dead-ahead steering onto a free corridor
@@ -32,6 +35,8 @@ the pursued point (yellow). With 'planner' also, for rviz: obstacle_avoid/grid
 at every plan).
 """
 
+import math
+
 import numpy as np
 import rospy
 from geometry_msgs.msg import PoseStamped
@@ -45,7 +50,8 @@ from warmup_project.control.clearance import BACKOFF_REAR_MARGIN_M, rear_clearan
 from warmup_project.control.field_law import (
     APPROACH_M, CRUISE_MPS, MAX_TURN_RADPS, SLOW_CLEARANCE_M, STOP_CLEARANCE_M, TURN_GAIN,
     FieldLaw)
-from warmup_project.control.local_planner import MARGIN_M, SAFE_MARGIN_M, LocalPlanner
+from warmup_project.control.local_planner import (
+    MARGIN_M, SAFE_MARGIN_M, GiveUpWatch, LocalPlanner)
 from warmup_project.control.pursuit import PurePursuit
 from warmup_project.controllers.base import DONE, UNREACHABLE, WARN_PERIOD_S, Controller
 from warmup_project.geometry import distance, to_local, to_parent
@@ -68,12 +74,29 @@ LOOKAHEAD_MARKER_M = 0.1
 # planner: no way to the goal in every plan for this long (some 15 scans) is unreachable; one
 # noisy scan (a beam through a gap's edge, a person passing) must not end the run
 UNREACHABLE_S = 3.0
+# planner: GIVE_UP_PROGRESS_M nearer the goal than ever before not once in ~give_up_s is
+# unreachable too (control/local_planner.GiveUpWatch):
+# the grid is optimistic about what it has not seen, so behind a wall it cannot see (a dark
+# one, or one the laser is too near) each way it offers closes only when driven to, and a goal
+# shut in among such walls was tried way after way for the whole run (as move_base aborts
+# after its recoveries fail)
+GIVE_UP_S = 60.0
+GIVE_UP_PROGRESS_M = 0.3
 GRID_PERIOD_S = 1.0            # the grid to rviz at most this often (25,600 cells a message)
 GRID_OCCUPIED, GRID_FREE, GRID_UNKNOWN = 100, 0, -1     # OccupancyGrid's values
 # planner: pure pursuit's lookahead. Shorter than pursuit.LOOKAHEAD_M (0.4 m): a lookahead cuts
 # a path's bends by about its length squared over twice the radius, and in the evaluator's
 # scenes a bend often passes a corner with 0.05-0.1 m to spare
 PURSUIT_LOOKAHEAD_M = 0.3
+# planner: in a tight spot (the grid's nearest occupied cell less than this beyond the body)
+# pure pursuit looks TIGHT_LOOKAHEAD_M ahead, at up to TIGHT_SPEED_FRACTION of ~cruise_mps: a
+# lookahead of 0.3 m cut the bend after a gap between table legs by 3 cm, and the scenes'
+# narrowest ways leave 5 cm; and it turns on the spot until the path is within
+# TIGHT_TURN_IN_PLACE_RAD of its heading (an arc begun at 60 degrees swung it 4 cm into a wall)
+TIGHT_CLEARANCE_M = 0.12
+TIGHT_LOOKAHEAD_M = 0.15
+TIGHT_SPEED_FRACTION = 0.6
+TIGHT_TURN_IN_PLACE_RAD = math.radians(25.0)
 NO_PATH, PURSUIT = 'no path', 'pursuit'
 
 
@@ -142,6 +165,8 @@ class ObstacleAvoid(Controller):
               'of the path this far ahead, m', low=0.1, high=2.0),
         Param('unreachable_s', UNREACHABLE_S, "planner: no way to the goal for this long: stop, "
               "outcome 'unreachable', s", low=0.5, high=60.0),
+        Param('give_up_s', GIVE_UP_S, "planner: not 0.3 m nearer the goal than ever before for "
+              "this long: stop, outcome 'unreachable' (0: never), s", low=0.0, high=3600.0),
     )
 
     def __init__(self, param_ns='~', overrides=None, **kwargs):
@@ -164,12 +189,18 @@ class ObstacleAvoid(Controller):
         self.reflex = BumpReaction(p.backoff_s, p.backoff_mps, p.bump_turn_s, p.bump_turn_radps,
                                    p.bump_stuck_s)
         self.memory = ScanMemory(p.memory_s)
-        self.local = self.pursuit = None
+        self.give_up = GiveUpWatch(p.give_up_s, GIVE_UP_PROGRESS_M)
+        self.local = self.pursuit = self.tight_pursuit = self.pursuing = None
         self.grid_pub = self.path_pub = None
         if self.planner:
             self.local = LocalPlanner(p.planner_margin_m, p.planner_safe_margin_m)
             self.pursuit = PurePursuit(lookahead_m=p.lookahead_m, max_linear_mps=p.cruise_mps,
                                        max_angular_radps=p.max_turn_radps)
+            self.tight_pursuit = PurePursuit(
+                lookahead_m=min(TIGHT_LOOKAHEAD_M, p.lookahead_m),
+                max_linear_mps=TIGHT_SPEED_FRACTION * p.cruise_mps,
+                max_angular_radps=p.max_turn_radps, turn_in_place_rad=TIGHT_TURN_IN_PLACE_RAD)
+            self.pursuing = self.pursuit            # the one that drove the last step
             self.grid_pub = self.io.publisher(self.NAME + '/grid', OccupancyGrid)
             self.path_pub = self.io.publisher(self.NAME + '/path', Path)
         self.goal_odom = None
@@ -180,6 +211,7 @@ class ObstacleAvoid(Controller):
         super(ObstacleAvoid, self).reset()
         self.goal_odom = None        # fixed again at the next odometry message
         self.navigator.reset()
+        self.give_up.reset()
         self.reflex.reset()
         self.memory.reset()
         self._bump_latched = None
@@ -232,6 +264,14 @@ class ObstacleAvoid(Controller):
                 rospy.logwarn('%s: no way to the goal (%.2f, %.2f) in odom: every plan for %.1f '
                               's found none (enclosed, or in an obstacle\'s inflation); stopped'
                               % (self.NAME, self.goal_odom[0], self.goal_odom[1], no_path_s))
+                return UNREACHABLE
+            if self.give_up.update(now_s, goal_dist):
+                self.mode = UNREACHABLE
+                rospy.logwarn('%s: no way to the goal (%.2f, %.2f) in odom found: %.1f s without '
+                              'coming %.1f m nearer to it than before, every way the grid '
+                              'offered closed as it was seen; stopped' % (self.NAME, self.goal_odom[0],
+                                                        self.goal_odom[1], self.params.give_up_s,
+                                                        GIVE_UP_PROGRESS_M))
                 return UNREACHABLE
         if self.improved or self.planner:
             cmd = self.bump_reflex(now_s, points)
@@ -302,7 +342,9 @@ class ObstacleAvoid(Controller):
             self.mode = NO_PATH
             return 0.0, 0.0
         self.mode = PURSUIT
-        return self.pursuit.compute(path, self.pose)
+        tight = self.local.clearance_m(self.pose) < TIGHT_CLEARANCE_M
+        self.pursuing = self.tight_pursuit if tight else self.pursuit
+        return self.pursuing.compute(path, self.pose)
 
     def publish_plan(self, now_s):
         """The path at every plan and the grid at most every GRID_PERIOD_S, for rviz."""
@@ -326,9 +368,9 @@ class ObstacleAvoid(Controller):
             out.append(markers.sphere(self.NAME, 0, neato.ODOM_FRAME, self.goal_odom, 'green',
                                       GOAL_MARKER_M))
         if self.planner:            # the pursued point (the path itself is on .../path)
-            if self.pursuit.lookahead_xy is not None:
+            if self.pursuing.lookahead_xy is not None:
                 out.append(markers.sphere(self.NAME, 5, neato.ODOM_FRAME,
-                                          self.pursuit.lookahead_xy, 'yellow',
+                                          self.pursuing.lookahead_xy, 'yellow',
                                           LOOKAHEAD_MARKER_M))
             else:
                 out.append(markers.delete(self.NAME, 5, neato.ODOM_FRAME))

@@ -16,8 +16,11 @@ memory is bounded (160 x 160 cells by default) and a cell index is only valid un
 update: keep paths in odom, and look their cells up again.
 
 Each cell holds the log-odds of being occupied (0: unknown). For each beam with a return:
-  the cells along the ray from the laser, up to half a cell short of the return, are seen free:
-  miss_logodds (default -0.4) is added, once per scan however many rays cross the cell;
+  the cells along the ray from the laser, up to half a cell short of the return and no further
+  than clear_range_m (default 2.5 m), are seen free: miss_logodds (default -0.4) is added, once
+  per scan however many rays cross the cell (far rays clear nothing: a 1 degree beam is wider
+  than a cell beyond 3 m, and from afar it grazes the edges of what it passes, so a gap seen
+  shut from near by wore open again from across the room);
   the cell of the return is seen occupied: hit_logodds (default +0.85) is added, and a cell hit
   in this scan is not also cleared by it (a ray grazing a wall crosses its neighbours' cells);
 and the values are clamped to [min_logodds, max_logodds] (default [-2.0, 2.3]) so that a cell
@@ -62,6 +65,7 @@ OCCUPIED_LOGODDS = 0.5
 FREE_LOGODDS = -0.3
 RAY_STEP_CELLS = 0.5            # two samples a cell: only cells a ray clips at a corner are missed
 FREE_SHORT_CELLS = 0.5          # free space stops this far short of the return
+CLEAR_RANGE_M = 2.5             # ... and this far from the laser
 EDGE_EPS = 1e-6                 # rays stop this fraction short of the window's edge
 
 
@@ -76,7 +80,7 @@ class LocalGrid(object):
                  recentre_margin_m=RECENTRE_MARGIN_M, centre_xy=(0.0, 0.0),
                  hit_logodds=HIT_LOGODDS, miss_logodds=MISS_LOGODDS, min_logodds=MIN_LOGODDS,
                  max_logodds=MAX_LOGODDS, occupied_logodds=OCCUPIED_LOGODDS,
-                 free_logodds=FREE_LOGODDS):
+                 free_logodds=FREE_LOGODDS, clear_range_m=CLEAR_RANGE_M):
         if not resolution_m > 0.0 or not size_m >= 2.0 * resolution_m:
             raise ValueError('need resolution_m > 0 and size_m >= 2 cells, got %r, %r'
                              % (resolution_m, size_m))
@@ -88,6 +92,7 @@ class LocalGrid(object):
         self.hit_logodds, self.miss_logodds = hit_logodds, miss_logodds
         self.min_logodds, self.max_logodds = min_logodds, max_logodds
         self.occupied_logodds, self.free_logodds = occupied_logodds, free_logodds
+        self.clear_range_m = clear_range_m
         self.logodds = np.zeros((self.n, self.n))
         self.origin_cell = self._origin_for(centre_xy)
         self._distance = None
@@ -173,7 +178,8 @@ class LocalGrid(object):
         reach = r / res
         hit = self._mark(ox + reach * cos_a, oy + reach * sin_a)
         if 0.0 <= ox < self.n and 0.0 <= oy < self.n:
-            free = self._trace(ox, oy, cos_a, sin_a, reach - FREE_SHORT_CELLS)
+            free = self._trace(ox, oy, cos_a, sin_a, np.minimum(
+                reach - FREE_SHORT_CELLS, self.clear_range_m / res))
         else:                                           # the laser is off the window
             free = np.zeros_like(hit)
         free &= ~hit

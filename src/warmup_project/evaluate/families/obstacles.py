@@ -28,6 +28,7 @@ from warmup_project.evaluate.scene import Scene
 PASS_MARGIN_M = 0.05
 GOAL_CLEAR_M = 0.4          # no obstacle surface within this of the start or the goal
 DURATION_S = 90.0
+UNREACHABLE_DURATION_S = 150.0      # the grid learns that there is no way only by looking
 
 # round
 ROUND_GOAL_X_M = (3.0, 4.5)
@@ -252,7 +253,7 @@ def _unreachable(rng, index):
         if obstacles:
             world['obstacles'] = obstacle_dicts(obstacles)
         return Scene('obstacles_unreachable_%03d' % index, 'obstacles', 'unreachable', world,
-                     DURATION_S, params={'goal_x': goal[0], 'goal_y': goal[1]},
+                     UNREACHABLE_DURATION_S, params={'goal_x': goal[0], 'goal_y': goal[1]},
                      score={'task': 'goal', 'goal_x': goal[0], 'goal_y': goal[1]},
                      extra={'unreachable': True},
                      comment='No way to the goal (%.2f, %.2f): %s. It must stop and say so.' % (
