@@ -358,7 +358,8 @@ def bench_lockstep():
 def bench_control():
     from warmup_project.evaluate.episode import CONTROLLERS, methods, run_scene
     from warmup_project.evaluate.families import FAMILIES, generate
-    lines = ['| behaviour | method | steps | step median ms | step p99 ms |', '|---|---|---|---|---|']
+    lines = ['| behaviour | method | steps | step median ms | step p99 ms |',
+             '|---|---|---|---|---|']
     for behaviour, cls in sorted(CONTROLLERS.items()):
         scenes = [s for family in sorted(FAMILIES[behaviour])
                   for s in generate(behaviour, family, 1, CONTROL_SCENES)]

@@ -459,3 +459,24 @@ def test_a_missing_reference_is_one_line_and_exit_2(bag_path, tmp_path, capsys):
                             str(tmp_path / 'none.csv')]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and 'none.csv' in err[0]
+
+
+def test_a_second_robots_odometry_on_the_same_topic_is_dropped_and_the_map_is_drawn():
+    def odom(x, y, child='base_link'):
+        msg = Odometry()
+        msg.header.frame_id, msg.child_frame_id = 'odom', child
+        msg.pose.pose.position.x, msg.pose.pose.position.y = x, y
+        msg.pose.pose.orientation.w = 1.0
+        return msg
+    a = bag_report.Analysis()
+    scan = LaserScan(angle_min=0.0, angle_max=2.0 * math.pi, angle_increment=math.pi / 180.0,
+                     range_min=0.02, range_max=5.0, ranges=[1.5] * 361)
+    scan.header.frame_id = neato.LASER_FRAME
+    for k in range(50):                      # ours drives along x; another robot sits at (7, 3)
+        t = 0.1 * k
+        a.on_odom(odom(0.02 * k, 0.0), t)
+        a.on_odom(odom(7.0, 3.0), t + 0.05)
+        a.on_scan(t + 0.06, scan)
+    assert a.pose.x == pytest.approx(0.98) and a.pose.y == 0.0
+    assert all(abs(p.y) < 1e-9 for _, p in a.path)
+    assert a.map is not None and a.map.occupied().sum() > 100

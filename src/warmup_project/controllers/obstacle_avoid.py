@@ -269,9 +269,9 @@ class ObstacleAvoid(Controller):
                 self.mode = UNREACHABLE
                 rospy.logwarn('%s: no way to the goal (%.2f, %.2f) in odom found: %.1f s without '
                               'coming %.1f m nearer to it than before, every way the grid '
-                              'offered closed as it was seen; stopped' % (self.NAME, self.goal_odom[0],
-                                                        self.goal_odom[1], self.params.give_up_s,
-                                                        GIVE_UP_PROGRESS_M))
+                              'offered closed as it was seen; stopped'
+                              % (self.NAME, self.goal_odom[0], self.goal_odom[1],
+                                 self.params.give_up_s, GIVE_UP_PROGRESS_M))
                 return UNREACHABLE
         if self.improved or self.planner:
             cmd = self.bump_reflex(now_s, points)

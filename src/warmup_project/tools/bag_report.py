@@ -15,8 +15,8 @@ The perception is the very code the nodes run: neato.scan_from_msg,
 perception.wall.WallFinder, perception.person.PersonTracker, perception.field.PotentialField,
 perception.occupancy.LocalGrid (every scan, as seen from the odometry pose of the moment; a
 window of MAP_SIZE_M square, centred at the first pose, that moves only when the robot nears
-its edge), and neato.bump_from_msg for both bump types (neato_node/Bump of the 2017-2018 recordings,
-std_msgs/Int8MultiArray of the Noetic robot).
+its edge), and neato.bump_from_msg for both bump types (neato_node/Bump of the 2017-2018
+recordings, std_msgs/Int8MultiArray of the Noetic robot).
 """
 import argparse
 import csv
@@ -33,6 +33,7 @@ from warmup_project import neato
 from warmup_project.geometry import Pose2D, all_finite, yaw_from_quaternion
 from warmup_project.perception.field import PotentialField
 from warmup_project.perception.occupancy import LocalGrid
+from warmup_project.perception.odometry import OdomSourceFilter
 from warmup_project.perception.person import PersonTracker
 from warmup_project.perception.wall import LEFT, RIGHT, SIDE_SECTORS, WallFinder
 from warmup_project.tools.bag_report_plot import PLOT_EVERY_N_SCANS, PLOT_RANGE_M, draw
@@ -101,6 +102,7 @@ class Analysis(object):
         self.laser_pose = neato.LASER_POSE
         self.scan_errors = 0
         self.map = None           # LocalGrid, from the first scan with a pose
+        self.odom_source = OdomSourceFilter()
 
     def on_bump(self, msg):
         try:
@@ -111,10 +113,16 @@ class Analysis(object):
             self.bump_presses += 1
         self.bump = bump
 
-    def on_odom(self, msg):
+    def on_odom(self, msg, t=None):
+        """The robot's pose, from its own /odom only: a second robot's on the same topic (some
+        recordings carry one) is dropped by perception.odometry.OdomSourceFilter, as the
+        controllers drop it. t: the bag time of the message (its stamp when None)."""
         p, q = msg.pose.pose.position, msg.pose.pose.orientation
         yaw = yaw_from_quaternion(q.x, q.y, q.z, q.w)
-        if all_finite(p.x, p.y, yaw):
+        if t is None:
+            t = msg.header.stamp.to_sec()
+        if all_finite(p.x, p.y, yaw) and self.odom_source.accept(
+                t, (p.x, p.y, yaw), msg.child_frame_id, msg.header.frame_id):
             self.pose = Pose2D(p.x, p.y, yaw)
 
     def on_tf(self, msg):
@@ -219,7 +227,7 @@ def analyse_bag(path, scan_topic=None):
             elif topic == BUMP_TOPIC:
                 a.on_bump(msg)
             elif topic == ODOM_TOPIC:
-                a.on_odom(msg)
+                a.on_odom(msg, stamp.to_sec() - start)
             else:
                 a.on_tf(msg)
     return a, scan_topic

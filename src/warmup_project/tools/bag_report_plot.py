@@ -3,10 +3,10 @@
     draw(analysis, 'report.png', title, summary_text)   # matplotlib (Agg), imported only then
 
 The map (left) holds the occupancy grid (bag_report.Analysis.map: occupied dark, free white,
-unknown grey, as obstacle_avoid's planner reads it), every PLOT_EVERY_N_SCANS-th scan's points within PLOT_RANGE_M of the
-robot and those scans' wall fits by side, the person estimates coloured by time and the
-robot's path, all in odom (in base_link, as seen from the robot, when the bag has no
-odometry); on the right, the wall distance and person range above the valid beams, against
+unknown grey, as obstacle_avoid's planner reads it), every PLOT_EVERY_N_SCANS-th scan's points
+within PLOT_RANGE_M of the robot and those scans' wall fits by side, the person estimates
+coloured by time and the robot's path, all in odom (in base_link, as seen from the robot, when
+the bag has no odometry); on the right, the wall distance and person range above the valid beams, against
 time, with the bump presses shaded; the summary text along the bottom. What is drawn is what
 bag_report.Analysis collected: its map, points, wall_lines, path, people and rows.
 """
@@ -104,7 +104,8 @@ def draw_map(analysis, ax, fig):
     ax.set_xlabel('x in %s (m)' % frame)
     ax.set_ylabel('y in %s (m)' % frame)
     ax.set_title('map in %s: occupancy grid, points within %.0f m of the robot'
-                 % (frame, PLOT_RANGE_M) if have_odom else 'no /odom in the bag: seen from the robot (base_link)')
+                 % (frame, PLOT_RANGE_M) if have_odom
+                 else 'no /odom in the bag: seen from the robot (base_link)')
     ax.grid(True, alpha=0.3)
     # the map's key below the figure, beside the summary: on the map it would hide points
     handles, labels = ax.get_legend_handles_labels()
