@@ -158,3 +158,16 @@ def test_the_give_up_watch_fires_only_after_no_new_best_for_its_timeout():
     distances = [3.0 + 0.1 * k for k in range(28)] + [5.8 - 0.2 * k for k in range(25)]
     assert not any(watch.update(0.25 * k, d) for k, d in enumerate(distances))
     assert not GiveUpWatch(timeout_s=0.0, progress_m=0.3).update(100.0, 1.0)
+
+
+def test_a_path_kept_from_a_sub_goal_goes_on_to_the_goal_once_it_is_in_the_window():
+    local = LocalPlanner()
+    grid = local.grid
+    edge_x = float(grid.cell_to_world((grid.n - 1, 0))[0])
+    goal = (edge_x + 0.5 * grid.resolution_m + 0.01, 0.01)       # just outside the window
+    first = local.replan(0.0, ROBOT, goal)
+    assert local.clipped and np.hypot(*(first[-1] - goal)) > 0.02
+    robot = (1.5, 0.0, 0.0)                                      # the window has moved on
+    path = local.replan(0.2, robot, goal)
+    assert not local.clipped
+    assert path[-1] == pytest.approx(goal)                       # not the old border cell

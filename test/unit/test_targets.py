@@ -17,7 +17,7 @@ import yaml
 
 from warmup_project.evaluate.episode import run_scene
 from warmup_project.evaluate.families import generate
-from warmup_project.evaluate.scene import Scene
+from warmup_project.evaluate.scene import Scene, load_scene
 from warmup_project.world import resolve_world_path
 
 TEST_SEED = 11
@@ -125,3 +125,16 @@ def test_the_state_machine_completes_every_cycle():
     results = run_all([(s, TEST_SEED) for s in generate('fsm', 'bumps', TEST_SEED, 3)])
     assert share(results) == 1.0, report(results)
     assert sum(r['extra']['cycles'] for r in results) >= len(results)
+
+
+REGRESSION = os.path.join(ROOT, 'test', 'data', 'regression')
+REGRESSION_SEED = 2         # the noise seed each of them failed with (their README)
+
+
+def test_the_regression_scenes_succeed():
+    names = sorted(f for f in os.listdir(REGRESSION)
+                   if f.endswith('.yaml') and not f.endswith('.task.yaml'))
+    assert names
+    results = run_all([(load_scene(os.path.join(REGRESSION, n)), REGRESSION_SEED)
+                       for n in names])
+    assert share(results) == 1.0, report(results)

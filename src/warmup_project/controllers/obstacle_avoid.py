@@ -9,13 +9,15 @@ a local occupancy grid in odom (8 m square round the robot, through the laser po
 was read with), and once a scan A* plans from the robot to the goal over it (to the window's
 border nearest the goal when the goal lies outside), the path kept unless a new one is clearly
 better or the old one is blocked. Paths keep the body ~planner_safe_margin_m off what the grid
-holds where a way so wide exists, else ~planner_margin_m. Pure pursuit (control/pursuit.py,
-~lookahead_m) drives along the path, at up to ~cruise_mps. With no path at all the robot stands
-still; when every plan has failed for ~unreachable_s (the goal enclosed, or in an obstacle's
-inflation), or the robot has not once come GIVE_UP_PROGRESS_M nearer the goal than ever before
-in ~give_up_s (each way the grid offered, through what it had not seen, closed as it was seen),
-it logs why,
-stops, and step() returns 'unreachable'.
+holds where a way so wide exists, else ~planner_margin_m. With ~scan_match each scan is first
+matched to the grid so far (perception/scan_match.py), and the odometry pose corrected by that
+match is the one the grid, the plan, the pursuit and the goal's distance use: a long detour
+drifts odometry by 0.1 to 0.2 m, the grid remembers where things were. Pure pursuit
+(control/pursuit.py, ~lookahead_m) drives along the path, at up to ~cruise_mps. With no path
+at all the robot stands still; when every plan has failed for ~unreachable_s (the goal
+enclosed, or in an obstacle's inflation), or the robot has not once come GIVE_UP_PROGRESS_M
+nearer the goal than ever before in ~give_up_s (each way the grid offered, through what it had
+not seen, closed as it was seen), it logs why, stops, and step() returns 'unreachable'.
 
 'field': the obstacle points of the last ~memory_s of scans and the goal, in base_link, go
 through perception.field (attraction + repulsion, the dead-ahead steering onto a free corridor
@@ -54,9 +56,10 @@ from warmup_project.control.local_planner import (
     MARGIN_M, SAFE_MARGIN_M, GiveUpWatch, LocalPlanner)
 from warmup_project.control.pursuit import PurePursuit
 from warmup_project.controllers.base import DONE, UNREACHABLE, WARN_PERIOD_S, Controller
-from warmup_project.geometry import distance, to_local, to_parent
+from warmup_project.geometry import compose, distance, inverse, to_local, to_parent
 from warmup_project.params import Param
 from warmup_project.perception import field
+from warmup_project.perception.scan_match import ScanMatcher
 from warmup_project.perception.scan_memory import MEMORY_S, ScanMemory
 
 # the methods: the original 2017 potential field, today's navigator on the field, the planner
@@ -165,6 +168,8 @@ class ObstacleAvoid(Controller):
               'of the path this far ahead, m', low=0.1, high=2.0),
         Param('unreachable_s', UNREACHABLE_S, "planner: no way to the goal for this long: stop, "
               "outcome 'unreachable', s", low=0.5, high=60.0),
+        Param('scan_match', True, 'planner: correct odometry by matching each scan to the '
+              'grid (perception/scan_match.py); false: odometry alone'),
         Param('give_up_s', GIVE_UP_S, "planner: not 0.3 m nearer the goal than ever before for "
               "this long: stop, outcome 'unreachable' (0: never), s", low=0.0, high=3600.0),
     )
@@ -190,10 +195,11 @@ class ObstacleAvoid(Controller):
                                    p.bump_stuck_s)
         self.memory = ScanMemory(p.memory_s)
         self.give_up = GiveUpWatch(p.give_up_s, GIVE_UP_PROGRESS_M)
-        self.local = self.pursuit = self.tight_pursuit = self.pursuing = None
+        self.local = self.pursuit = self.tight_pursuit = self.pursuing = self.matcher = None
         self.grid_pub = self.path_pub = None
         if self.planner:
             self.local = LocalPlanner(p.planner_margin_m, p.planner_safe_margin_m)
+            self.matcher = ScanMatcher() if p.scan_match else None
             self.pursuit = PurePursuit(lookahead_m=p.lookahead_m, max_linear_mps=p.cruise_mps,
                                        max_angular_radps=p.max_turn_radps)
             self.tight_pursuit = PurePursuit(
@@ -220,7 +226,9 @@ class ObstacleAvoid(Controller):
         self.goal_local = None
         if self.local is not None:
             self.local.reset()
-        self._scan_msg = None           # planner: (the latest scan read, its pose, its laser's)
+        self.correction = (0.0, 0.0, 0.0)   # planner: map <- odom, by scan matching
+        self._scan_msg = None           # planner: (the latest scan read, its pose, its laser's,
+                                        # its points in base_link)
         self._planned_msg = None        # ... and the one last planned on
         self._grid_sent_s = None
 
@@ -237,7 +245,7 @@ class ObstacleAvoid(Controller):
         super(ObstacleAvoid, self).on_scan(msg)
         if self.scan is not before:     # read: the planner's grid takes it in step(), with
             # the pose it was seen from and its laser's pose (one tuple: callbacks are threads)
-            self._scan_msg = (msg, self.seen_from(), self.scan_laser_pose)
+            self._scan_msg = (msg, self.seen_from(), self.scan_laser_pose, self.scan.xy)
 
     def on_bump_pressed(self):
         self._bump_latched = self.bump    # acted on in step(), on the control thread
@@ -248,16 +256,25 @@ class ObstacleAvoid(Controller):
 
     # --- the behaviour -------------------------------------------------------------------
 
+    def located(self):
+        """The robot's pose in the goal's frame: odometry, corrected by scan matching with
+        'planner' (the goal was fixed in odom when the correction was none)."""
+        if self.pose is None:
+            return None
+        return compose(self.correction, self.pose)
+
     def step(self, now_s):
         if self.goal_odom is None:
             self.fix_goal(self.pose)
-        goal_dist = distance(self.pose, self.goal_odom)
-        if goal_dist <= self.params.goal_tolerance_m:
-            return DONE
-        self.goal_local = np.array(to_local(self.pose, self.goal_odom))
-        points = self.obstacle_points(now_s)
         if self.planner:
             self.plan_on_scan(now_s)
+        pose = self.located()
+        goal_dist = distance(pose, self.goal_odom)
+        if goal_dist <= self.params.goal_tolerance_m:
+            return DONE
+        self.goal_local = np.array(to_local(pose, self.goal_odom))
+        points = self.obstacle_points(now_s)
+        if self.planner:
             no_path_s = self.local.no_path_s(now_s)
             if no_path_s >= self.params.unreachable_s:
                 self.mode = UNREACHABLE
@@ -320,13 +337,29 @@ class ObstacleAvoid(Controller):
         if latest is None or latest is self._planned_msg:
             return
         self._planned_msg = latest
-        msg, seen_from, laser_pose = latest
+        msg, seen_from, laser_pose, points_base = latest
         if seen_from is None:           # the scan came before the first odometry message
             seen_from = self.pose
+        if seen_from is None:
+            return
+        seen_from = self.match_scan(seen_from, points_base)
         self.local.add_scan(seen_from, laser_pose, msg.ranges, msg.angle_min,
                             msg.angle_increment, msg.range_max, msg.range_min)
-        self.local.replan(now_s, self.pose, self.goal_odom)
+        self.local.replan(now_s, self.located(), self.goal_odom)
         self.publish_plan(now_s)
+
+    def match_scan(self, seen_from_odom, points_base):
+        """The pose the scan was seen from, in the goal's frame: odometry's, corrected by the
+        match of the scan to the grid so far (perception/scan_match.py), which updates the
+        correction. Without ~scan_match, or before there is a pose, odometry's."""
+        located = compose(self.correction, seen_from_odom)
+        if self.matcher is None or points_base is None:
+            return located
+        grid = self.local.grid
+        refined = self.matcher.refine(grid.distance_to_occupied(), grid.world_to_cell,
+                                      grid.resolution_m, located, points_base)
+        self.correction = compose(refined, inverse(seen_from_odom))
+        return refined
 
     def follow_path(self):
         """(v, w) along the kept path by pure pursuit; no path (none yet, or the last one
@@ -342,9 +375,10 @@ class ObstacleAvoid(Controller):
             self.mode = NO_PATH
             return 0.0, 0.0
         self.mode = PURSUIT
-        tight = self.local.clearance_m(self.pose) < TIGHT_CLEARANCE_M
+        pose = self.located()
+        tight = self.local.clearance_m(pose) < TIGHT_CLEARANCE_M
         self.pursuing = self.tight_pursuit if tight else self.pursuit
-        return self.pursuing.compute(path, self.pose)
+        return self.pursuing.compute(path, pose)
 
     def publish_plan(self, now_s):
         """The path at every plan and the grid at most every GRID_PERIOD_S, for rviz."""
