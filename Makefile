@@ -14,7 +14,7 @@ PACKAGE_PARTS := package.xml CMakeLists.txt setup.py src scripts launch rviz wor
 # make eval: every behaviour on EVAL_N fresh scenes of each family (seed EVAL_SEED: the tests
 # use seed 1, so these are scenes nothing was tuned on), figures into doc/results.md
 EVAL_N ?= 200
-EVAL_SEED ?= 2
+EVAL_SEED ?= 3
 EVAL_JOBS ?= 2
 RESULTS := $(CURDIR)/doc/results.md
 

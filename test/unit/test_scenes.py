@@ -163,3 +163,33 @@ def test_a_fast_walker_is_judged_on_the_track_while_within_reach():
     # out of reach (3 m away, beyond the follower's window), nothing is judged
     far = _track_figures(None, _fast_recorder(estimate_none_s=[(2.0, 8.0)], far_s=[(2.0, 8.0)]))
     assert far['track_losses'] == 0
+
+
+def test_finding_a_fast_walker_at_the_start_is_no_loss_but_never_finding_them_is():
+    from warmup_project.evaluate.episode import _track_figures
+    found_late = _track_figures(None, _fast_recorder(estimate_none_s=[(0.0, 2.6)]))
+    assert found_late['track_losses'] == 0 and found_late['track_share'] == 1.0
+    never = _track_figures(None, _fast_recorder(estimate_none_s=[(0.0, 20.0)]))
+    assert never['track_losses'] == 1 and never['track_share'] == 0.0
+
+
+def _pausing_recorder(gap_at_pause_m):
+    """A fast walker at 5 Hz: waits 3 s at the start (the robot 1 m behind), walks 4 s, pauses
+    3 s with the robot gap_at_pause_m behind, walks on 2 s."""
+    from warmup_project.evaluate.episode import _Recorder
+    rec = _Recorder()
+    x = 1.0
+    for i in range(60):
+        t = round(0.2 * i, 3)
+        walking = 3.0 <= t < 7.0 or t >= 10.0
+        x += 0.08 if walking else 0.0
+        gap = gap_at_pause_m if 7.0 <= t < 10.0 else 1.0
+        rec.person.append([t, x, 0.0])
+        rec.path.append([t, x - gap, 0.0])
+    return rec
+
+
+def test_a_fast_walker_pause_counts_but_the_wait_to_be_found_does_not():
+    from warmup_project.evaluate.episode import _pause_figures
+    assert _pause_figures(None, None, _pausing_recorder(0.8)) == {'pauses': 1, 'pauses_closed': 1}
+    assert _pause_figures(None, None, _pausing_recorder(1.5)) == {'pauses': 1, 'pauses_closed': 0}

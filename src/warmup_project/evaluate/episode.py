@@ -179,8 +179,9 @@ def _judge_person(scene, f, extra, runner, rec):
 def _track_figures(scene, rec):
     """Fast walkers: is the follower's estimate on the person while they are within its
     reach (TRACK_REACH_M of the robot)? track_losses: the times it was not (no estimate, or
-    one more than TRACK_M from the person) for longer than score.LOSS_S; track_share: the
-    share of the in-reach samples it was."""
+    one more than TRACK_M from the person) for longer than score.LOSS_S, from the first
+    sample it was (never on the person: the whole run); track_share: the share of the in-reach
+    samples it was, from then."""
     robot = {p[0]: p for p in rec.path}
     person = {p[0]: p for p in rec.person}
     t, off = [], []
@@ -192,27 +193,34 @@ def _track_figures(scene, rec):
         off.append(e[1] is None or math.hypot(e[1] - q[1], e[2] - q[2]) > TRACK_M)
     if not t:
         return {'track_losses': 0, 'track_share': None}
+    # from the first sample on the person, as the band's share counts from the first sample in
+    # the band: finding the person at the start (they stand START_WAIT_S for it) is no loss
+    on = [i for i, o in enumerate(off) if not o]
+    if on:
+        t, off = t[on[0]:], off[on[0]:]
     return {'track_losses': score.count_excursions(t, off, score.LOSS_S),
             'track_share': round(1.0 - sum(off) / float(len(off)), 4)}
 
 
 def _pause_figures(scene, f, rec):
     """Fast walkers: at the end of each pause (the person still for its last second), is the
-    robot in the band?"""
+    robot in the band? The person's wait before their first leg (START_WAIT_S, the time the
+    follower has to find them) is no pause: the robot starts START_AHEAD_M behind them."""
     cfg = score.ScoreConfig()
     band_hi = cfg.follow_m + cfg.band_m
     still, closed, pauses = 0.0, 0, 0
     robot = {p[0]: p for p in rec.path}
+    walked = False              # the wait before the first leg is the time to be found, no pause
     for a, b in zip(rec.person[:-1], rec.person[1:]):
         moved = math.hypot(b[1] - a[1], b[2] - a[2])
         if moved < 1e-3:
             still += b[0] - a[0]
             continue
-        if still >= 1.0 and a[0] in robot:
+        if walked and still >= 1.0 and a[0] in robot:
             pauses += 1
             r = robot[a[0]]
             closed += math.hypot(r[1] - a[1], r[2] - a[2]) <= band_hi
-        still = 0.0
+        still, walked = 0.0, True
     return {'pauses': pauses, 'pauses_closed': closed}
 
 
