@@ -363,7 +363,9 @@ def bench_control():
     for behaviour, cls in sorted(CONTROLLERS.items()):
         scenes = [s for family in sorted(FAMILIES[behaviour])
                   for s in generate(behaviour, family, 1, CONTROL_SCENES)]
-        for method in (None,) + methods(behaviour):
+        default = next((p.default for p in getattr(cls, 'PARAMS', ()) if p.name == 'method'),
+                       None)
+        for method in methods(behaviour) or (None,):
             ms, step = [], cls.step
 
             def timed(self, now_s, _step=step, _ms=ms):
@@ -377,8 +379,10 @@ def bench_control():
                     run_scene(scene, method=method, seed=1)
             finally:
                 cls.step = step
+            label = 'default' if method is None else method + (
+                ' (default)' if method == default else '')
             lines.append('| %s | %s | %d | %.2f | %.2f |' % (
-                behaviour, method or 'default', len(ms), percentile(ms, 50), percentile(ms, 99)))
+                behaviour, label, len(ms), percentile(ms, 50), percentile(ms, 99)))
     return ('Each controller\'s step() in lockstep, %d scenes of each family (seed 1), one '
             'core:\n\n' % CONTROL_SCENES + '\n'.join(lines))
 

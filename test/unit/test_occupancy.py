@@ -203,3 +203,14 @@ def test_rays_clear_nothing_past_the_clearing_range():
     for _ in range(10):
         wide.update(AT_ORIGIN, NO_OFFSET, gone, **ANGLES)
     assert not cell_value(wide, wide.occupied(), (3.02, 0.0))
+
+
+def test_grow_widens_a_mask_by_its_cells_and_no_further():
+    from warmup_project.perception.occupancy import grow
+    mask = np.zeros((9, 9), dtype=bool)
+    mask[4, 4] = True
+    grown = grow(mask, 2)
+    assert grown[4, 6] and grown[2, 4] and grown[5, 5]          # 2 along an axis, a diagonal
+    assert not grown[4, 7] and not grown[6, 5] and not grown[7, 7]
+    assert not grow(mask, 0)[4, 5] and grow(mask, 0)[4, 4]
+    assert not grow(np.zeros((3, 3), dtype=bool), 2).any()

@@ -46,12 +46,7 @@ import numpy as np
 
 from warmup_project import neato
 from warmup_project.control import planner
-from warmup_project.perception.occupancy import LocalGrid, distance_transform
-
-try:
-    from scipy import ndimage as _ndimage
-except ImportError:
-    _ndimage = None
+from warmup_project.perception.occupancy import LocalGrid, grow
 
 MARGIN_M = 0.02             # the body plus at least this keeps off what the grid holds. Small:
                             # the evaluator's scenes are passable for the body plus 0.05 m, and the
@@ -195,11 +190,7 @@ class LocalPlanner(object):
             return cost
         near = np.zeros(cost.shape, dtype=bool)
         near[cells[:, 0], cells[:, 1]] = True
-        reach = int(math.ceil(CORRIDOR_M / self.grid.resolution_m))
-        if _ndimage is not None:
-            near = _ndimage.binary_dilation(near, iterations=reach)
-        else:
-            near = distance_transform(near) <= reach
+        near = grow(near, int(math.ceil(CORRIDOR_M / self.grid.resolution_m)))
         out = np.array(cost, dtype=float)
         far = ~near & (out < planner.INFLATED_COST)
         out[far] *= 1.0 / (1.0 - self.keeper.switch_factor)

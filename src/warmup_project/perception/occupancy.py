@@ -240,6 +240,17 @@ class LocalGrid(object):
         return self.distance_to_occupied() <= radius_m
 
 
+def grow(mask, cells):
+    """A 2-D bool mask grown by `cells` cells: with scipy by that many 4-connected steps (a
+    diamond), without it by the Euclidean distance (a disc)."""
+    mask = np.asarray(mask, dtype=bool)
+    if cells <= 0 or not mask.any():
+        return mask.copy()
+    if _ndimage is not None:
+        return _ndimage.binary_dilation(mask, iterations=int(cells))
+    return distance_transform(mask) <= cells
+
+
 def distance_transform(occupied):
     """Distance, in cells, from each cell to the nearest True cell of a 2-D mask; inf if none."""
     occupied = np.asarray(occupied, dtype=bool)

@@ -72,7 +72,19 @@ def _shortest(segments, obstacles, start, goal):
     return grid.shortest_path_m(start, goal)
 
 
+def _goal_scene(index, family, walls, obstacles, goal, duration_s, extra, comment):
+    """The Scene of a goal task, the robot at the origin facing +x."""
+    world = {'robot': {'x': 0.0, 'y': 0.0, 'yaw': 0.0}, 'walls': walls}
+    if obstacles:
+        world['obstacles'] = obstacle_dicts(obstacles)
+    return Scene('obstacles_%s_%03d' % (family, index), 'obstacles', family, world, duration_s,
+                 params={'goal_x': goal[0], 'goal_y': goal[1]},
+                 score={'task': 'goal', 'goal_x': goal[0], 'goal_y': goal[1]},
+                 extra=extra, comment=comment)
+
+
 def _scene(index, family, walls, obstacles, goal, comment):
+    """A passable scene: start and goal clear, a way for the body plus PASS_MARGIN_M."""
     segs = segments_of(walls)
     if clearance((0.0, 0.0), segs, obstacles) < ROBOT_R + GOAL_CLEAR_M or \
             clearance(goal, segs, obstacles) < ROBOT_R + GOAL_CLEAR_M:
@@ -80,15 +92,17 @@ def _scene(index, family, walls, obstacles, goal, comment):
     shortest = _shortest(segs, obstacles, (0.0, 0.0), goal)
     if shortest is None:
         return None
-    world = {'robot': {'x': 0.0, 'y': 0.0, 'yaw': 0.0}, 'walls': walls}
-    if obstacles:
-        world['obstacles'] = obstacle_dicts(obstacles)
-    return Scene('obstacles_%s_%03d' % (family, index), 'obstacles', family, world, DURATION_S,
-                 params={'goal_x': goal[0], 'goal_y': goal[1]},
-                 score={'task': 'goal', 'goal_x': goal[0], 'goal_y': goal[1]},
-                 extra={'shortest_path_m': shortest},
-                 comment=comment + ' Goal (%.2f, %.2f); shortest free path %.2f m.' % (
-                     goal[0], goal[1], shortest))
+    return _goal_scene(index, family, walls, obstacles, goal, DURATION_S,
+                       {'shortest_path_m': shortest},
+                       comment + ' Goal (%.2f, %.2f); shortest free path %.2f m.' % (
+                           goal[0], goal[1], shortest))
+
+
+def _room():
+    """The clutter and unreachable families' room: (length, x0, x1, y0, y1), the robot at the
+    origin 0.6 m from its back wall."""
+    length, width = CLUTTER_ROOM
+    return length, -0.6, length - 0.6, -width / 2.0, width / 2.0
 
 
 def _round(rng, index):
@@ -122,8 +136,7 @@ def _blocks_sight(segs, obstacles, a, b):
 
 
 def _clutter(rng, index):
-    length, width = CLUTTER_ROOM
-    x0, x1, y0, y1 = -0.6, length - 0.6, -width / 2.0, width / 2.0
+    length, x0, x1, y0, y1 = _room()
 
     def draw():
         walls = [box(x0, y0, x1, y1)]
@@ -219,8 +232,7 @@ def _barn(rng, index):
 
 
 def _unreachable(rng, index):
-    length, width = CLUTTER_ROOM
-    x0, x1, y0, y1 = -0.6, length - 0.6, -width / 2.0, width / 2.0
+    length, x0, x1, y0, y1 = _room()
 
     def draw():
         kind = rng.choice(UNREACHABLE_KINDS)
@@ -249,17 +261,13 @@ def _unreachable(rng, index):
         body = FreeGrid(segs, obstacles, inflate_m=ROBOT_R, include=((0.0, 0.0), goal))
         if body.shortest_path_m((0.0, 0.0), goal) is not None:
             return None                     # it must be shut even to the bare body
-        world = {'robot': {'x': 0.0, 'y': 0.0, 'yaw': 0.0}, 'walls': walls}
-        if obstacles:
-            world['obstacles'] = obstacle_dicts(obstacles)
-        return Scene('obstacles_unreachable_%03d' % index, 'obstacles', 'unreachable', world,
-                     UNREACHABLE_DURATION_S, params={'goal_x': goal[0], 'goal_y': goal[1]},
-                     score={'task': 'goal', 'goal_x': goal[0], 'goal_y': goal[1]},
-                     extra={'unreachable': True},
-                     comment='No way to the goal (%.2f, %.2f): %s. It must stop and say so.' % (
-                         goal[0], goal[1], {'box': 'the goal is in a closed box',
-                                            'doorway': 'the doorway is narrower than the robot',
-                                            'inside': 'the goal is inside an obstacle'}[kind]))
+        return _goal_scene(
+            index, 'unreachable', walls, obstacles, goal, UNREACHABLE_DURATION_S,
+            {'unreachable': True},
+            'No way to the goal (%.2f, %.2f): %s. It must stop and say so.' % (
+                goal[0], goal[1], {'box': 'the goal is in a closed box',
+                                   'doorway': 'the doorway is narrower than the robot',
+                                   'inside': 'the goal is inside an obstacle'}[kind]))
     return redraw(draw, 'unreachable scene')
 
 
