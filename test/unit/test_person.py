@@ -298,28 +298,6 @@ def test_tracker_keeps_a_standing_person_while_the_robot_turns():
             assert math.hypot(est.vx_mps, est.vy_mps) < 0.3    # it does not walk
 
 
-def test_a_track_on_furniture_gives_way_to_a_person_walking_off_to_the_side():
-    # a post stands in the acquisition window, nearer than anything else; the person stands
-    # beside the robot (outside the window) as still as the post, then walks off backwards at
-    # 0.2 m/s, staying out of the window:
-    # the track takes the post; once the post has shown itself static and the person moving,
-    # the person, though outside the window, takes its place
-    rng = np.random.default_rng(5)
-    post = (0.7, 0.2, 0.08)
-    person = lambda t: (0.1, 1.0) if t < 2.0 else (0.1 - 0.2 * (t - 2.0), 1.0)    # noqa: E731
-    tracker = P.PersonTracker()
-    ests = []
-    for k, t, pose, truth, xy in walk_scene(rng, 60, 0.3, person, extra=[post]):
-        est = tracker.update(xy, t, pose)
-        ests.append((t, est, truth))
-    early = [e for t, e, _ in ests if 1.0 <= t < 2.0]
-    assert all(e is not None and math.hypot(e.x_m - post[0], e.y_m - post[1]) < 0.2
-               for e in early)                                  # on the post first
-    late = [(e, truth) for t, e, truth in ests if t >= 8.0]
-    assert all(e is not None and math.hypot(e.x_m - truth[0], e.y_m - truth[1]) < 0.3
-               for e, truth in late)                            # then on the person
-
-
 def test_tracker_predict_between_scans_and_after_an_odometry_jump():
     tracker = P.PersonTracker()
     for k in range(6):

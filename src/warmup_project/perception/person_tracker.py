@@ -32,9 +32,7 @@ to stand still). The estimate is in base_link.
      moving, becomes the track: a moving one before a still one, then the nearest to the
      robot. While the track has not shown itself a person, tentative tracks are still
      followed, and once the track has been matched to static things STATIC_RUN times in a
-     row, a person confirmed among them takes its place (furniture loses to a person); from
-     then on a tentative track may start anywhere within the acquisition range, not only in
-     the window (the follower has turned to face the furniture; the person may be beside it).
+     row, a person confirmed among them takes its place (furniture loses to a person).
      For REACQUIRE_S after a loss, candidates near where the person was last seen
      (REACQUIRE_M plus a REACQUIRE_WALK_MPS walk since, at most REACQUIRE_MAX_M) may start
      one outside the window too. An odometry jump or time going backwards drops the track.
@@ -323,20 +321,12 @@ class PersonTracker(object):
         if static or not (c.strong or moving):
             return False
         r, b = math.hypot(c.x_m, c.y_m), math.atan2(c.y_m, c.x_m)
-        if r <= self.acquire_range_m and (abs(wrap_angle(b)) <= self.acquire_bearing_rad or
-                                          self._on_furniture()):
+        if abs(wrap_angle(b)) <= self.acquire_bearing_rad and r <= self.acquire_range_m:
             return True
         lost = self.lost
         return lost is not None and time_s - lost[2] <= REACQUIRE_S and \
             float(np.hypot(*(z - lost[0]))) <= min(
                 REACQUIRE_MAX_M, REACQUIRE_M + REACQUIRE_WALK_MPS * (time_s - lost[1]))
-
-    def _on_furniture(self):
-        """The track has been matched to static things STATIC_RUN times in a row and has not
-        shown itself a person: the follower turned to face it, and the person, who stood as
-        still as it when both were first seen, may have walked off to the side."""
-        t = self.track
-        return t is not None and not t.person and t.static_run >= STATIC_RUN
 
     def _acquire(self, cands, pose, time_s, dt, used):
         """Carry the tentative tracks on; start one on each new candidate that may start one,
