@@ -171,3 +171,19 @@ def test_a_path_kept_from_a_sub_goal_goes_on_to_the_goal_once_it_is_in_the_windo
     path = local.replan(0.2, robot, goal)
     assert not local.clipped
     assert path[-1] == pytest.approx(goal)                       # not the old border cell
+
+
+def test_a_kept_border_path_is_not_extended_to_a_goal_no_plan_reaches():
+    local = LocalPlanner()
+    grid = local.grid
+    edge_x = float(grid.cell_to_world((grid.n - 1, 0))[0])
+    goal = np.array((edge_x + 0.8, 0.01))                     # 0.8 m beyond the window
+    local.replan(0.0, ROBOT, goal)
+    assert local.clipped
+    robot = (1.5, 0.0, 0.0)
+    grid.follow(robot)                                         # the goal comes in the window
+    occupy(local, ring(goal, 0.4))                             # ...shut in a ring
+    path = local.replan(0.2, robot, goal)
+    assert not local.clipped and not local.planned
+    assert path is not None                                    # the free border path is kept,
+    assert np.hypot(*(path[-1] - goal)) > 0.5                  # not drawn on through the ring

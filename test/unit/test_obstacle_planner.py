@@ -133,6 +133,18 @@ def test_the_grid_message_is_row_major_in_x_from_the_windows_corner():
     assert abs(x - 2.33) <= 0.05 and abs(y - 2.81) <= 0.05
 
 
+def test_the_grid_message_carries_the_scan_match_correction_in_its_origin():
+    from warmup_project.geometry import compose, yaw_from_quaternion
+    grid = LocalGrid(size_m=1.0, resolution_m=0.1, centre_xy=(2.0, 3.0))
+    odom_of = (0.05, -0.03, 0.02)        # the grid's frame seen in odom
+    msg = grid_message(grid, None, odom_of)
+    o = msg.info.origin
+    corner = tuple(grid.cell_to_world((0, 0)) - 0.05)
+    assert (o.position.x, o.position.y) == pytest.approx(compose(odom_of, corner + (0.0,))[:2])
+    q = o.orientation
+    assert yaw_from_quaternion(q.x, q.y, q.z, q.w) == pytest.approx(0.02)
+
+
 def test_the_path_message_holds_the_points_in_odom():
     msg = path_message(np.array([[0.0, 0.0], [0.5, 0.1], [1.0, 0.3]]))
     assert msg.header.frame_id == 'odom'

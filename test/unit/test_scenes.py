@@ -171,6 +171,9 @@ def test_finding_a_fast_walker_at_the_start_is_no_loss_but_never_finding_them_is
     assert found_late['track_losses'] == 0 and found_late['track_share'] == 1.0
     never = _track_figures(None, _fast_recorder(estimate_none_s=[(0.0, 20.0)]))
     assert never['track_losses'] == 1 and never['track_share'] == 0.0
+    # found 6 s in, 3 s after the person's wait to be found ended: that search is a loss
+    late = _track_figures(None, _fast_recorder(estimate_none_s=[(0.0, 6.0)]))
+    assert late['track_losses'] == 1
 
 
 def _pausing_recorder(gap_at_pause_m):

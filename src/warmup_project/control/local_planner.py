@@ -33,8 +33,9 @@ body, inflated by a margin, never enters an occupied cell's inflation):
          spot just seen blocked, unless another way is clearly cheaper;
   keep   control.planner.PathKeeper: a new plan replaces the current path only when that one is
          blocked, left behind, leads elsewhere or costs clearly more; a failed plan keeps a current
-         path that is still free. A kept path that ends on the border near a goal now in the
-         window goes on to the goal itself.
+         path that is still free. A kept path that ends on the border within the keeper's
+         same_goal_m of a goal now in the window goes on to the goal, once a plan has found
+         the goal reachable (PathKeeper.extend_to).
 A failed plan (None from control.planner.plan: the goal enclosed, or in an obstacle's inflation)
 starts, or extends, a run of failures; `no_path_s` is its length in time, from the first failed
 plan to now, and a successful plan ends it. The caller gives up after some seconds of it: one
@@ -159,21 +160,14 @@ class LocalPlanner(object):
         # the keeper judges the current path by the margin that found this plan: a tight path is
         # dropped as blocked once a safe one exists, and kept while only a tight one does
         self.path_xy = self.keeper.choose(candidate, cost, grid.world_to_cell, robot_pose)
-        self.path_xy = self._to_the_goal(self.path_xy, goal_xy)
+        if self.planned and not self.clipped:
+            # a path kept from when the goal was outside the window ends on a border cell a
+            # few centimetres from it (the keeper keeps it when the ends are within its
+            # same_goal_m): it goes on to the goal, else the pursuit stopped short and the
+            # give-up watch called the goal unreachable. Only after a plan that found the goal
+            # reachable, and only that near: else the last step could cross a wall
+            self.path_xy = self.keeper.extend_to(goal_xy)
         return self.path_xy
-
-    def _to_the_goal(self, path_xy, goal_xy):
-        """A kept path planned while the goal was outside the window ends on a border cell; once
-        the goal is in the window and that end is within the keeper's same_goal_m of it (so the
-        keeper kept it), the path goes on to the goal itself. Else the pursuit stopped at the
-        old end, a few centimetres short, and the give-up watch called the goal unreachable."""
-        if path_xy is None or self.clipped or not len(path_xy):
-            return path_xy
-        if np.hypot(*(path_xy[-1] - goal_xy)) <= 1e-9:
-            return path_xy
-        path_xy = np.vstack((path_xy, goal_xy[None, :]))
-        self.keeper.path_xy = path_xy
-        return path_xy
 
     def _keep_to_the_way(self, cost):
         """The cost grid with every passable cell more than CORRIDOR_M from the current path

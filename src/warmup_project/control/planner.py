@@ -262,3 +262,12 @@ class PathKeeper(object):
         if self.path_xy is None:
             self.path_xy = new
         return self.path_xy
+
+    def extend_to(self, goal_xy):
+        """The current path, its end moved on to goal_xy when that is within same_goal_m of
+        it (a step of at most two cells, between two cells a plan found passable)."""
+        path, goal = self.path_xy, np.asarray(goal_xy[:2], dtype=float)
+        if path is not None and len(path) and \
+                1e-9 < float(np.hypot(*(path[-1] - goal))) <= self.same_goal_m:
+            self.path_xy = np.vstack((path, goal[None, :]))
+        return self.path_xy

@@ -56,7 +56,8 @@ from warmup_project.control.local_planner import (
     MARGIN_M, SAFE_MARGIN_M, GiveUpWatch, LocalPlanner)
 from warmup_project.control.pursuit import PurePursuit
 from warmup_project.controllers.base import DONE, UNREACHABLE, WARN_PERIOD_S, Controller
-from warmup_project.geometry import compose, distance, inverse, to_local, to_parent
+from warmup_project.geometry import (
+    compose, distance, inverse, quaternion_from_yaw, to_local, to_parent, to_parent_array)
 from warmup_project.params import Param
 from warmup_project.perception import field
 from warmup_project.perception.scan_match import ScanMatcher
@@ -276,19 +277,20 @@ class ObstacleAvoid(Controller):
         points = self.obstacle_points(now_s)
         if self.planner:
             no_path_s = self.local.no_path_s(now_s)
+            goal = to_parent(self.odom_of(), self.goal_odom)        # for the log, in odom
             if no_path_s >= self.params.unreachable_s:
                 self.mode = UNREACHABLE
                 rospy.logwarn('%s: no way to the goal (%.2f, %.2f) in odom: every plan for %.1f '
                               's found none (enclosed, or in an obstacle\'s inflation); stopped'
-                              % (self.NAME, self.goal_odom[0], self.goal_odom[1], no_path_s))
+                              % (self.NAME, goal[0], goal[1], no_path_s))
                 return UNREACHABLE
             if self.give_up.update(now_s, goal_dist):
                 self.mode = UNREACHABLE
                 rospy.logwarn('%s: no way to the goal (%.2f, %.2f) in odom found: %.1f s without '
                               'coming %.1f m nearer to it than before, every way the grid '
                               'offered closed as it was seen; stopped'
-                              % (self.NAME, self.goal_odom[0], self.goal_odom[1],
-                                 self.params.give_up_s, GIVE_UP_PROGRESS_M))
+                              % (self.NAME, goal[0], goal[1], self.params.give_up_s,
+                                 GIVE_UP_PROGRESS_M))
                 return UNREACHABLE
         if self.improved or self.planner:
             cmd = self.bump_reflex(now_s, points)
@@ -358,6 +360,8 @@ class ObstacleAvoid(Controller):
         grid = self.local.grid
         refined = self.matcher.refine(grid.distance_to_occupied(), grid.world_to_cell,
                                       grid.resolution_m, located, points_base)
+        if not np.all(np.isfinite(refined)):
+            return located
         self.correction = compose(refined, inverse(seen_from_odom))
         return refined
 
@@ -384,11 +388,13 @@ class ObstacleAvoid(Controller):
         """The path at every plan and the grid at most every GRID_PERIOD_S, for rviz."""
         stamp = rospy.Time.from_sec(max(now_s, 0.0))
         if self.path_pub is not None:
-            self.path_pub.publish(path_message(self.local.path_xy, stamp))
+            path = self.local.path_xy
+            self.path_pub.publish(path_message(
+                None if path is None else to_parent_array(self.odom_of(), path), stamp))
         if self.grid_pub is not None and (self._grid_sent_s is None or now_s < self._grid_sent_s
                                           or now_s - self._grid_sent_s >= GRID_PERIOD_S):
             self._grid_sent_s = now_s
-            self.grid_pub.publish(grid_message(self.local.grid, stamp))
+            self.grid_pub.publish(grid_message(self.local.grid, stamp, self.odom_of()))
 
     def obstacle_points(self, now_s):
         """The obstacle points in base_link: the latest scan (field2017) or the memory (others)."""
@@ -396,16 +402,22 @@ class ObstacleAvoid(Controller):
             return self.scan.xy
         return self.points_now(now_s, self.memory)
 
+    def odom_of(self):
+        """The goal's frame seen in odom (the inverse of the scan-match correction): what is
+        drawn for rviz in odom is moved by it, so that it lies over the odometry's scans."""
+        return inverse(self.correction)
+
     def draw(self):
         out = []
         if self.goal_odom is not None:
-            out.append(markers.sphere(self.NAME, 0, neato.ODOM_FRAME, self.goal_odom, 'green',
+            out.append(markers.sphere(self.NAME, 0, neato.ODOM_FRAME,
+                                      to_parent(self.odom_of(), self.goal_odom), 'green',
                                       GOAL_MARKER_M))
         if self.planner:            # the pursued point (the path itself is on .../path)
             if self.pursuing.lookahead_xy is not None:
                 out.append(markers.sphere(self.NAME, 5, neato.ODOM_FRAME,
-                                          self.pursuing.lookahead_xy, 'yellow',
-                                          LOOKAHEAD_MARKER_M))
+                                          to_parent(self.odom_of(), self.pursuing.lookahead_xy),
+                                          'yellow', LOOKAHEAD_MARKER_M))
             else:
                 out.append(markers.delete(self.NAME, 5, neato.ODOM_FRAME))
         if self.forces is not None:
@@ -419,9 +431,11 @@ class ObstacleAvoid(Controller):
         return out
 
 
-def grid_message(grid, stamp=None):
+def grid_message(grid, stamp=None, odom_of=(0.0, 0.0, 0.0)):
     """nav_msgs/OccupancyGrid of a LocalGrid, in odom, as the planner reads it: 100 occupied,
     0 free, -1 unknown (never seen, or seen both ways; the planner takes it as free).
+    odom_of: the grid's frame seen in odom (the scan-match correction's inverse), which the
+    grid's origin pose carries.
 
     The grid's arrays are indexed [ix, iy]; OccupancyGrid's data runs row by row (x fastest),
     hence the transpose."""
@@ -432,8 +446,10 @@ def grid_message(grid, stamp=None):
     msg.info.resolution = grid.resolution_m
     msg.info.width = msg.info.height = grid.n
     corner = grid.origin_cell * grid.resolution_m
-    msg.info.origin.position.x, msg.info.origin.position.y = float(corner[0]), float(corner[1])
-    msg.info.origin.orientation.w = 1.0
+    origin = compose(odom_of, (float(corner[0]), float(corner[1]), 0.0))
+    msg.info.origin.position.x, msg.info.origin.position.y = origin.x, origin.y
+    q = msg.info.origin.orientation
+    q.x, q.y, q.z, q.w = quaternion_from_yaw(origin.yaw)
     values = np.full(grid.logodds.shape, GRID_UNKNOWN, dtype=np.int8)
     values[grid.free()] = GRID_FREE
     values[grid.occupied()] = GRID_OCCUPIED

@@ -180,8 +180,8 @@ def _track_figures(scene, rec):
     """Fast walkers: is the follower's estimate on the person while they are within its
     reach (TRACK_REACH_M of the robot)? track_losses: the times it was not (no estimate, or
     one more than TRACK_M from the person) for longer than score.LOSS_S, from the first
-    sample it was (never on the person: the whole run); track_share: the share of the in-reach
-    samples it was, from then."""
+    sample it was or the end of the person's first wait, whichever comes first; track_share:
+    the share of the in-reach samples it was, from then."""
     robot = {p[0]: p for p in rec.path}
     person = {p[0]: p for p in rec.person}
     t, off = [], []
@@ -194,12 +194,23 @@ def _track_figures(scene, rec):
     if not t:
         return {'track_losses': 0, 'track_share': None}
     # from the first sample on the person, as the band's share counts from the first sample in
-    # the band: finding the person at the start (they stand START_WAIT_S for it) is no loss
-    on = [i for i, o in enumerate(off) if not o]
-    if on:
-        t, off = t[on[0]:], off[on[0]:]
+    # the band, but from the end of the person's first wait at the latest: finding them while
+    # they stand for it is no loss, a search that runs on past it is
+    wait_s = _first_wait_s(scene)
+    start = next((i for i, o in enumerate(off) if not o or t[i] - t[0] >= wait_s), None)
+    if start:
+        t, off = t[start:], off[start:]
     return {'track_losses': score.count_excursions(t, off, score.LOSS_S),
             'track_share': round(1.0 - sum(off) / float(len(off)), 4)}
+
+
+def _first_wait_s(scene):
+    """How long the scene's person stands at their first place (the time to be found)."""
+    from warmup_project.evaluate.families.person import START_WAIT_S
+    try:
+        return float(scene.world_data['person']['path'][0][2])
+    except (AttributeError, KeyError, IndexError, TypeError, ValueError):
+        return START_WAIT_S
 
 
 def _pause_figures(scene, f, rec):

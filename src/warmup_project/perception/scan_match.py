@@ -23,6 +23,9 @@ three scores of an axis gives that axis's best offset (within one step), and a f
 of it is taken. An axis with no clear minimum (a long wall says nothing of the way along it) is
 left alone, and so is a scan with fewer than min_points near the map. One small step a scan:
 the drift is slow (under a millimetre a scan at the Neato's speed), and a bad scan moves little.
+The field is 0 at the centres of the cells the map's returns fell in, so a match is good to
+about half a cell (0.025 m): it pulls a wall's points onto those centres. That error is bounded,
+where odometry's grows with the distance driven.
 """
 import numpy as np
 
