@@ -305,7 +305,9 @@ def test_param_defaults_are_valid_and_the_launch_file_passes_the_same_defaults()
         if name in defaults:
             want = defaults[name]
             got = args[name]
-            if isinstance(want, str):
+            if isinstance(want, bool):
+                assert got.lower() == str(want).lower(), name
+            elif isinstance(want, str):
                 assert got == want, name
             else:
                 assert float(got) == pytest.approx(float(want)), name
