@@ -103,6 +103,10 @@ KNOWN_FAILURES = {
                                       '(in another run 0.40 m) '
                                       'from it by ground truth (the reset taken as motion); '
                                       '1 run of 3',
+    ('person_follow', 'laser_frozen'): FLAKY + 'after the 3 s frozen laser the follower was '
+                                       'back in the band only 7 % of the last 5 s (median '
+                                       '1.35 m); 1 fresh-clone run (of d192d86, whose person '
+                                       'code is that of the runs that passed it)',
     ('person_follow', 'laser_frame'): FLAKY + 'not quite at rest (0.044 m/s, 0.13 rad/s) after '
                                       'the grace time while the scan had no transform; 1 run '
                                       'of 3',
