@@ -29,6 +29,8 @@ where odometry's grows with the distance driven.
 """
 import numpy as np
 
+from warmup_project.geometry import finite_points, to_parent_array
+
 STEP_M = 0.01               # the probe step along x and y
 STEP_RAD = 0.004            # ... and in yaw (0.23 deg)
 CAP_M = 0.1                 # a point farther than this from the map is not matched
@@ -48,13 +50,12 @@ class ScanMatcher(object):
 
     def refine(self, distance_m, to_cell, resolution_m, pose, points_base):
         pose = np.asarray(pose, dtype=float)
-        pts = np.asarray(points_base, dtype=float).reshape(-1, 2)
-        pts = pts[np.all(np.isfinite(pts), axis=1)]
+        pts = finite_points(points_base)
         self.matched = 0
         if not len(pts) or not np.all(np.isfinite(pose)) or not np.isfinite(distance_m).any():
             return pose                 # nothing to match, or nothing in the map yet
         field = _Field(distance_m, to_cell, resolution_m)
-        world = _place(pose, pts)
+        world = to_parent_array(pose, pts)
         near = field.at(world) < self.cap_m
         self.matched = int(near.sum())
         if self.matched < self.min_points:
@@ -62,7 +63,7 @@ class ScanMatcher(object):
         pts = pts[near]
 
         def score(p):
-            return float(np.mean(np.minimum(field.at(_place(p, pts)), self.cap_m) ** 2))
+            return float(np.mean(np.minimum(field.at(to_parent_array(p, pts)), self.cap_m) ** 2))
 
         centre = score(pose)
         offset = np.zeros(3)
@@ -74,13 +75,6 @@ class ScanMatcher(object):
             if bend > MIN_CURVATURE:
                 offset[axis] = step * float(np.clip(0.5 * (lo - hi) / bend, -1.0, 1.0))
         return pose + self.gain * offset
-
-
-def _place(pose, pts):
-    """Base-frame points into the parent frame of pose."""
-    c, s = np.cos(pose[2]), np.sin(pose[2])
-    return np.column_stack((pose[0] + c * pts[:, 0] - s * pts[:, 1],
-                            pose[1] + s * pts[:, 0] + c * pts[:, 1]))
 
 
 class _Field(object):
