@@ -55,8 +55,11 @@ if [ "${1:-}" = "--list" ]; then
 fi
 
 missing=()
+# (each answer is read whole into a variable, never piped into `grep -q`: under pipefail
+# grep's early exit kills the writer with SIGPIPE, and the pipeline reads as a failure)
 for p in "${APT_PACKAGES[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  status="$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null || true)"
+  [ "$status" = "install ok installed" ] || missing+=("$p")
 done
 
 if [ ${#missing[@]} -gt 0 ]; then
@@ -72,7 +75,8 @@ if [ ${#missing[@]} -gt 0 ]; then
   $SUDO apt-get update -qq
   unknown=()
   for p in "${missing[@]}"; do
-    apt-cache policy "$p" 2>/dev/null | grep -q 'Candidate: [^(]' || unknown+=("$p")
+    candidate="$(apt-cache policy "$p" 2>/dev/null | sed -n 's/^ *Candidate: *//p' || true)"
+    case "$candidate" in '' | '(none)') unknown+=("$p") ;; esac
   done
   if [ ${#unknown[@]} -gt 0 ]; then
     echo "install_deps: Debian has no package ${unknown[*]} (from package.xml's keys or TOOLS; see debian_name in $0)" >&2
