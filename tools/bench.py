@@ -17,9 +17,11 @@
    change with the speed).
 5. lockstep: the evaluator's lockstep runner (no ROS): one episode of each behaviour's first
    family on one core (real-time factor), and a family's scenes with 2 jobs (s per 200).
-6. control: the compute time of each controller's whole control step (step(): perception,
-   planning, the law) in lockstep, on CONTROL_SCENES evaluator scenes of each family (seed 1),
-   one core: median and 99th percentile, ms; obstacles for each of its methods.
+6. control: the compute time of each controller's control step (step(): what the control
+   loop does before each command) and of its scan callback (on_scan(): with obstacles'
+   planner the grid, the scan match and the plan, on the subscriber thread) in lockstep, on
+   CONTROL_SCENES evaluator scenes of each family (seed 1), one core: median and 99th
+   percentile, ms; obstacles for each of its methods.
 --results FILE writes the whole output into FILE's 'bench' section (doc/results.md).
 Each simulated run is a roslaunch on a private port plus a small client process; the
 figures come back as JSON on the client's stdout.
@@ -358,33 +360,49 @@ def bench_lockstep():
 def bench_control():
     from warmup_project.evaluate.episode import CONTROLLERS, methods, run_scene
     from warmup_project.evaluate.families import FAMILIES, generate
-    lines = ['| behaviour | method | steps | step median ms | step p99 ms |',
-             '|---|---|---|---|---|']
+    lines = ['| behaviour | method | steps | step median ms | step p99 ms | scans | '
+             'on_scan median ms | on_scan p99 ms |', '|---|---|---|---|---|---|---|---|']
     for behaviour, cls in sorted(CONTROLLERS.items()):
         scenes = [s for family in sorted(FAMILIES[behaviour])
                   for s in generate(behaviour, family, 1, CONTROL_SCENES)]
         default = next((p.default for p in getattr(cls, 'PARAMS', ()) if p.name == 'method'),
                        None)
         for method in methods(behaviour) or (None,):
-            ms, step = [], cls.step
-
-            def timed(self, now_s, _step=step, _ms=ms):
-                t0 = time.perf_counter()
-                out = _step(self, now_s)
-                _ms.append(1000.0 * (time.perf_counter() - t0))
-                return out
-            cls.step = timed
+            times = {'step': [], 'on_scan': []}
+            own = {name: name in cls.__dict__ for name in times}
+            originals = {name: getattr(cls, name) for name in times}
+            for name, fn in originals.items():
+                setattr(cls, name, _timed(fn, times[name]))
             try:
                 for scene in scenes:
                     run_scene(scene, method=method, seed=1)
             finally:
-                cls.step = step
+                for name, fn in originals.items():
+                    if own[name]:
+                        setattr(cls, name, fn)
+                    else:
+                        delattr(cls, name)      # back to the base class's
             label = 'default' if method is None else method + (
                 ' (default)' if method == default else '')
-            lines.append('| %s | %s | %d | %.2f | %.2f |' % (
-                behaviour, label, len(ms), percentile(ms, 50), percentile(ms, 99)))
-    return ('Each controller\'s step() in lockstep, %d scenes of each family (seed 1), one '
-            'core:\n\n' % CONTROL_SCENES + '\n'.join(lines))
+            step, scan = times['step'], times['on_scan']
+            lines.append('| %s | %s | %d | %.2f | %.2f | %d | %.2f | %.2f |' % (
+                behaviour, label, len(step), percentile(step, 50), percentile(step, 99),
+                len(scan), percentile(scan, 50), percentile(scan, 99)))
+    return ("Each controller's step() (the control loop's work before each command) and "
+            "on_scan() (the scan callback's, on rospy's subscriber thread: with obstacles' "
+            "planner the grid, the scan match and the plan) in lockstep, %d scenes of each "
+            "family (seed 1), one core:\n\n" % CONTROL_SCENES + '\n'.join(lines))
+
+
+def _timed(fn, ms):
+    """fn (a method), its every call's milliseconds appended to ms."""
+    def timed(*args, **kwargs):
+        t0 = time.perf_counter()
+        try:
+            return fn(*args, **kwargs)
+        finally:
+            ms.append(1000.0 * (time.perf_counter() - t0))
+    return timed
 
 
 def main():

@@ -169,3 +169,49 @@ def test_a_scan_that_comes_before_the_first_odometry_goes_into_the_grid_from_the
     controller.on_odom(odom)
     controller.plan_on_scan(0.1)            # was a TypeError (no pose for the scan): exit 1
     assert controller.local.grid.occupied().sum() > 100
+
+
+def test_the_plans_are_made_in_the_scan_callback_and_never_hold_back_a_control_step(
+        monkeypatch):
+    # under ROS on_scan runs on rospy's subscriber thread and step() on the control loop: a
+    # plan (tens of ms) made in step() would delay every command behind it
+    where = []
+    inside = {'step': False}
+    replan, step = obstacle_avoid.LocalPlanner.replan, ObstacleAvoid.step
+
+    def recorded_replan(self, *args):
+        where.append('step' if inside['step'] else 'on_scan')
+        return replan(self, *args)
+
+    def recorded_step(self, now_s):
+        inside['step'] = True
+        try:
+            return step(self, now_s)
+        finally:
+            inside['step'] = False
+    monkeypatch.setattr(obstacle_avoid.LocalPlanner, 'replan', recorded_replan)
+    monkeypatch.setattr(ObstacleAvoid, 'step', recorded_step)
+    outcome, _, runner, controller = run(load_world('obstacles'), (3.5, 0.0))
+    assert_arrived(outcome, runner)
+    assert len(where) > 50
+    assert where.count('step') <= 1         # at most the scan read before the run began
+
+
+def test_the_control_loop_reads_the_clearance_of_the_last_plan_not_a_grid_being_updated():
+    import math
+    from warmup_project import neato
+    from warmup_project.control.local_planner import LocalPlanner
+    local = LocalPlanner()
+    ranges = [1.0] * neato.SCAN_BEAMS      # a ring of wall 1 m round the robot
+    assert local.clearance_m((0.0, 0.0)) == math.inf        # no plan yet
+    local.add_scan((0.0, 0.0, 0.0), (0.0, 0.0, 0.0), ranges, 0.0, 2 * math.pi / 360, 5.0)
+    local.replan(0.0, (0.0, 0.0, 0.0), (0.3, 0.0))
+    seen = local.clearance_m((0.0, 0.0))
+    assert seen == pytest.approx(1.0 - neato.ROBOT_RADIUS_M, abs=0.08)
+    # the next scans (a wall 0.5 m away) go into the grid: the plan's view is unchanged
+    for _ in range(5):
+        local.add_scan((0.0, 0.0, 0.0), (0.0, 0.0, 0.0), [0.5] * neato.SCAN_BEAMS, 0.0,
+                       2 * math.pi / 360, 5.0)
+    assert local.clearance_m((0.0, 0.0)) == seen
+    local.replan(0.1, (0.0, 0.0, 0.0), (0.3, 0.0))
+    assert local.clearance_m((0.0, 0.0)) < seen

@@ -110,6 +110,7 @@ class LocalPlanner(object):
         self.margin_used_m = None
         self.plans = 0
         self.failures = 0
+        self._seen = None               # (distance field, origin cell) of the last plan
 
     @property
     def inflate_m(self):
@@ -132,6 +133,7 @@ class LocalPlanner(object):
         grid = self.grid
         grid.follow(robot_pose)
         distance_m = grid.distance_to_occupied()
+        self._seen = (distance_m, grid.origin_cell.copy())  # new arrays: a scan never alters
         goal_xy = np.asarray(goal_xy[:2], dtype=float)
         self.clipped = not grid.contains(goal_xy)
         margins = (self.safe_margin_m, 0.5 * (self.safe_margin_m + self.margin_m),
@@ -202,12 +204,19 @@ class LocalPlanner(object):
         return planner.plan(cost, start, goal, pad)
 
     def clearance_m(self, robot_xy):
-        """Metres from the body's edge at robot_xy to the grid's nearest occupied cell (inf
-        off the window or with nothing occupied; may be negative)."""
-        cell = self.grid.world_to_cell(robot_xy[:2])
-        if not self.grid.in_bounds(cell):
+        """Metres from the body's edge at robot_xy to the nearest occupied cell of the grid as
+        the last plan saw it (inf before a plan, off the window or with nothing occupied; may
+        be negative). From that plan's own arrays, never the grid's: the controller asks
+        from its control loop while the next scan may be going into the grid on another
+        thread."""
+        if self._seen is None:
             return math.inf
-        return float(self.grid.distance_to_occupied()[cell[0], cell[1]]) - neato.ROBOT_RADIUS_M
+        distance_m, origin_cell = self._seen
+        cell = np.floor(np.asarray(robot_xy[:2], dtype=float) /
+                        self.grid.resolution_m).astype(int) - origin_cell
+        if not np.all((cell >= 0) & (cell < distance_m.shape)):
+            return math.inf
+        return float(distance_m[cell[0], cell[1]]) - neato.ROBOT_RADIUS_M
 
     def no_path_s(self, now_s):
         """Seconds since the first of the plans that have all failed since; 0.0 after a success."""

@@ -14,7 +14,10 @@ matched to the grid so far (perception/scan_match.py), and the odometry pose cor
 match is the one the grid, the plan, the pursuit and the goal's distance use: a long detour
 drifts odometry by 0.1 to 0.2 m, the grid remembers where things were. Pure pursuit
 (control/pursuit.py, ~lookahead_m) drives along the path, at up to ~cruise_mps. With no path
-at all the robot stands still; when every plan has failed for ~unreachable_s (the goal
+at all the robot stands still. The grid, the match and the plan are the scan callback's
+work (on rospy's subscriber thread, once a scan, while run() runs), and step() on the control
+loop only reads their latest path: a plan that takes 30 ms never holds back a command
+(as move_base plans on a thread of its own beside its controller loop). When every plan has failed for ~unreachable_s (the goal
 enclosed, or in an obstacle's inflation), or the robot has not once come GIVE_UP_PROGRESS_M
 nearer the goal than ever before in ~give_up_s (each way the grid offered, through what it had
 not seen, closed as it was seen), it logs why, stops, and step() returns 'unreachable'.
@@ -38,6 +41,7 @@ at every plan).
 """
 
 import math
+import threading
 
 import numpy as np
 import rospy
@@ -176,6 +180,9 @@ class ObstacleAvoid(Controller):
     )
 
     def __init__(self, param_ns='~', overrides=None, **kwargs):
+        # set before the base subscribes: a scan may arrive while it is still constructing
+        self._plan_lock = threading.Lock()  # one plan at a time; reset() waits for it
+        self._running = False               # plans are made only while run() runs
         super(ObstacleAvoid, self).__init__(param_ns, overrides, **kwargs)
         p = self.params
         self.improved = p.method == FIELD
@@ -215,6 +222,10 @@ class ObstacleAvoid(Controller):
         self.reset()
 
     def reset(self):
+        with self._plan_lock:       # never under a plan running on the scan thread
+            self._reset()
+
+    def _reset(self):
         super(ObstacleAvoid, self).reset()
         self.goal_odom = None        # fixed again at the next odometry message
         self.navigator.reset()
@@ -244,9 +255,19 @@ class ObstacleAvoid(Controller):
     def on_scan(self, msg):
         before = self.scan
         super(ObstacleAvoid, self).on_scan(msg)
-        if self.scan is not before:     # read: the planner's grid takes it in step(), with
-            # the pose it was seen from and its laser's pose (one tuple: callbacks are threads)
+        if self.scan is not before and getattr(self, 'planner', False):
+            # read: into the planner's grid with the pose it was seen from and its laser's
+            # pose (one tuple: callbacks are threads), and planned on here, off the control loop
             self._scan_msg = (msg, self.seen_from(), self.scan_laser_pose, self.scan.xy)
+            if self._running:
+                self.plan_on_scan(self.io.now_s())
+
+    def run(self, preempt=None):
+        self._running = True
+        try:
+            return super(ObstacleAvoid, self).run(preempt)
+        finally:
+            self._running = False
 
     def on_bump_pressed(self):
         self._bump_latched = self.bump    # acted on in step(), on the control thread
@@ -267,8 +288,9 @@ class ObstacleAvoid(Controller):
     def step(self, now_s):
         if self.goal_odom is None:
             self.fix_goal(self.pose)
-        if self.planner:
-            self.plan_on_scan(now_s)
+        if self.planner and self._scan_msg is not self._planned_msg:
+            # a scan read before run() began or before the first odometry: planned on here
+            self.plan_on_scan(now_s, wait=False)
         pose = self.located()
         goal_dist = distance(pose, self.goal_odom)
         if goal_dist <= self.params.goal_tolerance_m:
@@ -329,14 +351,23 @@ class ObstacleAvoid(Controller):
 
     # --- method 'planner' ----------------------------------------------------------------
 
-    def plan_on_scan(self, now_s):
+    def plan_on_scan(self, now_s, wait=True):
         """Once a scan: the scan into the local grid, then one plan to the goal.
 
         The grid takes the scan as seen from the pose at its stamp, through the laser pose
         the scan was read with; the plan starts where the robot is now (control/local_planner).
-        At most one plan a scan, however fast the loop runs: a plan is the step's big cost."""
+        At most one plan a scan. Called by on_scan; with wait=False (from step()) it returns at
+        once if a plan is under way on the scan thread."""
+        if not self._plan_lock.acquire(wait):
+            return
+        try:
+            self._plan_latest(now_s)
+        finally:
+            self._plan_lock.release()
+
+    def _plan_latest(self, now_s):
         latest = self._scan_msg
-        if latest is None or latest is self._planned_msg:
+        if latest is None or latest is self._planned_msg or self.goal_odom is None:
             return
         self._planned_msg = latest
         msg, seen_from, laser_pose, points_base = latest

@@ -33,6 +33,7 @@ PIECE_MAX_M = 0.20                  # ...and a run of LEGS_IN_LINE pieces no lon
 LEGS_IN_LINE = 2                    # (a leg, seen obliquely) is a person's two legs in line
                                     # (a stride spans up to 0.7 m), not a wall
 WALL_REFITS = 6                     # of those that pass the cheap test, at most this many refitted
+TEST_CHUNK = 12                     # the cheap test runs on this many hypotheses at a time
 SPAN_SLACK_M = 0.05                 # a hypothesis whose inliers span less than a wall's length
                                     # by more than this is not checked
 # Where the beams start, in base_link: points are ordered by their bearing from here, so that
@@ -85,22 +86,8 @@ def find_walls(xy, tol_m=WALL_TOL_M, min_length_m=WALL_MIN_LENGTH_M,
         # run (the refit may turn the line a little: SPAN_SLACK_M of slack)
         best = np.argsort(-support, kind='stable')[:WALL_TRIES]
         best = best[support[best] >= min_points]
-        along = pts @ (d[best] / length[best, None]).T            # (m, tries)
-        possible = _may_hold_run(pts, inlier[:, best], along, min_length_m - SPAN_SLACK_M,
-                                 min_points, max_gap_m)
-        found, tried = None, set()
-        for j, h in enumerate(best):
-            if not possible[j]:
-                continue
-            key = inlier[:, h].tobytes()
-            if key in tried:
-                continue            # the same inliers as a line already tried
-            if len(tried) >= WALL_REFITS:
-                break
-            tried.add(key)
-            found = _wall_run(pts, inlier[:, h], tol_m, min_length_m, min_points, max_gap_m)
-            if found is not None:
-                break
+        found = _first_wall(pts, inlier, d, length, best, tol_m, min_length_m, min_points,
+                            max_gap_m)
         if found is None:
             break
         members, centre, direction, t_lo, t_hi = found
@@ -114,6 +101,30 @@ def find_walls(xy, tol_m=WALL_TOL_M, min_length_m=WALL_MIN_LENGTH_M,
         walls.append(Wall(tuple(centre + t_lo * direction), tuple(centre + t_hi * direction),
                           int(np.count_nonzero(members))))
     return wall, walls
+
+
+def _first_wall(pts, inlier, d, length, best, tol_m, min_length_m, min_points, max_gap_m):
+    """The wall of the first hypothesis (in the order of best) that holds one, refitted, or
+    None: each passes the cheap test first (_may_hold_run), WALL_REFITS at most are refitted,
+    and one whose inliers a hypothesis before it had is not tried again. The cheap test runs
+    on TEST_CHUNK hypotheses at a time: a wall is most often the first or second."""
+    tried = set()
+    for first in range(0, len(best), TEST_CHUNK):
+        chunk = best[first:first + TEST_CHUNK]
+        along = pts @ (d[chunk] / length[chunk, None]).T          # (m, chunk)
+        possible = _may_hold_run(pts, inlier[:, chunk], along, min_length_m - SPAN_SLACK_M,
+                                 min_points, max_gap_m)
+        for h in chunk[possible]:
+            key = inlier[:, h].tobytes()
+            if key in tried:
+                continue            # the same inliers as a line already tried
+            if len(tried) >= WALL_REFITS:
+                return None
+            tried.add(key)
+            found = _wall_run(pts, inlier[:, h], tol_m, min_length_m, min_points, max_gap_m)
+            if found is not None:
+                return found
+    return None
 
 
 def _may_hold_run(pts, inlier, along, min_length_m, min_points, max_gap_m,
