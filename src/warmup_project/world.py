@@ -22,6 +22,12 @@ The YAML format (every length in metres, every angle in radians):
       taps: [2]                                 # optional: arriving at these waypoints the
       tap_reach: 1.0                            # person taps the bumper if the robot's centre
                                                 # is this near (default 1.0 m): the demo's story
+    others:                                     # optional: other people, walking as the
+      - {path: [[x, y], ...], speed: 0.3}       #   person does (the same keys but taps):
+                                                #   the laser sees them and the robot bumps
+                                                #   into them, but they are not the one to
+                                                #   follow (a distractor); they walk through
+                                                #   each other and the person
     furniture:                                  # optional: tables and chairs, as their legs
       - {type: table, x: 1.0, y: 0.5, yaw: 0.3} # a group of four round legs at the corners
       - {type: chair, x: -1.0, y: 1.2}          #   of a width x depth rectangle about (x, y),
@@ -54,7 +60,7 @@ WORLDS_DIR = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__fil
 PACKAGE_NAME = 'warmup_project'
 WORLD_SUFFIX = '.yaml'
 
-TOP_KEYS = ('robot', 'walls', 'obstacles', 'person', 'furniture')
+TOP_KEYS = ('robot', 'walls', 'obstacles', 'person', 'others', 'furniture')
 ROBOT_KEYS = ('x', 'y', 'yaw')
 OBSTACLE_KEYS = ('x', 'y', 'r')
 PERSON_KEYS = ('path', 'speed', 'loop', 'leg_radius', 'leg_separation', 'taps', 'tap_reach')
@@ -185,6 +191,10 @@ def world_from_dict(data, source='<memory>', name='world'):
     person = None
     if 'person' in data:
         person = _person(check, data['person'])
+    others = []
+    items = data.get('others', [])
+    for i, item in enumerate(check.sequence('others', items if items is not None else None)):
+        others.append(_person(check, item, 'others[%d]' % i))
 
     furniture = []
     items = data.get('furniture', [])
@@ -192,26 +202,31 @@ def world_from_dict(data, source='<memory>', name='world'):
         furniture.append(_furniture(check, 'furniture[%d]' % i, item))
 
     world = World(segments, obstacles, start, person, name=name, source=source,
-                  furniture=furniture)
+                  furniture=furniture, others=others)
     clearance = world.distance_to_nearest(start.x, start.y)
     if clearance < ROBOT_RADIUS_M:
         check.fail('robot', 'the robot (radius %.3f m) at (%.2f, %.2f) starts inside or touching '
                    'a wall or obstacle (clearance %.3f m)'
                    % (ROBOT_RADIUS_M, start.x, start.y, clearance))
-    if person is not None:
-        px, py = person.path[0]
+    walkers = [('person', person)] if person is not None else []
+    for key, walker in walkers + [('others[%d]' % i, o) for i, o in enumerate(others)]:
+        px, py = walker.path[0]
         gap = math.hypot(px - start.x, py - start.y) - ROBOT_RADIUS_M \
-            - 0.5 * person.leg_separation_m - person.leg_radius_m
+            - 0.5 * walker.leg_separation_m - walker.leg_radius_m
         if gap < 0.0:
-            check.fail('person.path[0]', 'the person starts on top of the robot')
+            check.fail(key + '.path[0]', 'the walker starts on top of the robot')
     return world
 
 
-def _person(check, value):
-    p = check.mapping('person', value, PERSON_KEYS, required=('path', 'speed'))
+def _person(check, value, key_name='person'):
+    """A walker's PersonConfig: the person's, or (key_name 'others[i]') another's, who
+    taps no bumper."""
+    keys = PERSON_KEYS if key_name == 'person' else tuple(k for k in PERSON_KEYS
+                                                        if k not in ('taps', 'tap_reach'))
+    p = check.mapping(key_name, value, keys, required=('path', 'speed'))
     path, pauses = [], []
-    for k, item in enumerate(check.sequence('person.path', p['path'])):
-        key = 'person.path[%d]' % k
+    for k, item in enumerate(check.sequence(key_name + '.path', p['path'])):
+        key = '%s.path[%d]' % (key_name, k)
         if isinstance(item, (list, tuple)) and len(item) == 3:
             path.append(check.point(key, item[:2]))
             pause = check.number(key + '[2]', item[2])
@@ -222,29 +237,31 @@ def _person(check, value):
             path.append(check.point(key, item))
             pauses.append(0.0)
     if not path:
-        check.fail('person.path', 'needs at least one waypoint')
-    speed = check.number('person.speed', p['speed'])
+        check.fail(key_name + '.path', 'needs at least one waypoint')
+    speed = check.number(key_name + '.speed', p['speed'])
     if not 0.0 <= speed <= MAX_PERSON_SPEED_MPS:
-        check.fail('person.speed', 'must be in [0, %g] m/s, got %r' % (MAX_PERSON_SPEED_MPS, speed))
+        check.fail(key_name + '.speed', 'must be in [0, %g] m/s, got %r'
+                   % (MAX_PERSON_SPEED_MPS, speed))
     loop = p.get('loop', DEFAULT_LOOP)
     if not isinstance(loop, bool):
-        check.fail('person.loop', 'must be true or false, got %r' % (loop,))
-    leg_r = check.number('person.leg_radius', p.get('leg_radius', DEFAULT_LEG_RADIUS_M))
-    leg_sep = check.number('person.leg_separation', p.get('leg_separation', DEFAULT_LEG_SEPARATION_M))
+        check.fail(key_name + '.loop', 'must be true or false, got %r' % (loop,))
+    leg_r = check.number(key_name + '.leg_radius', p.get('leg_radius', DEFAULT_LEG_RADIUS_M))
+    leg_sep = check.number(key_name + '.leg_separation',
+                           p.get('leg_separation', DEFAULT_LEG_SEPARATION_M))
     if leg_r <= 0.0:
-        check.fail('person.leg_radius', 'must be > 0, got %r' % leg_r)
+        check.fail(key_name + '.leg_radius', 'must be > 0, got %r' % leg_r)
     if leg_sep < 2.0 * leg_r:
-        check.fail('person.leg_separation', 'must be at least twice leg_radius (%g), got %r'
+        check.fail(key_name + '.leg_separation', 'must be at least twice leg_radius (%g), got %r'
                    % (2.0 * leg_r, leg_sep))
     taps = []
-    for k, index in enumerate(check.sequence('person.taps', p.get('taps', []))):
+    for k, index in enumerate(check.sequence(key_name + '.taps', p.get('taps', []))):
         if isinstance(index, bool) or not isinstance(index, int) or not 0 <= index < len(path):
-            check.fail('person.taps[%d]' % k, 'must be a waypoint index in [0, %d], got %r'
+            check.fail(key_name + '.taps[%d]' % k, 'must be a waypoint index in [0, %d], got %r'
                        % (len(path) - 1, index))
         taps.append(index)
-    reach = check.number('person.tap_reach', p.get('tap_reach', DEFAULT_TAP_REACH_M))
+    reach = check.number(key_name + '.tap_reach', p.get('tap_reach', DEFAULT_TAP_REACH_M))
     if reach <= 0.0:
-        check.fail('person.tap_reach', 'must be > 0 m, got %r' % reach)
+        check.fail(key_name + '.tap_reach', 'must be > 0 m, got %r' % reach)
     return PersonConfig(np.array(path, dtype=float), np.array(pauses, dtype=float),
                         speed, loop, leg_r, leg_sep, tuple(taps), reach)
 

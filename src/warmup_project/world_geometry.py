@@ -29,12 +29,14 @@ class World(object):
       obstacles    numpy (K, 3): x, y, r of every round obstacle, m
       robot_start  geometry.Pose2D of the robot's start in the world frame
       person       world.PersonConfig or None
+      others       tuple of world.PersonConfig: other walkers (distractors), not to follow
       furniture    list of world.Furniture (their legs are in obstacles too)
     """
 
     def __init__(self, segments=(), obstacles=(), robot_start=Pose2D(0.0, 0.0, 0.0),
-                 person=None, name='world', source='<memory>', furniture=()):
+                 person=None, name='world', source='<memory>', furniture=(), others=()):
         self.furniture = list(furniture)
+        self.others = tuple(others)
         legs = [f.legs for f in self.furniture]
         obstacles = np.vstack([np.asarray(obstacles, dtype=float).reshape(-1, 3)] + legs)
         self.name = name

@@ -469,3 +469,37 @@ def test_a_long_outage_is_forgiven_only_up_to_outage_max_s():
         out[k] = tracker.update(xy, t, pose)
     assert out[19] is not None
     assert out[75] is None                                  # lost on the first scan back
+
+
+def test_the_first_track_is_the_person_in_front_not_a_passer_by_seen_better():
+    # the person stands 1 m ahead, hidden by missing beams in two of the first scans; a
+    # passer-by crosses 1.9 m off at -45 deg to 0 deg, seen in every scan: the follower
+    # must take the one standing in front (it took the passer-by, confirmed first)
+    rng = np.random.default_rng(4)
+    tracker = P.PersonTracker()
+    first = None
+    for k in range(25):
+        t = k * SCAN_DT
+        circles = legs_of(1.4, -1.3 + 0.3 * t, math.pi / 2.0)
+        if k not in (1, 2):
+            circles = circles + legs_of(1.0, 0.0)
+        est = tracker.update(scan_xy(render(ORIGIN, circles, room(), rng, 0.3)), t, ORIGIN)
+        if est is not None and first is None:
+            first = (est.x_m, est.y_m)
+    assert first is not None and math.hypot(first[0] - 1.0, first[1]) < 0.3, first
+
+
+def test_a_track_does_not_jump_to_furniture_at_the_edge_of_a_grown_gate():
+    # a person stands still (as still as the furniture: both static in the memory) 0.7 m
+    # from a box; then the missing beams hide them for most of a second: the track coasts,
+    # its gate grows, and the box, static, must not continue it
+    rng = np.random.default_rng(2)
+    tracker = P.PersonTracker()
+    box = (1.6, 0.45, 0.15)
+    for k in range(40):
+        t = k * SCAN_DT
+        hidden = 25 <= k <= 28
+        circles = [box] + ([] if hidden else legs_of(1.0, 0.0))
+        est = tracker.update(scan_xy(render(ORIGIN, circles, room(), rng, 0.3)), t, ORIGIN)
+        if k >= 15 and est is not None:
+            assert math.hypot(est.x_m - 1.0, est.y_m) < 0.35, (k, est)

@@ -196,3 +196,29 @@ def test_a_fast_walker_pause_counts_but_the_wait_to_be_found_does_not():
     from warmup_project.evaluate.episode import _pause_figures
     assert _pause_figures(None, None, _pausing_recorder(0.8)) == {'pauses': 1, 'pauses_closed': 1}
     assert _pause_figures(None, None, _pausing_recorder(1.5)) == {'pauses': 1, 'pauses_closed': 0}
+
+
+def test_following_another_walker_is_counted_once_it_lasts():
+    from warmup_project.evaluate.episode import _other_figures
+    # the other walker 1 m beside the person all along; the follower on them for 0.6 s
+    # (a glimpse) and later for 3 s (it followed them)
+    rec = _fast_recorder(estimate_off_s=[(2.0, 2.6), (10.0, 13.0)])
+    rec.others = [[p[0], [[p[1], 1.0]]] for p in rec.person]
+    figures = _other_figures(rec)
+    assert figures['on_other'] == 1
+    assert figures['on_other_s'] == pytest.approx(3.6)
+
+
+def test_the_distractor_scenes_cross_the_robots_view_of_the_person():
+    from warmup_project.evaluate.families import generate
+    for scene in generate('person', 'distractor', 1, 10):
+        world = scene.world()
+        assert len(world.others) == 1 and world.person is not None
+        start, person = world.robot_start, world.person.path[0]
+        walk = world.others[0].path
+        # the first leg of the walk crosses the line from the robot through the person
+        a, b = walk[0], walk[1]
+        side = lambda p: ((person[0] - start.x) * (p[1] - start.y) -      # noqa: E731
+                          (person[1] - start.y) * (p[0] - start.x))
+        assert side(a) * side(b) < 0.0
+        assert math.hypot(a[0] - start.x, a[1] - start.y) >= 1.0

@@ -87,3 +87,45 @@ def test_a_close_person_gives_as_many_returns_as_the_labelled_recordings():
         counts.append(int(np.count_nonzero(np.hypot(xy[:, 0] - 0.45, xy[:, 1]) < 0.3)))
     assert 8 <= np.median(counts) <= 25
     assert min(counts) >= 1
+
+
+def test_another_walker_stops_short_of_the_robot_and_of_the_person():
+    # a passer-by walks straight at the robot, then at a standing person: they wait keep_m
+    # short of either (two people in one place would be one cluster; a robot is not pushed)
+    robot = Robot(World(), noise=False)
+    keep = 0.2
+    other = Person(config([[2.0, 0.0], [-2.0, 0.0]], speed=0.3, loop=False), keep_m=keep)
+    for _ in range(int(20.0 / DT)):
+        other.step(DT, robot.pose[:2], robot.radius_m)
+        robot.step(DT, other.legs())
+    gap = min(math.hypot(x, y) - r for x, y, r in other.legs()) - robot.radius_m
+    assert other.blocked and keep - 0.002 <= gap <= keep + 0.002
+    assert not any(robot.bump)
+    standing = (0.0, 2.0, 0.185)            # the person, as a disc round their legs
+    other = Person(config([[2.0, 2.0], [-2.0, 2.0]], speed=0.3, loop=False), keep_m=keep)
+    for _ in range(int(20.0 / DT)):
+        other.step(DT, FAR, robot.radius_m, [standing])
+    gap = min(math.hypot(x - standing[0], y - standing[1]) - r
+              for x, y, r in other.legs()) - standing[2]
+    assert other.blocked and keep - 0.002 <= gap <= keep + 0.002
+
+
+def test_the_worlds_other_walkers_are_seen_by_the_laser_and_not_the_person():
+    from warmup_project.sim.core import SimCore
+    from warmup_project.world import world_from_dict
+    world = world_from_dict({
+        'robot': {'x': 0.0, 'y': 0.0, 'yaw': 0.0},
+        'person': {'path': [[1.0, 0.0]], 'speed': 0.0},
+        'others': [{'path': [[0.0, 1.5]], 'speed': 0.0}]})
+    core = SimCore({'noise': False, 'seed': 1}, world)
+    seen_left = 0
+    for _ in range(100):
+        for topic, msg in core.step():
+            if topic == 'scan':
+                ranges = np.array(msg.ranges)
+                left = ranges[60:121]           # beams 60 to 120 deg: nothing else there
+                seen_left += int(np.any((left > 1.2) & (left < 1.7)))
+            if topic == 'sim/person':
+                assert (msg.pose.position.x, msg.pose.position.y) == pytest.approx((1.0, 0.0))
+    assert seen_left >= 3                       # its legs, 1.5 m to the left (90 deg)
+    assert len(core.others) == 1 and (core.others[0].x, core.others[0].y) == (0.0, 1.5)

@@ -186,3 +186,18 @@ def test_bad_furniture_is_refused_naming_the_key(furniture, key):
     with pytest.raises(WorldError) as err:
         world_from_dict({'robot': START, 'furniture': furniture}, source='test.yaml')
     assert str(err.value).startswith('test.yaml: %s:' % key), str(err.value)
+
+
+def test_other_walkers_are_read_like_the_person_and_refused_with_their_key():
+    from warmup_project.world import WorldError, world_from_dict
+    start = {'robot': {'x': 0.0, 'y': 0.0, 'yaw': 0.0}}
+    world = world_from_dict(dict(start, others=[{'path': [[1.0, 1.0], [2.0, 1.0, 3.0]],
+                                                 'speed': 0.3}]))
+    assert world.person is None and len(world.others) == 1
+    assert world.others[0].pauses_s.tolist() == [0.0, 3.0]
+    for others, key in (([{'path': [[1.0, 1.0]], 'speed': 0.3, 'taps': [0]}], 'others[0].taps'),
+                        ([{'path': [[0.0, 0.1]], 'speed': 0.3}], 'others[0].path[0]'),
+                        ([{'path': [[1.0, 1.0]], 'speed': -1.0}], 'others[0].speed'),
+                        ({'path': [[1.0, 1.0]]}, 'others')):
+        with pytest.raises(WorldError, match=key.replace('[', r'\[').replace(']', r'\]')):
+            world_from_dict(dict(start, others=others))

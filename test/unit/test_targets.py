@@ -92,6 +92,17 @@ def test_person_following_keeps_the_band():
     assert share(results) >= PERSON_FLOOR, report(results)
 
 
+DISTRACTOR_FLOOR = 0.5      # distractor scenes that pass today: 2 of 4 of this seed (target
+                            # 0.95; a passer-by taken for the person, or brushed past: see
+                            # doc/results.md)
+
+
+def test_person_following_with_a_passer_by_does_no_worse_than_today():
+    scenes = generate('person', 'distractor', TEST_SEED, 4)
+    results = run_all([(s, TEST_SEED) for s in scenes])
+    assert share(results) >= DISTRACTOR_FLOOR, report(results)
+
+
 FIELD_SHARE = 0.95          # the committed fields' acceptance (it was 19 of 20 in ROS)
 
 

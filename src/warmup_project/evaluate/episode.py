@@ -3,14 +3,17 @@
 run_scene(scene, method=None, seed=0) returns a plain dict (JSON-ready):
   name, behaviour, family, method, seed, success (bool), why (the failed criteria),
   figures (the scorer's), extra (the family's own figures), path ([t, x, y] of the robot,
-  world frame, 5 Hz), person ([t, x, y]), sim_s, wall_s
+  world frame, 5 Hz), person ([t, x, y]), others ([t, [[x, y] of each other walker]]),
+  sim_s, wall_s
 The success criteria (CRITERIA) are the targets of the evaluator's issue:
   square     closure_error_m <= 0.05
   wall       wall_within_band_fraction >= 0.95, no touch
   person     person_within_band_fraction >= 0.90, no touch (fast walkers: the track kept:
              the follower's estimate within TRACK_M of the person while they are within
              TRACK_REACH_M, never off them for longer than score.LOSS_S;
-             in the band at the end of every pause)
+             in the band at the end of every pause); in a world with other walkers
+             (family distractor), never on one of them: the estimate within TRACK_M of
+             another walker and further than that from the person for longer than ON_OTHER_S
   obstacles  within 0.2 m of the goal at the end by ground truth, no touch, min clearance
              >= 0.05 m, never 'unreachable'; in a scene with no way to the goal (family
              unreachable): outcome 'unreachable', then standing still (under STILL_M over
@@ -37,6 +40,7 @@ GOAL_M = 0.2
 TRACK_M = 0.3                   # fast walkers: an estimate this near the person is on them
 TRACK_REACH_M = 2.0             # ...judged while they are this near the robot (the follower's
                                 # window is 2 m deep: a walker who outruns it is out of reach)
+ON_OTHER_S = 1.0                # person: on another walker this long is following the wrong one
 CLEARANCE_M = 0.05
 STILL_M = 0.02                  # an unreachable goal: the robot moves less than this after it
 PATH_PERIOD_S = 0.2             # the path kept for the picture
@@ -62,6 +66,7 @@ class _Recorder(object):
 
     def __init__(self):
         self.path, self.person, self.estimate, self.next_s = [], [], [], 0.0
+        self.others = []            # [t, [[x, y] of each other walker]]
         self.watch = None
 
     def __call__(self, runner):
@@ -74,6 +79,9 @@ class _Recorder(object):
         person = runner.core.person
         if person is not None:
             self.person.append([round(t, 3), round(person.x, 4), round(person.y, 4)])
+        if runner.core.others:
+            self.others.append([round(t, 3), [[round(o.x, 4), round(o.y, 4)]
+                                              for o in runner.core.others]])
         if self.watch is not None:
             seen = getattr(self.watch, 'person', None)
             if seen is None:
@@ -134,7 +142,8 @@ def run_scene(scene, method=None, seed=0):
     return {'name': scene.name, 'behaviour': scene.behaviour, 'family': scene.family,
             'method': method or 'default', 'seed': seed, 'success': not why, 'why': why,
             'figures': figures, 'extra': extra, 'path': recorder.path,
-            'person': recorder.person, 'sim_s': round(runner.core.now_s, 3),
+            'person': recorder.person, 'others': recorder.others,
+            'sim_s': round(runner.core.now_s, 3),
             'wall_s': round(wall_s, 3), 'world': scene.world_path}
 
 
@@ -173,7 +182,32 @@ def _judge_person(scene, f, extra, runner, rec):
     band = f['person_within_band_fraction']
     if band is None or band < PERSON_BAND_FRACTION:
         why.append('in band %s < %g' % (band, PERSON_BAND_FRACTION))
+    if rec.others:
+        extra.update(_other_figures(rec))
+        if extra['on_other']:
+            why.append('followed another walker %d times (%.1f s in all)'
+                       % (extra['on_other'], extra['on_other_s']))
     return why
+
+
+def _other_figures(rec):
+    """Worlds with other walkers: on_other, the times the follower's estimate was on one of
+    them (within TRACK_M, and further than that from the person) for longer than ON_OTHER_S;
+    on_other_s, the seconds it was on one in all."""
+    person = {p[0]: p for p in rec.person}
+    others = {o[0]: o[1] for o in rec.others}
+    t, on = [], []
+    for e in rec.estimate:
+        q, near = person.get(e[0]), others.get(e[0])
+        if q is None or near is None:
+            continue
+        t.append(e[0])
+        on.append(e[1] is not None and
+                  math.hypot(e[1] - q[1], e[2] - q[2]) > TRACK_M and
+                  min(math.hypot(e[1] - x, e[2] - y) for x, y in near) <= TRACK_M)
+    step_s = PATH_PERIOD_S
+    return {'on_other': score.count_excursions(t, on, ON_OTHER_S),
+            'on_other_s': round(step_s * sum(on), 2)}
 
 
 def _track_figures(scene, rec):

@@ -66,7 +66,8 @@ def summarise(results, behaviour):
 def write_summary(out_dir, behaviour, results, args_text):
     """summary.json and summary.md in out_dir; returns the markdown text."""
     rows = summarise(results, behaviour)
-    slim = [{k: v for k, v in r.items() if k not in ('path', 'person')} for r in results]
+    slim = [{k: v for k, v in r.items() if k not in ('path', 'person', 'others')}
+            for r in results]
     with open(os.path.join(out_dir, 'summary.json'), 'w') as f:
         json.dump({'behaviour': behaviour, 'command': args_text, 'rows': rows,
                    'results': sorted(slim, key=lambda r: (r['method'], r['name']))},
@@ -109,7 +110,8 @@ def _picture_name(result):
 
 
 def draw_failure(out_dir, result, world):
-    """A PNG of the world, the robot's true path and the person's, and the goal."""
+    """A PNG of the world, the robot's true path, the person's (and other walkers'), and
+    the goal."""
     import matplotlib
     matplotlib.use('Agg')
     import matplotlib.pyplot as plt
@@ -127,6 +129,11 @@ def draw_failure(out_dir, result, world):
     person = np.array(result['person']).reshape(-1, 3)
     if len(person):
         ax.plot(person[:, 1], person[:, 2], color='green', lw=1, label='person')
+    others = result.get('others') or []
+    for k in range(len(others[0][1]) if others else 0):
+        xy = np.array([o[1][k] for o in others])
+        ax.plot(xy[:, 0], xy[:, 1], color='magenta', lw=1, ls='--',
+                label='another walker' if k == 0 else None)
     gx, gy = result['figures'].get('goal_x_m'), result['figures'].get('goal_y_m')
     if gx is not None:
         ax.plot(gx, gy, 'r*', ms=14, label='goal')

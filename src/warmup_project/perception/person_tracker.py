@@ -29,13 +29,18 @@ to stand still). The estimate is in base_link.
   4. a new track: every candidate in the acquisition window that is not static and either
      well seen (strong) or moving starts a tentative track, the nearest to the robot first
      (up to MAX_TENTATIVE); one seen in confirm_scans scans, CONFIRM_STRONG of them strong or
-     moving, becomes the track: a moving one before a still one, then the nearest to the
-     robot. While the track has not shown itself a person, tentative tracks are still
+     moving, becomes the track: the one most in front (nearest, each radian of bearing
+     counting FRONT_M_PER_RAD further), and none for up to HOLD_S while another more in
+     front is not ready yet (the person standing in front, hidden by missing beams for a
+     scan or two, was lost to a passer-by seen well). While the track has not shown itself
+     a person, tentative tracks are still
      followed, and once the track has been matched to static things STATIC_RUN times in a
      row, a person confirmed among them takes its place (furniture loses to a person).
      For REACQUIRE_S after a loss, candidates near where the person was last seen
      (REACQUIRE_M plus a REACQUIRE_WALK_MPS walk since, at most REACQUIRE_MAX_M) may start
      one outside the window too. An odometry jump or time going backwards drops the track.
+     A static candidate continues a track only within gate_m of its prediction, however
+     long the track has gone unseen: furniture does not walk.
 
 Known limit: a person standing still from before the robot first sees them is as still as
 the furniture; they are taken by shape (a pair of legs) until they move.
@@ -71,6 +76,10 @@ OUTAGE_GAP_S = 0.5                  # scans further apart than this: the laser w
 OUTAGE_MAX_S = 4.0                  # ...but for this much outage at most: after a longer one
                                     # the person may be anywhere, and a new track must be
                                     # confirmed (near where they were last seen, or in front)
+HOLD_S = 1.0                        # a tentative track ready to be the first track waits this long
+                                    # at most for one more in front to be ready too...
+FRONT_M_PER_RAD = 0.5               # ...more in front: nearer, counting each radian of bearing
+                                    # off the heading as this much further
 MAX_TENTATIVE = 5                   # tentative tracks kept while looking for a person
 CONFIRM_SCANS = 3                   # scans a tentative track is seen in (each within coast_s
                                     # of the last) before it is reported...
@@ -116,6 +125,7 @@ class _Track(object):
         self.static_run = 0         # its last matches in a row that were static (background)
         self.anchor = self.p.copy()  # where its run of matches to non-background things began
         self.moved = False          # it has moved MOVED_M from there
+        self.ready_s = None         # tentative: when it was first ready to be confirmed
 
     @property
     def person(self):
@@ -287,7 +297,9 @@ class PersonTracker(object):
             if i in used or (static and track.person):
                 continue
             d = float(np.hypot(*(z - pred)))
-            if d > gate:
+            # the gate grows for a person who walks on unseen; what stays put does not
+            # walk: a static candidate continues a track from within gate_m only
+            if d > (self.gate_m if static else gate):
                 continue
             cost = d + (LEG_ONLY_PENALTY_M if c.kind == LEG else 0.0) + \
                 (STATIC_PENALTY_M if static else 0.0)
@@ -331,8 +343,10 @@ class PersonTracker(object):
     def _acquire(self, cands, pose, time_s, dt, used):
         """Carry the tentative tracks on; start one on each new candidate that may start one,
         nearest first; confirm one seen in confirm_scans scans, CONFIRM_STRONG times strong
-        or moving: a moving one first, then the nearest. A confirmed moving one replaces a
-        track that has not shown itself a person."""
+        or moving: the one most in front (_front_cost). With no track yet, one that is ready
+        waits up to HOLD_S for a tentative track more in front to be ready too: the missing
+        beams hide a person standing in front for a scan or two, and a passer-by seen well
+        was taken for them. A confirmed person replaces a track on something static."""
         self.tentative = [t for t in self.tentative if self._step(t, cands, time_s, dt, used)]
         order = sorted(range(len(cands)), key=lambda i: math.hypot(cands[i][0].x_m,
                                                                    cands[i][0].y_m))
@@ -349,18 +363,30 @@ class PersonTracker(object):
             used.add(i)
         ready = [t for t in self.tentative if t.matches >= self.confirm_scans
                  and t.strong_matches >= CONFIRM_STRONG]
+        for t in ready:
+            if t.ready_s is None:
+                t.ready_s = time_s
+        if self.track is None and ready:
+            front = min(self.tentative, key=lambda t: self._front_cost(t, pose))
+            if front not in ready:
+                ready = [t for t in ready if time_s - t.ready_s >= HOLD_S]
         if self.track is not None:
             # only a track on something static gives way, and only to a person
             ready = [t for t in ready if t.person] \
                 if self.track.static_run >= STATIC_RUN else []
         if ready:
-            here = np.array(pose[:2])
-            self.track = min(ready, key=lambda t: (not t.person,
-                                                   float(np.hypot(*(t.p - here)))))
+            self.track = min(ready, key=lambda t: self._front_cost(t, pose))
             self.tentative = [t for t in self.tentative if t is not self.track]
             if self.track.person:
                 self.tentative = []
             self.lost = None
+
+    @staticmethod
+    def _front_cost(track, pose):
+        """How far from the robot's front a track is: its range, plus FRONT_M_PER_RAD for
+        each radian of bearing."""
+        x, y = to_local(pose, track.p)
+        return math.hypot(x, y) + FRONT_M_PER_RAD * abs(math.atan2(y, x))
 
     def _local(self, p_odom, pose, time_s):
         t = self.track

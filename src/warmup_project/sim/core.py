@@ -1,6 +1,7 @@
 """The simulator's clock and messages, without the transport: the heart of neato_sim.
 
-SimCore owns the world, the robot, the laser, the person and the fault schedule. Each
+SimCore owns the world, the robot, the laser, the person (and the world's other walkers,
+whom the laser sees and the robot bumps like the person: distractors) and the fault schedule. Each
 step() advances one tick and returns the messages due then as (topic, message) pairs,
 the same message objects the node publishes (built with genpy's Time, no rospy). The
 node (sim/node.py) publishes them and paces the ticks on the wall clock; the
@@ -42,6 +43,7 @@ from warmup_project.sim.robot import contact_sectors
 
 WORLD_FRAME = 'world'
 NS_PER_S = 1000000000
+OTHER_KEEP_M = 0.4              # the world's other walkers stop this short of the robot
 ODOM_PERIOD_S = 0.05            # odom, tf, bump, accel, encoders, ground truth: 20 Hz
 SCAN_PERIOD_S = neato.SCAN_TIME_S
 PRESS_BUMP_S = 0.2
@@ -113,6 +115,7 @@ class SimCore(object):
         self.odom_child_frame = self.profile.odom_child_frame
         self.odom_start = Pose2D(*p['odom_start'])
         self.person = Person(world.person) if world.person is not None else None
+        self.others = [Person(config, OTHER_KEEP_M) for config in world.others]
         self.ticks = 0
         self.odom_every = every(ODOM_PERIOD_S, self.tick_s)
         self.scan_every = every(SCAN_PERIOD_S, self.tick_s)
@@ -197,8 +200,8 @@ class SimCore(object):
     def reset(self):
         self.robot.reset()
         self.wheels_cmd = (0.0, 0.0)
-        if self.person is not None:
-            self.person.reset()
+        for walker in ([self.person] if self.person is not None else []) + self.others:
+            walker.reset()
         self.tap_armed = None
         self.set_odom(self.odom_start)
 
@@ -260,7 +263,12 @@ class SimCore(object):
             self.person.step(self.tick_s, self.robot.pose[:2], self.robot.radius_m)
             legs = self.person.legs()
             self.person_taps()
-        self.legs = legs
+        self.legs = legs                # the person's, for the marker
+        person = [] if self.person is None else [(self.person.x, self.person.y, 0.5 * (
+            self.person.config.leg_separation_m) + self.person.config.leg_radius_m)]
+        for other in self.others:       # the other walkers' legs: seen and bumped alike
+            other.step(self.tick_s, self.robot.pose[:2], self.robot.radius_m, person)
+            legs = other.legs() if legs is None else np.vstack((legs, other.legs()))
         self.robot.step(self.tick_s, legs)
         self.ticks += 1
         out = []
@@ -354,7 +362,7 @@ class SimCore(object):
                 if want('projected_stable_scan'):
                     out.append(('projected_stable_scan', self.projected(stamp, scan_out)))
         if self.person is not None and want('sim/person_marker'):
-            out.append(('sim/person_marker', self.person_marker(stamp, legs)))
+            out.append(('sim/person_marker', self.person_marker(stamp, self.legs)))
 
     def projected(self, stamp, scan_out):
         """The scan's returns (a faults.ScanOut) as a PointCloud2 in odom, through odometry."""

@@ -8,7 +8,9 @@ its walking direction; the laser sees them and the robot bumps into them.
 
 A person never walks into the robot: a step that would make a leg overlap the
 robot's body is cut short where the leg touches, and the person waits there
-until the way is free (the robot's switches close while the leg touches).
+until the way is free (the robot's switches close while the leg touches). A walker
+given keep_m (the world's other walkers) stops that far short of the body instead: a
+passer-by waits for a robot in their way, they do not push against it.
 Walls are the world author's business: the path should keep clear of them.
 
 No rospy here. Units: m, s, rad; positions in the world frame.
@@ -25,8 +27,10 @@ class Person(object):
     """The person's state. Read after step(): x, y, heading_rad, speed_mps (actual),
     blocked (the robot stopped it), waiting (pausing at a waypoint), legs() (2, 3)."""
 
-    def __init__(self, config):
+    def __init__(self, config, keep_m=0.0):
         self.config = config
+        self.keep_m = keep_m
+        self._discs = []
         self.reset()
 
     def reset(self):
@@ -56,8 +60,11 @@ class Person(object):
         r = self.config.leg_radius_m
         return np.array([[x + ox, y + oy, r], [x - ox, y - oy, r]])
 
-    def step(self, dt_s, robot_xy, robot_radius_m):
-        """Walk dt_s seconds, unless the robot (a disc at robot_xy) is in the way."""
+    def step(self, dt_s, robot_xy, robot_radius_m, discs=()):
+        """Walk dt_s seconds, unless the robot (a disc at robot_xy) is in the way, or (with
+        keep_m) one of discs, (x, y, r) of others (the person, whom another walker never
+        walks through: two people in one place are one cluster no tracker can part)."""
+        self._discs = [(robot_xy[0], robot_xy[1], robot_radius_m)] + list(discs)
         self.blocked = False
         self.speed_mps = 0.0
         if self.pause_left_s > 0.0:
@@ -66,15 +73,15 @@ class Person(object):
         if self.finished:
             return
         x, y, heading, target, pause, finished = self._walk(dt_s * self.config.speed_mps)
-        if self._gap(x, y, heading, robot_xy, robot_radius_m) < 0.0:
+        if self._gap(x, y, heading) < 0.0:
             self.blocked = True
-            if self._gap(self.x, self.y, self.heading_rad, robot_xy, robot_radius_m) < 0.0:
+            if self._gap(self.x, self.y, self.heading_rad) < 0.0:
                 return    # already touching: wait for the robot to move away
             low, high = 0.0, 1.0
             for _ in range(BISECTION_STEPS):
                 mid = 0.5 * (low + high)
                 probe = self._walk(dt_s * self.config.speed_mps * mid)
-                if self._gap(probe[0], probe[1], probe[2], robot_xy, robot_radius_m) >= 0.0:
+                if self._gap(probe[0], probe[1], probe[2]) >= 0.0:
                     low = mid
                 else:
                     high = mid
@@ -115,8 +122,9 @@ class Person(object):
         tx, ty = self.config.path[index]
         return math.atan2(ty - self.y, tx - self.x)
 
-    def _gap(self, x, y, heading, robot_xy, robot_radius_m):
-        """Gap (m) between the legs at this pose and the robot's body; negative = overlap."""
-        rx, ry = robot_xy
-        return min(math.hypot(lx - rx, ly - ry) - lr - robot_radius_m
-                   for lx, ly, lr in self.legs(x, y, heading))
+    def _gap(self, x, y, heading):
+        """Gap (m) between the legs at this pose and the nearest of step()'s discs (the robot's
+        body first), less keep_m; negative: too near (overlap, for keep_m 0)."""
+        return min(math.hypot(lx - dx, ly - dy) - lr - dr
+                   for lx, ly, lr in self.legs(x, y, heading)
+                   for dx, dy, dr in self._discs) - self.keep_m

@@ -8,6 +8,10 @@ Families:
   furniture  a walk that passes close to table legs, chair legs and boxes
   fast       0.3 to 0.5 m/s, pausing at every waypoint: scored on keeping the track and
              closing the gap at each pause, not on the band
+  distractor a walk as in walk, and a second walker (0.2 to 0.45 m/s, after a wait of 0 to
+             8 s) who crosses the line from the robot's start through the person's first
+             place, between the two or up to 1.5 m beyond the person, then walks on about
+             the room: the follower must never take them for the person
 Every waypoint and every leg of the walk keeps WALL_MARGIN_M from the walls and
 PATH_CLEAR_M from furniture, so the person can walk it and the robot can follow.
 """
@@ -36,6 +40,12 @@ FURNITURE_R_M = (0.02, 0.25)   # a chair leg to a box
 FURNITURE_OFF_PATH_M = (0.3, 0.8)
 PATH_CLEAR_M = 0.3             # the person's legs and the robot pass furniture by this
 DURATION_S = 60.0
+OTHER_SPEED_MPS = (0.2, 0.45)
+OTHER_WAIT_S = (0.0, 8.0)
+OTHER_CROSS_AT = (0.4, 2.5)    # where it crosses, in robot-to-person distances from the robot
+OTHER_CROSS_M = (1.5, 2.5)     # it starts and ends this far either side of the line
+OTHER_CROSS_DEG = 30.0         # crossing at 90 degrees to the line, give or take this
+OTHER_ON_M = (1, 3)            # then as many more waypoints
 
 
 def _walk(rng, family):
@@ -88,9 +98,38 @@ def _walk(rng, family):
                  'person': {'path': path, 'speed': speed, 'loop': False}}
         if obstacles:
             world['obstacles'] = obstacle_dicts(obstacles)
+        if family == 'distractor':
+            other = _crossing(rng, (x, y), first, inside)
+            if other is None:
+                return None
+            world['others'] = [other]
         return world, speed
 
     return redraw(draw, 'person walk')
+
+
+def _crossing(rng, robot_xy, person_xy, inside):
+    """Another walker's walk across the robot-to-person line (see the module docstring), or
+    None when it leaves the room or starts within a metre of the robot."""
+    rx, ry = robot_xy
+    dx, dy = person_xy[0] - rx, person_xy[1] - ry
+    at = rng.uniform(*OTHER_CROSS_AT)
+    cx, cy = rx + at * dx, ry + at * dy
+    across = math.atan2(dy, dx) + math.pi / 2.0 + math.radians(
+        rng.uniform(-OTHER_CROSS_DEG, OTHER_CROSS_DEG))
+    side = 1.0 if rng.random() < 0.5 else -1.0
+    half = rng.uniform(*OTHER_CROSS_M)
+    start = (cx - side * half * math.cos(across), cy - side * half * math.sin(across))
+    end = (cx + side * half * math.cos(across), cy + side * half * math.sin(across))
+    path = [[start[0], start[1], rng.uniform(*OTHER_WAIT_S)], [end[0], end[1]]]
+    heading = math.atan2(end[1] - start[1], end[0] - start[0])
+    for _ in range(rng.randint(*OTHER_ON_M)):
+        heading += math.radians(rng.uniform(-TURN_DEG, TURN_DEG))
+        leg = rng.uniform(*LEG_M)
+        path.append([path[-1][0] + leg * math.cos(heading), path[-1][1] + leg * math.sin(heading)])
+    if not all(inside(p) for p in path) or math.hypot(start[0] - rx, start[1] - ry) < 1.0:
+        return None
+    return {'path': path, 'speed': rng.uniform(*OTHER_SPEED_MPS), 'loop': False}
 
 
 def _scene(rng, index, family):
@@ -102,4 +141,4 @@ def _scene(rng, index, family):
 
 
 FAMILIES = {family: (lambda f: lambda rng, i: _scene(rng, i, f))(family)
-            for family in ('walk', 'close', 'furniture', 'fast')}
+            for family in ('walk', 'close', 'furniture', 'fast', 'distractor')}
