@@ -58,8 +58,11 @@ missing=()
 # (each answer is read whole into a variable, never piped into `grep -q`: under pipefail
 # grep's early exit kills the writer with SIGPIPE, and the pipeline reads as a failure)
 for p in "${APT_PACKAGES[@]}"; do
-  status="$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null || true)"
-  [ "$status" = "install ok installed" ] || missing+=("$p")
+  status="$(dpkg-query -W -f='${Status}\n' "$p" 2>/dev/null || true)"
+  case "$status" in            # one line an architecture (a multi-arch package has several)
+    *"install ok installed"*) ;;
+    *) missing+=("$p") ;;
+  esac
 done
 
 if [ ${#missing[@]} -gt 0 ]; then

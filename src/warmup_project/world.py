@@ -23,11 +23,13 @@ The YAML format (every length in metres, every angle in radians):
       tap_reach: 1.0                            # person taps the bumper if the robot's centre
                                                 # is this near (default 1.0 m): the demo's story
     others:                                     # optional: other people, walking as the
-      - {path: [[x, y], ...], speed: 0.3}       #   person does (the same keys but taps):
-                                                #   the laser sees them and the robot bumps
-                                                #   into them, but they are not the one to
-                                                #   follow (a distractor); they walk through
-                                                #   each other and the person
+      - {path: [[x, y], ...], speed: 0.3}       #   person does (the same keys but taps and
+                                                #   tap_reach): the laser sees them and the
+                                                #   robot bumps into them, but they are not
+                                                #   the one to follow (a distractor); the
+                                                #   simulator stops them short of the robot
+                                                #   and of the person (who walks on through
+                                                #   them), not of each other
     furniture:                                  # optional: tables and chairs, as their legs
       - {type: table, x: 1.0, y: 0.5, yaw: 0.3} # a group of four round legs at the corners
       - {type: chair, x: -1.0, y: 1.2}          #   of a width x depth rectangle about (x, y),

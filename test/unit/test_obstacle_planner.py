@@ -194,7 +194,7 @@ def test_the_plans_are_made_in_the_scan_callback_and_never_hold_back_a_control_s
     outcome, _, runner, controller = run(load_world('obstacles'), (3.5, 0.0))
     assert_arrived(outcome, runner)
     assert len(where) > 50
-    assert where.count('step') <= 1         # at most the scan read before the run began
+    assert where.count('step') <= 1         # at most a scan read before the goal was fixed
 
 
 def test_the_control_loop_reads_the_clearance_of_the_last_plan_not_a_grid_being_updated():
@@ -215,3 +215,24 @@ def test_the_control_loop_reads_the_clearance_of_the_last_plan_not_a_grid_being_
     assert local.clearance_m((0.0, 0.0)) == seen
     local.replan(0.1, (0.0, 0.0, 0.0), (0.3, 0.0))
     assert local.clearance_m((0.0, 0.0)) < seen
+
+
+def test_a_planner_that_raises_ends_the_run_stopped_not_driving_on(monkeypatch):
+    # on rospy's subscriber thread an exception in the plan would only be logged, and the
+    # robot drive on along its last path: the run ends 'aborted' instead, the robot stopped
+    from warmup_project.controllers.base import ABORTED
+    replan = obstacle_avoid.LocalPlanner.replan
+    calls = []
+
+    def failing(self, *args):
+        calls.append(1)
+        if len(calls) > 10:
+            raise RuntimeError('a planner bug')
+        return replan(self, *args)
+    monkeypatch.setattr(obstacle_avoid.LocalPlanner, 'replan', failing)
+    monkeypatch.setattr(rospy, 'logerr', lambda *args: None)
+    outcome, ended_s, runner, controller = run(load_world('obstacles'), (3.5, 0.0))
+    assert outcome == ABORTED
+    assert 'a planner bug' in controller._plan_error
+    assert ended_s < 5.0
+    assert runner.core.wheels_cmd == (0.0, 0.0)

@@ -129,3 +129,13 @@ def test_the_worlds_other_walkers_are_seen_by_the_laser_and_not_the_person():
                 assert (msg.pose.position.x, msg.pose.position.y) == pytest.approx((1.0, 0.0))
     assert seen_left >= 3                       # its legs, 1.5 m to the left (90 deg)
     assert len(core.others) == 1 and (core.others[0].x, core.others[0].y) == (0.0, 1.5)
+
+
+def test_a_walker_the_robot_came_too_near_to_walks_away():
+    # the robot drives up behind a passer-by: too near, they still walk on, away from it
+    other = Person(config([[0.0, 0.0], [3.0, 0.0]], speed=0.5, loop=False), keep_m=0.4)
+    behind = (-0.45, 0.0)
+    walk_with = lambda seconds: [other.step(DT, behind, neato.ROBOT_RADIUS_M)   # noqa: E731
+                                 for _ in range(int(round(seconds / DT)))]
+    walk_with(2.5)
+    assert other.x == pytest.approx(1.25, abs=0.01)

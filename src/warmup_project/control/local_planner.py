@@ -133,7 +133,9 @@ class LocalPlanner(object):
         grid = self.grid
         grid.follow(robot_pose)
         distance_m = grid.distance_to_occupied()
-        self._seen = (distance_m, grid.origin_cell.copy())  # new arrays: a scan never alters
+        # the clearance the control loop reads, with the path below: the grid's own arrays,
+        # for LocalGrid replaces its distance field (and origin) on a change, never alters them
+        seen = (distance_m, grid.origin_cell.copy())
         goal_xy = np.asarray(goal_xy[:2], dtype=float)
         self.clipped = not grid.contains(goal_xy)
         margins = (self.safe_margin_m, 0.5 * (self.safe_margin_m + self.margin_m),
@@ -161,14 +163,15 @@ class LocalPlanner(object):
         self.planned = cells is not None
         # the keeper judges the current path by the margin that found this plan: a tight path is
         # dropped as blocked once a safe one exists, and kept while only a tight one does
-        self.path_xy = self.keeper.choose(candidate, cost, grid.world_to_cell, robot_pose)
+        path = self.keeper.choose(candidate, cost, grid.world_to_cell, robot_pose)
         if self.planned and not self.clipped:
             # a path kept from when the goal was outside the window ends on a border cell a
             # few centimetres from it (the keeper keeps it when the ends are within its
             # same_goal_m): it goes on to the goal, else the pursuit stopped short and the
             # give-up watch called the goal unreachable. Only after a plan that found the goal
             # reachable, and only that near: else the last step could cross a wall
-            self.path_xy = self.keeper.extend_to(goal_xy)
+            path = self.keeper.extend_to(goal_xy)
+        self.path_xy, self._seen = path, seen      # together, for the control loop's thread
         return self.path_xy
 
     def _keep_to_the_way(self, cost):

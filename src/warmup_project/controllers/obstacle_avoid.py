@@ -17,7 +17,8 @@ drifts odometry by 0.1 to 0.2 m, the grid remembers where things were. Pure purs
 at all the robot stands still. The grid, the match and the plan are the scan callback's
 work (on rospy's subscriber thread, once a scan, while run() runs), and step() on the control
 loop only reads their latest path: a plan that takes 30 ms never holds back a command
-(as move_base plans on a thread of its own beside its controller loop). When every plan has failed for ~unreachable_s (the goal
+(as move_base plans on a thread of its own beside its controller loop); a plan that raises
+ends the run, stopped, with 'aborted'. When every plan has failed for ~unreachable_s (the goal
 enclosed, or in an obstacle's inflation), or the robot has not once come GIVE_UP_PROGRESS_M
 nearer the goal than ever before in ~give_up_s (each way the grid offered, through what it had
 not seen, closed as it was seen), it logs why, stops, and step() returns 'unreachable'.
@@ -59,7 +60,8 @@ from warmup_project.control.field_law import (
 from warmup_project.control.local_planner import (
     MARGIN_M, SAFE_MARGIN_M, GiveUpWatch, LocalPlanner)
 from warmup_project.control.pursuit import PurePursuit
-from warmup_project.controllers.base import DONE, UNREACHABLE, WARN_PERIOD_S, Controller
+from warmup_project.controllers.base import (
+    ABORTED, DONE, UNREACHABLE, WARN_PERIOD_S, Controller)
 from warmup_project.geometry import (
     compose, distance, inverse, quaternion_from_yaw, to_local, to_parent, to_parent_array)
 from warmup_project.params import Param
@@ -242,6 +244,7 @@ class ObstacleAvoid(Controller):
         self._scan_msg = None           # planner: (the latest scan read, its pose, its laser's,
                                         # its points in base_link)
         self._planned_msg = None        # ... and the one last planned on
+        self._plan_error = None         # why the last plan raised (ends the run), or None
         self._grid_sent_s = None
 
     # --- callbacks ---------------------------------------------------------------------
@@ -257,10 +260,12 @@ class ObstacleAvoid(Controller):
         super(ObstacleAvoid, self).on_scan(msg)
         if self.scan is not before and getattr(self, 'planner', False):
             # read: into the planner's grid with the pose it was seen from and its laser's
-            # pose (one tuple: callbacks are threads), and planned on here, off the control loop
-            self._scan_msg = (msg, self.seen_from(), self.scan_laser_pose, self.scan.xy)
-            if self._running:
-                self.plan_on_scan(self.io.now_s())
+            # pose (one tuple: callbacks are threads), and planned on here, off the control
+            # loop; stored and planned under the lock, so that step() never takes it up
+            with self._plan_lock:
+                self._scan_msg = (msg, self.seen_from(), self.scan_laser_pose, self.scan.xy)
+                if self._running:
+                    self._plan_guarded(self.io.now_s())
 
     def run(self, preempt=None):
         self._running = True
@@ -289,8 +294,12 @@ class ObstacleAvoid(Controller):
         if self.goal_odom is None:
             self.fix_goal(self.pose)
         if self.planner and self._scan_msg is not self._planned_msg:
-            # a scan read before run() began or before the first odometry: planned on here
+            # a scan on_scan could not plan on (read before run() began, or before the goal
+            # was fixed at the first odometry): planned on here
             self.plan_on_scan(now_s, wait=False)
+        if self._plan_error is not None:
+            rospy.logerr('%s: stopped: the planner failed: %s' % (self.NAME, self._plan_error))
+            return ABORTED
         pose = self.located()
         goal_dist = distance(pose, self.goal_odom)
         if goal_dist <= self.params.goal_tolerance_m:
@@ -361,9 +370,18 @@ class ObstacleAvoid(Controller):
         if not self._plan_lock.acquire(wait):
             return
         try:
-            self._plan_latest(now_s)
+            self._plan_guarded(now_s)
         finally:
             self._plan_lock.release()
+
+    def _plan_guarded(self, now_s):
+        """_plan_latest, its exception kept for step() to end the run with: on rospy's
+        subscriber thread an exception would only be logged, and the robot drive on along
+        its last path."""
+        try:
+            self._plan_latest(now_s)
+        except Exception as err:        # a bug in the planner: stop, never drive blind
+            self._plan_error = '%s: %s' % (type(err).__name__, err)
 
     def _plan_latest(self, now_s):
         latest = self._scan_msg
@@ -375,26 +393,28 @@ class ObstacleAvoid(Controller):
             seen_from = self.pose
         if seen_from is None:
             return
-        seen_from = self.match_scan(seen_from, points_base)
+        seen_from, correction = self.match_scan(seen_from, points_base)
         self.local.add_scan(seen_from, laser_pose, msg.ranges, msg.angle_min,
                             msg.angle_increment, msg.range_max, msg.range_min)
-        self.local.replan(now_s, self.located(), self.goal_odom)
+        self.local.replan(now_s, compose(correction, self.pose), self.goal_odom)
+        # the new correction only with the new path: step() reads the two together
+        self.correction = correction
         self.publish_plan(now_s)
 
     def match_scan(self, seen_from_odom, points_base):
-        """The pose the scan was seen from, in the goal's frame: odometry's, corrected by the
-        match of the scan to the grid so far (perception/scan_match.py), which updates the
-        correction. Without ~scan_match, or before there is a pose, odometry's."""
+        """(the pose the scan was seen from in the goal's frame, the correction that puts it
+        there): odometry's, corrected by the match of the scan to the grid so far
+        (perception/scan_match.py). Without ~scan_match, or with no match, the correction so
+        far."""
         located = compose(self.correction, seen_from_odom)
         if self.matcher is None or points_base is None:
-            return located
+            return located, self.correction
         grid = self.local.grid
         refined = self.matcher.refine(grid.distance_to_occupied(), grid.world_to_cell,
                                       grid.resolution_m, located, points_base)
         if not np.all(np.isfinite(refined)):
-            return located
-        self.correction = compose(refined, inverse(seen_from_odom))
-        return refined
+            return located, self.correction
+        return refined, compose(refined, inverse(seen_from_odom))
 
     def follow_path(self):
         """(v, w) along the kept path by pure pursuit; no path (none yet, or the last one

@@ -232,6 +232,8 @@ class LocalGrid(object):
     def distance_to_occupied(self):
         """(n, n) metres from each cell's centre to the nearest occupied cell's; inf if none."""
         if self._distance is None:
+            # a new array each time, never altered after: the planner hands it to the
+            # control loop's thread (LocalPlanner.clearance_m)
             self._distance = distance_transform(self.occupied()) * self.resolution_m
         return self._distance
 

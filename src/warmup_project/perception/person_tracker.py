@@ -40,7 +40,7 @@ to stand still). The estimate is in base_link.
      (REACQUIRE_M plus a REACQUIRE_WALK_MPS walk since, at most REACQUIRE_MAX_M) may start
      one outside the window too. An odometry jump or time going backwards drops the track.
      A static candidate continues a track only within gate_m of its prediction, however
-     long the track has gone unseen: furniture does not walk.
+     long the track has gone unseen and after a lone leg too: furniture does not walk.
 
 Known limit: a person standing still from before the robot first sees them is as still as
 the furniture; they are taken by shape (a pair of legs) until they move.
@@ -297,8 +297,9 @@ class PersonTracker(object):
             if i in used or (static and track.person):
                 continue
             d = float(np.hypot(*(z - pred)))
-            # the gate grows for a person who walks on unseen; what stays put does not
-            # walk: a static candidate continues a track from within gate_m only
+            # the gate grows for a person who walks on unseen, and by half a stride after a
+            # lone leg; what stays put does not walk, and a still person's legs lie within
+            # gate_m of their centre: a static candidate continues a track from within gate_m
             if d > (self.gate_m if static else gate):
                 continue
             cost = d + (LEG_ONLY_PENALTY_M if c.kind == LEG else 0.0) + \
@@ -343,8 +344,9 @@ class PersonTracker(object):
     def _acquire(self, cands, pose, time_s, dt, used):
         """Carry the tentative tracks on; start one on each new candidate that may start one,
         nearest first; confirm one seen in confirm_scans scans, CONFIRM_STRONG times strong
-        or moving: the one most in front (_front_cost). With no track yet, one that is ready
-        waits up to HOLD_S for a tentative track more in front to be ready too: the missing
+        or moving: the one most in front (_front_cost). With no track (at the start, or after
+        a loss), one that is ready waits up to HOLD_S for a tentative track more in front to
+        be ready too (a weak one that never is costs that second): the missing
         beams hide a person standing in front for a scan or two, and a passer-by seen well
         was taken for them. A confirmed person replaces a track on something static."""
         self.tentative = [t for t in self.tentative if self._step(t, cands, time_s, dt, used)]

@@ -43,7 +43,8 @@ from warmup_project.sim.robot import contact_sectors
 
 WORLD_FRAME = 'world'
 NS_PER_S = 1000000000
-OTHER_KEEP_M = 0.4              # the world's other walkers stop this short of the robot
+OTHER_KEEP_M = 0.4              # the world's other walkers stop this short of the robot and
+                                # of the person (sim/person.py; the marker shows the person)
 ODOM_PERIOD_S = 0.05            # odom, tf, bump, accel, encoders, ground truth: 20 Hz
 SCAN_PERIOD_S = neato.SCAN_TIME_S
 PRESS_BUMP_S = 0.2

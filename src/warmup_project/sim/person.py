@@ -8,7 +8,8 @@ its walking direction; the laser sees them and the robot bumps into them.
 
 A person never walks into the robot: a step that would make a leg overlap the
 robot's body is cut short where the leg touches, and the person waits there
-until the way is free (the robot's switches close while the leg touches). A walker
+until the way is free (the robot's switches close while the leg touches); one
+already too near (the robot came to them) walks on when the step takes them away. A walker
 given keep_m (the world's other walkers) stops that far short of the body instead: a
 passer-by waits for a robot in their way, they do not push against it.
 Walls are the world author's business: the path should keep clear of them.
@@ -73,10 +74,13 @@ class Person(object):
         if self.finished:
             return
         x, y, heading, target, pause, finished = self._walk(dt_s * self.config.speed_mps)
-        if self._gap(x, y, heading) < 0.0:
+        gap = self._gap(x, y, heading)
+        now = self._gap(self.x, self.y, self.heading_rad) if gap < 0.0 else 0.0
+        if gap < 0.0 and now < 0.0 and gap <= now:
             self.blocked = True
-            if self._gap(self.x, self.y, self.heading_rad) < 0.0:
-                return    # already touching: wait for the robot to move away
+            return        # already too near, and this step comes no further: wait
+        if gap < 0.0 <= now:
+            self.blocked = True
             low, high = 0.0, 1.0
             for _ in range(BISECTION_STEPS):
                 mid = 0.5 * (low + high)
