@@ -215,9 +215,8 @@ class LocalPlanner(object):
         if self._seen is None:
             return math.inf
         distance_m, origin_cell = self._seen
-        cell = np.floor(np.asarray(robot_xy[:2], dtype=float) /
-                        self.grid.resolution_m).astype(int) - origin_cell
-        if not np.all((cell >= 0) & (cell < distance_m.shape)):
+        cell = self.grid.world_to_cell(robot_xy[:2], origin_cell)
+        if not self.grid.in_bounds(cell):
             return math.inf
         return float(distance_m[cell[0], cell[1]]) - neato.ROBOT_RADIUS_M
 

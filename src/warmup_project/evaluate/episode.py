@@ -205,9 +205,8 @@ def _other_figures(rec):
         on.append(e[1] is not None and
                   math.hypot(e[1] - q[1], e[2] - q[2]) > TRACK_M and
                   min(math.hypot(e[1] - x, e[2] - y) for x, y in near) <= TRACK_M)
-    step_s = PATH_PERIOD_S
     return {'on_other': score.count_excursions(t, on, ON_OTHER_S),
-            'on_other_s': round(step_s * sum(on), 2)}
+            'on_other_s': round(PATH_PERIOD_S * sum(on), 2)}
 
 
 def _track_figures(scene, rec):

@@ -102,12 +102,14 @@ class LocalGrid(object):
         centre = np.floor(np.asarray(xy[:2], dtype=float) / self.resolution_m).astype(int)
         return centre - self.n // 2
 
-    def world_to_cell(self, xy):
+    def world_to_cell(self, xy, origin_cell=None):
         """Window cell indices (ix, iy) of odom points: (2,) for one point, (N, 2) for many.
 
-        Integers; they may lie outside the window (see in_bounds)."""
+        Integers; they may lie outside the window (see in_bounds). origin_cell: of the window
+        as it was then (an earlier origin_cell), instead of now."""
         xy = np.asarray(xy, dtype=float)
-        return np.floor(xy / self.resolution_m).astype(int) - self.origin_cell
+        origin = self.origin_cell if origin_cell is None else origin_cell
+        return np.floor(xy / self.resolution_m).astype(int) - origin
 
     def cell_to_world(self, cells):
         """The odom centre of window cells: (2,) for one cell, (N, 2) for many."""

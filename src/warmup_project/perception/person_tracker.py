@@ -33,9 +33,9 @@ to stand still). The estimate is in base_link.
      counting FRONT_M_PER_RAD further), and none for up to HOLD_S while another more in
      front is not ready yet (the person standing in front, hidden by missing beams for a
      scan or two, was lost to a passer-by seen well). While the track has not shown itself
-     a person, tentative tracks are still
-     followed, and once the track has been matched to static things STATIC_RUN times in a
-     row, a person confirmed among them takes its place (furniture loses to a person).
+     a person, tentative tracks are still followed, and once the track has been matched to
+     static things STATIC_RUN times in a row, a person confirmed among them takes its place
+     (furniture loses to a person).
      For REACQUIRE_S after a loss, candidates near where the person was last seen
      (REACQUIRE_M plus a REACQUIRE_WALK_MPS walk since, at most REACQUIRE_MAX_M) may start
      one outside the window too. An odometry jump or time going backwards drops the track.

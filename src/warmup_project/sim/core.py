@@ -1,10 +1,10 @@
 """The simulator's clock and messages, without the transport: the heart of neato_sim.
 
 SimCore owns the world, the robot, the laser, the person (and the world's other walkers,
-whom the laser sees and the robot bumps like the person: distractors) and the fault schedule. Each
-step() advances one tick and returns the messages due then as (topic, message) pairs,
-the same message objects the node publishes (built with genpy's Time, no rospy). The
-node (sim/node.py) publishes them and paces the ticks on the wall clock; the
+whom the laser sees and the robot bumps like the person: distractors) and the fault
+schedule. Each step() advances one tick and returns the messages due then as (topic,
+message) pairs, the same message objects the node publishes (built with genpy's Time, no
+rospy). The node (sim/node.py) publishes them and paces the ticks on the wall clock; the
 evaluator's lockstep runner (evaluate/lockstep.py) hands them straight to controllers'
 callbacks. What one does, the other does, to the message.
 
@@ -265,8 +265,8 @@ class SimCore(object):
             legs = self.person.legs()
             self.person_taps()
         self.legs = legs                # the person's, for the marker
-        person = [] if self.person is None else [(self.person.x, self.person.y, 0.5 * (
-            self.person.config.leg_separation_m) + self.person.config.leg_radius_m)]
+        person = [] if self.person is None else [
+            (self.person.x, self.person.y, self.person.reach_m)]
         for other in self.others:       # the other walkers' legs: seen and bumped alike
             other.step(self.tick_s, self.robot.pose[:2], self.robot.radius_m, person)
             legs = other.legs() if legs is None else np.vstack((legs, other.legs()))

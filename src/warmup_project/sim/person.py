@@ -9,9 +9,9 @@ its walking direction; the laser sees them and the robot bumps into them.
 A person never walks into the robot: a step that would make a leg overlap the
 robot's body is cut short where the leg touches, and the person waits there
 until the way is free (the robot's switches close while the leg touches); one
-already too near (the robot came to them) walks on when the step takes them away. A walker
-given keep_m (the world's other walkers) stops that far short of the body instead: a
-passer-by waits for a robot in their way, they do not push against it.
+already too near (the robot came to them) walks on when the step takes them away.
+A walker given keep_m (the world's other walkers) stops that far short of the body
+instead: a passer-by waits for a robot in their way, they do not push against it.
 Walls are the world author's business: the path should keep clear of them.
 
 No rospy here. Units: m, s, rad; positions in the world frame.
@@ -31,7 +31,6 @@ class Person(object):
     def __init__(self, config, keep_m=0.0):
         self.config = config
         self.keep_m = keep_m
-        self._discs = []
         self.reset()
 
     def reset(self):
@@ -45,6 +44,11 @@ class Person(object):
         self.finished = float(legs_m.sum()) <= ARRIVED_M    # nowhere to walk
         self.blocked = False
         self.speed_mps = 0.0
+
+    @property
+    def reach_m(self):
+        """How far the legs reach from the centre: half their separation and a leg's radius."""
+        return 0.5 * self.config.leg_separation_m + self.config.leg_radius_m
 
     @property
     def waiting(self):
@@ -65,7 +69,7 @@ class Person(object):
         """Walk dt_s seconds, unless the robot (a disc at robot_xy) is in the way, or (with
         keep_m) one of discs, (x, y, r) of others (the person, whom another walker never
         walks through: two people in one place are one cluster no tracker can part)."""
-        self._discs = [(robot_xy[0], robot_xy[1], robot_radius_m)] + list(discs)
+        discs = [(robot_xy[0], robot_xy[1], robot_radius_m)] + list(discs)
         self.blocked = False
         self.speed_mps = 0.0
         if self.pause_left_s > 0.0:
@@ -74,8 +78,8 @@ class Person(object):
         if self.finished:
             return
         x, y, heading, target, pause, finished = self._walk(dt_s * self.config.speed_mps)
-        gap = self._gap(x, y, heading)
-        now = self._gap(self.x, self.y, self.heading_rad) if gap < 0.0 else 0.0
+        gap = self._gap(x, y, heading, discs)
+        now = self._gap(self.x, self.y, self.heading_rad, discs) if gap < 0.0 else 0.0
         if gap < 0.0 and now < 0.0 and gap <= now:
             self.blocked = True
             return        # already too near, and this step comes no further: wait
@@ -85,7 +89,7 @@ class Person(object):
             for _ in range(BISECTION_STEPS):
                 mid = 0.5 * (low + high)
                 probe = self._walk(dt_s * self.config.speed_mps * mid)
-                if self._gap(probe[0], probe[1], probe[2]) >= 0.0:
+                if self._gap(probe[0], probe[1], probe[2], discs) >= 0.0:
                     low = mid
                 else:
                     high = mid
@@ -126,9 +130,9 @@ class Person(object):
         tx, ty = self.config.path[index]
         return math.atan2(ty - self.y, tx - self.x)
 
-    def _gap(self, x, y, heading):
-        """Gap (m) between the legs at this pose and the nearest of step()'s discs (the robot's
-        body first), less keep_m; negative: too near (overlap, for keep_m 0)."""
+    def _gap(self, x, y, heading, discs):
+        """Gap (m) between the legs at this pose and the nearest of discs, (x, y, r) each,
+        less keep_m; negative: too near (overlap, for keep_m 0)."""
         return min(math.hypot(lx - dx, ly - dy) - lr - dr
                    for lx, ly, lr in self.legs(x, y, heading)
-                   for dx, dy, dr in self._discs) - self.keep_m
+                   for dx, dy, dr in discs) - self.keep_m
