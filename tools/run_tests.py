@@ -2,14 +2,21 @@
 """Runs every test tier and prints one closing line: `N passed, N failed`.
 
 Tier 1: the unit tests of the pure code (pytest, no ROS master).
-Tier 2: every rostest in test/rostest/ against the simulator, one at a time.
+Tier 2: every rostest in test/rostest/ against the simulator, --jobs at a time (default
+2: a rostest's simulator is paced by the wall clock and most use some 40 % of one core, so two
+side by side leave the machine half idle; each rostest has its own master on a free port),
+never two HEAVY ones at once.
 Run it through `make test`, which installs, builds and sources the workspace first.
 Options: -k PATTERN runs only the rostests whose file name contains PATTERN;
 --unit-only / --rostest-only pick a tier; --seeds 2 3 replaces each file's own seeds,
---repeat N runs each rostest N times, and --arg name:=value passes a launch arg to rostest
-(for chasing an intermittent failure: `-k wall_follow.test --seeds 2 --repeat 10`).
+--repeat N runs each rostest N times, --jobs 1 runs them one at a time, and --arg
+name:=value passes a launch arg to rostest (for chasing an intermittent failure:
+`-k wall_follow.test --seeds 2 --repeat 10`). Each rostest's output goes to its folder in
+artifacts/rostest_results/, and is printed when it fails. With both tiers and --jobs above 1
+the unit tier runs beside the rostests, as one heavy job; its output is printed when it ends.
 """
 import argparse
+import concurrent.futures
 import fcntl
 import glob
 import re
@@ -18,16 +25,31 @@ import os
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 import xml.etree.ElementTree as ET
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 ARTIFACTS = os.path.join(ROOT, 'artifacts')
-# Integration tests share 2 cores with everything else: one rostest at a time on this machine.
+# Integration tests share the machine with everything else: at most --jobs rostests at once,
+# over every run of this script (a slot is a lock file, held while a rostest runs).
 LOCK_PATH = '/tmp/warmup_project_rostest.lock'
+DEFAULT_JOBS = 2
+# the longest rostests start first, so that the last to finish is a short one
+LONG_FIRST = ('fault_matrix_obstacle_avoid', 'fault_matrix_drive_square', 'sim_start', 'fsm.',
+              'fault_matrix', 'person_follow', 'wall_follow')
+# ...but never two of these at once: each keeps a core busy (a fault matrix runs its behaviour
+# through a dozen faults; sim_start starts a simulator a test), and with two side by side, and a
+# third rostest, a robot told to stop by a blind laser was seen still moving (timing, not logic)
+HEAVY = ('fault_matrix', 'sim_start')
+UNIT = 'unit tests'         # the unit tier, run as one heavy job beside the rostests (pytest
+                            # keeps a core busy)
+TAIL_LINES = 60             # of a failed rostest's output, printed
 # a test that fails for a known, documented reason writes a line here (rosunit's XML cannot
-# say "skipped"); each line moves one case from passed to skipped
+# say "skipped"); each line moves one case from passed to skipped. Each rostest writes its own
+# file (WARMUP_KNOWN_FAILURES, read by test/rostest/simtest.py), gathered into this one.
 KNOWN_FAILURES = os.path.join(ARTIFACTS, 'known_failures.txt')
+_known_lock = threading.Lock()
 SEEDS_RE = re.compile(r'<!--\s*seeds:\s*([0-9 ]+)-->')
 
 
@@ -57,25 +79,37 @@ def count_junit(path):
     return passed, failed, skipped, names
 
 
-def run_unit():
-    """(passed, failed, skipped, names of failed) of the unit tier."""
+def run_unit(log_path=None):
+    """(passed, failed, skipped, names of failed) of the unit tier. With log_path, pytest's
+    output goes there and is printed when it ends (the rostests may be printing meanwhile)."""
     xml = os.path.join(ARTIFACTS, 'unit.xml')
     cmd = [sys.executable, '-m', 'pytest', '-q', '-p', 'no:cacheprovider',
            '--junitxml=' + xml, os.path.join(ROOT, 'test', 'unit')]
     print('== unit tests: ' + ' '.join(cmd), flush=True)
-    rc = subprocess.call(cmd, cwd=ROOT)
+    start = time.time()
+    if log_path is None:
+        rc = subprocess.call(cmd, cwd=ROOT)
+    else:
+        with open(log_path, 'w') as log:
+            rc = subprocess.call(cmd, cwd=ROOT, stdout=log, stderr=subprocess.STDOUT)
+        with _known_lock, open(log_path) as log:
+            print(log.read(), end='', flush=True)
     if not os.path.exists(xml):
         return 0, 1, 0, ['unit tests did not run (pytest exit %d)' % rc]
-    return count_junit(xml)
+    out = count_junit(xml)
+    print('== unit tests: %d passed, %d failed in %.0f s' % (out[0], out[1], time.time() - start),
+          flush=True)
+    return out
 
 
-def run_rostests(pattern, seeds=None, repeat=1, launch_args=()):
+def run_rostests(pattern, seeds=None, repeat=1, launch_args=(), jobs=DEFAULT_JOBS, unit=False):
+    """Every rostest that matches, `jobs` at a time; with unit=True the unit tier too, as one
+    more heavy job beside them (its output into artifacts/unit.log)."""
     results_dir = os.path.join(ARTIFACTS, 'test_results')
     env = dict(os.environ, ROS_TEST_RESULTS_DIR=results_dir,
                ROS_HOME=os.path.join(ARTIFACTS, 'ros_home'))
     os.makedirs(results_dir, exist_ok=True)
-    passed = failed = skipped = 0
-    names = []
+    runs = []
     tests = sorted(glob.glob(os.path.join(ROOT, 'test', 'rostest', '*.test')))
     for test in tests:
         name = os.path.basename(test)
@@ -87,29 +121,98 @@ def run_rostests(pattern, seeds=None, repeat=1, launch_args=()):
                 label = name if seed is None else '%s seed=%d' % (name, seed)
                 if repeat > 1:
                     label += ' run=%d' % (run + 1)
-                p, f, s, n = run_one(name, seed, label, env, results_dir, launch_args)
+                runs.append((name, seed, label))
+    runs.sort(key=lambda r: _rank(r[0]))
+    if unit:
+        runs.insert(0, (UNIT, None, UNIT))
+    queue = _Queue(runs)
+
+    def worker(slot):
+        out = []
+        for run in iter(queue.take, None):
+            try:
+                if run[0] == UNIT:
+                    out.append(run_unit(os.path.join(ARTIFACTS, 'unit.log')))
+                else:
+                    out.append(run_one(run[0], run[1], run[2], env, results_dir, launch_args,
+                                       slot))
+            finally:
+                queue.done(run)
+        return out
+
+    passed = failed = skipped = 0
+    names = []
+    jobs = max(1, min(jobs, len(runs)))
+    with concurrent.futures.ThreadPoolExecutor(max_workers=jobs) as pool:
+        for results in pool.map(worker, range(jobs)):
+            for p, f, s, n in results:
                 passed, failed, skipped, names = passed + p, failed + f, skipped + s, names + n
     return passed, failed, skipped, names
 
 
-def run_one(name, seed, label, env, results_dir, launch_args=()):
-    print('== rostest %s' % label, flush=True)
+def _rank(name):
+    """Where a rostest file comes in the order of starting: LONG_FIRST's, then the rest."""
+    for k, part in enumerate(LONG_FIRST):
+        if part in name:
+            return k
+    return len(LONG_FIRST)
+
+
+def _heavy(name):
+    return name == UNIT or any(part in name for part in HEAVY)
+
+
+class _Queue(object):
+    """The rostests still to run, handed out in order, but never two HEAVY ones at once:
+    take() -> the next run that may start now (waiting while only a heavy one is left and
+    another heavy one runs), or None when there is none left."""
+
+    def __init__(self, runs):
+        self.runs = list(runs)
+        self.heavy_running = 0
+        self.cond = threading.Condition()
+
+    def take(self):
+        with self.cond:
+            while True:
+                for k, run in enumerate(self.runs):
+                    if not (_heavy(run[0]) and self.heavy_running):
+                        del self.runs[k]
+                        self.heavy_running += 1 if _heavy(run[0]) else 0
+                        return run
+                if not self.runs:
+                    return None
+                self.cond.wait()
+
+    def done(self, run):
+        with self.cond:
+            self.heavy_running -= 1 if _heavy(run[0]) else 0
+            self.cond.notify_all()
+
+
+def run_one(name, seed, label, env, results_dir, launch_args=(), slot=0):
+    """Run one rostest, its output into its folder; (passed, failed, skipped, failed names)."""
     results_dir = tempfile.mkdtemp(prefix='rostest-', dir=results_dir)
-    env = dict(env, ROS_TEST_RESULTS_DIR=results_dir)
+    known_path = os.path.join(results_dir, 'known_failures.txt')
+    env = dict(env, ROS_TEST_RESULTS_DIR=results_dir, WARMUP_KNOWN_FAILURES=known_path)
     out_dir = os.path.join(results_dir, 'warmup_project')
+    keep = os.path.join(ARTIFACTS, 'rostest_results', label.replace(' ', '_').replace('=', ''))
+    os.makedirs(keep, exist_ok=True)
+    log_path = os.path.join(keep, 'rostest.log')
     cmd = ['rostest', 'warmup_project', name]
     if seed is not None:
         cmd.append('seed:=%d' % seed)
     cmd += list(launch_args)
-    known_before = len(read_known())
-    with open(LOCK_PATH, 'w') as lock:
+    with open('%s.%d' % (LOCK_PATH, slot), 'w') as lock:
         fcntl.flock(lock, fcntl.LOCK_EX)
+        print('== rostest %s' % label, flush=True)
         start = time.time()
-        rc = subprocess.call(cmd, env=env)
+        with open(log_path, 'w') as log:
+            rc = subprocess.call(cmd, env=env, stdout=log, stderr=subprocess.STDOUT)
         xmls = sorted(glob.glob(os.path.join(out_dir, '*.xml')))
     p = f = 0
     names = []
-    known = read_known()[known_before:]
+    known = read_known(known_path)
     for xml in xmls:
         if os.path.basename(xml).startswith('rostest-'):
             continue   # rostest's own summary file repeats the test node's cases
@@ -124,21 +227,27 @@ def run_one(name, seed, label, env, results_dir, launch_args=()):
     if p == 0 and f == 0 and s == 0:
         f = 1
         names.append('%s: no test case ran' % label)
-    keep = os.path.join(ARTIFACTS, 'rostest_results', label.replace(' ', '_').replace('=', ''))
-    os.makedirs(keep, exist_ok=True)
     for xml in xmls:
         shutil.move(xml, os.path.join(keep, os.path.basename(xml)))
     shutil.rmtree(results_dir, ignore_errors=True)
-    for line in known:
-        print('SKIPPED (%s)' % line)
-    print('== %s: %d passed, %d failed%s in %.0f s' % (
-        label, p, f, ', %d skipped' % s if s else '', time.time() - start), flush=True)
+    with _known_lock:
+        if known:
+            with open(KNOWN_FAILURES, 'a') as out:
+                out.write(''.join(line + '\n' for line in known))
+        if f:
+            with open(log_path) as log:
+                tail = log.readlines()[-TAIL_LINES:]
+            print('-- the last %d lines of %s:\n%s' % (len(tail), log_path, ''.join(tail)))
+        for line in known:
+            print('SKIPPED (%s)' % line)
+        print('== %s: %d passed, %d failed%s in %.0f s' % (
+            label, p, f, ', %d skipped' % s if s else '', time.time() - start), flush=True)
     return p, f, s, names
 
 
-def read_known():
+def read_known(path=KNOWN_FAILURES):
     try:
-        with open(KNOWN_FAILURES) as f:
+        with open(path) as f:
             return [line.strip() for line in f if line.strip()]
     except OSError:
         return []
@@ -151,6 +260,8 @@ def main():
     parser.add_argument('--rostest-only', action='store_true')
     parser.add_argument('--seeds', type=int, nargs='+', help="instead of each file's seeds")
     parser.add_argument('--repeat', type=int, default=1, help='run each rostest this often')
+    parser.add_argument('--jobs', type=int, default=DEFAULT_JOBS,
+                        help='rostests at once (default %d)' % DEFAULT_JOBS)
     parser.add_argument('--arg', action='append', default=[], metavar='NAME:=VALUE',
                         help='a launch arg for every rostest (repeatable)')
     args = parser.parse_args()
@@ -159,11 +270,13 @@ def main():
         os.remove(KNOWN_FAILURES)
     passed = failed = skipped = 0
     names = []
-    if not args.rostest_only:
+    both = not args.rostest_only and not args.unit_only
+    if not args.rostest_only and (args.unit_only or args.jobs <= 1):
         p, f, s, n = run_unit()
         passed, failed, skipped, names = passed + p, failed + f, skipped + s, names + n
     if not args.unit_only:
-        p, f, s, n = run_rostests(args.k, args.seeds, max(1, args.repeat), args.arg)
+        p, f, s, n = run_rostests(args.k, args.seeds, max(1, args.repeat), args.arg, args.jobs,
+                                  unit=both and args.jobs > 1)
         passed, failed, skipped, names = passed + p, failed + f, skipped + s, names + n
     for n in names:
         print('FAILED: ' + n)

@@ -39,9 +39,11 @@ from std_srvs.srv import Empty, Trigger
 from warmup_project.geometry import yaw_from_quaternion
 
 DEFAULT_WAIT_WALL_S = 30.0
-# tools/run_tests.py counts each line of this file as a skipped case (rosunit's XML cannot)
-KNOWN_FAILURES_PATH = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(
-    os.path.realpath(__file__)))), 'artifacts', 'known_failures.txt')
+# tools/run_tests.py counts each line of this file as a skipped case (rosunit's XML cannot);
+# it gives each rostest a file of its own (WARMUP_KNOWN_FAILURES)
+KNOWN_FAILURES_PATH = os.environ.get('WARMUP_KNOWN_FAILURES') or os.path.join(
+    os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__)))),
+    'artifacts', 'known_failures.txt')
 POLL_WALL_S = 0.01
 
 

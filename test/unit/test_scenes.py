@@ -94,6 +94,28 @@ def test_the_grid_finds_the_way_round_and_knows_a_closed_room():
     assert grid.shortest_path_m((0.0, 0.0), (2.0, 0.0)) is None
 
 
+def test_the_widest_way_is_the_doorway_s_room_for_the_body():
+    # a wall across at x = 1 with a 0.5 m doorway and a 1.0 m one far off: the widest way is the
+    # wide door, which leaves (1.0 / 2 - radius); with the wide door shut, the narrow one's
+    # (0.5 / 2 - radius), to within the grid's cells
+    def wall(doors):
+        segs, y = [], -3.0
+        for lo, hi in doors:
+            segs.append((1.0, y, 1.0, lo))
+            y = hi
+        return segs + [(1.0, y, 1.0, 3.0)]
+    narrow = FreeGrid(wall([(-0.25, 0.25)]), [], bounds=(-1.0, -3.0, 3.0, 3.0))
+    both = FreeGrid(wall([(-0.25, 0.25), (1.5, 2.5)]), [], bounds=(-1.0, -3.0, 3.0, 3.0))
+    cells = narrow.cell_m
+    assert narrow.widest_clearance_m((0.0, 0.0), (2.0, 0.0)) == pytest.approx(
+        0.25 - ROBOT_RADIUS_M, abs=cells)
+    assert both.widest_clearance_m((0.0, 0.0), (2.0, 0.0)) == pytest.approx(
+        0.5 - ROBOT_RADIUS_M, abs=cells)
+    closed = segments_of([[[-1, -1], [1, -1], [1, 1], [-1, 1], [-1, -1]]])
+    shut = FreeGrid(closed, [], bounds=(-2.0, -2.0, 3.0, 2.0))
+    assert shut.widest_clearance_m((0.0, 0.0), (2.0, 0.0)) < 0.0     # through the wall only
+
+
 def test_wilson_interval():
     lo, hi = report.wilson_interval(200, 200)
     assert hi == pytest.approx(1.0) and 0.98 < lo < 0.985

@@ -30,6 +30,7 @@ from warmup_project.controllers.drive_square import DriveSquare
 from warmup_project.controllers.obstacle_avoid import ObstacleAvoid
 from warmup_project.controllers.person_follow import PersonFollow
 from warmup_project.controllers.wall_follow import WallFollow
+from warmup_project.evaluate.grid import FreeGrid
 from warmup_project.evaluate.lockstep import Lockstep, quiet_ros_logging
 from warmup_project.params import read_params
 
@@ -287,11 +288,26 @@ def _judge_obstacles(scene, f, extra, runner, rec):
     if final is None or final > GOAL_M:
         why.append('ended %s m from the goal' % final)
     if f['min_clearance_m'] is not None and f['min_clearance_m'] < CLEARANCE_M:
-        why.append('passed %.3f m from an obstacle' % f['min_clearance_m'])
+        widest = widest_clearance_m(scene, runner.core.world)
+        why.append('passed %.3f m from an obstacle%s' % (f['min_clearance_m'], '' if widest is None
+                   else ' (its widest way leaves %.3f m)' % widest))
     shortest = scene.extra.get('shortest_path_m')
     if shortest and f['path_length_m']:
         extra['path_ratio'] = round(f['path_length_m'] / shortest, 3)
     return why
+
+
+def widest_clearance_m(scene, world):
+    """How much room the widest way from the start to an obstacle scene's goal leaves the
+    body (evaluate/grid.py), or None: how near a robot has to pass in the tightest scenes,
+    where the way is only just wider than CLEARANCE_M each side."""
+    if 'goal_x' not in scene.params:
+        return None
+    start = tuple(world.robot_start)
+    goal = to_parent(start, (scene.params['goal_x'], scene.params.get('goal_y', 0.0)))
+    grid = FreeGrid(world.segments, world.obstacles, include=(start[:2], goal))
+    widest = grid.widest_clearance_m(start[:2], goal)
+    return None if widest is None else round(widest, 3)
 
 
 def _judge_fsm(scene, f, extra, runner, rec):

@@ -91,5 +91,37 @@ class FreeGrid(object):
                     heapq.heappush(queue, (nd, n))
         return None
 
+    def widest_clearance_m(self, start_xy, goal_xy):
+        """The clearance of the widest way from start to goal: the largest c for which an
+        8-connected path of cells joins them on which the body (ROBOT_RADIUS_M) keeps c from
+        every surface (a maximin search on gap_m; a diagonal step counts its two side cells
+        too). Cell centres only, so it can fall short of the true value by up to half a
+        cell's diagonal. None when start or goal is off the grid; may be negative."""
+        start, goal = self.cell(start_xy), self.cell(goal_xy)
+        if not (self.inside(start) and self.inside(goal)):
+            return None
+        gap = self.gap_m
+        best = np.full(gap.shape, -np.inf)
+        best[start] = gap[start]
+        queue = [(-gap[start], start)]
+        while queue:
+            b, (i, j) = heapq.heappop(queue)
+            b = -b
+            if (i, j) == goal:
+                return float(b) - ROBOT_RADIUS_M
+            if b < best[i, j]:
+                continue
+            for di, dj, _ in NEIGHBOURS:
+                n = (i + di, j + dj)
+                if not self.inside(n):
+                    continue
+                nb = min(b, gap[n])
+                if di and dj:
+                    nb = min(nb, gap[i + di, j], gap[i, j + dj])
+                if nb > best[n]:
+                    best[n] = nb
+                    heapq.heappush(queue, (-nb, n))
+        return None
+
     def reachable(self, start_xy, goal_xy):
         return self.shortest_path_m(start_xy, goal_xy) is not None

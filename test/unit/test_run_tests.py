@@ -1,0 +1,41 @@
+"""tools/run_tests.py's queue: rostests side by side, never two heavy ones at once."""
+import importlib.util
+import os
+import threading
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+_spec = importlib.util.spec_from_file_location('run_tests',
+                                               os.path.join(ROOT, 'tools', 'run_tests.py'))
+run_tests = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(run_tests)
+
+
+def run(name):
+    return (name, None, name)
+
+
+def test_a_heavy_rostest_waits_for_the_other_heavy_one_and_a_light_one_goes_first():
+    queue = run_tests._Queue([run('fault_matrix_a.test'), run('sim_start.test'),
+                              run('teleop.test')])
+    first = queue.take()
+    assert first[0] == 'fault_matrix_a.test'
+    assert queue.take()[0] == 'teleop.test'        # the heavy sim_start waits
+    got = []
+    waiter = threading.Thread(target=lambda: got.append(queue.take()))
+    waiter.start()
+    waiter.join(0.2)
+    assert waiter.is_alive() and not got           # still waiting for the fault matrix
+    queue.done(first)
+    waiter.join(5.0)
+    assert got and got[0][0] == 'sim_start.test'
+    queue.done(got[0])
+    assert queue.take() is None                    # nothing left
+
+
+def test_the_longest_start_first_and_the_unit_tier_counts_as_heavy():
+    names = ['compat_wall_neato.test', 'fault_matrix_obstacle_avoid.test', 'fsm.test',
+             'fault_matrix_wall_follow.test']
+    order = sorted(names, key=run_tests._rank)
+    assert order[0] == 'fault_matrix_obstacle_avoid.test'
+    assert order[-1] == 'compat_wall_neato.test'
+    assert run_tests._heavy(run_tests.UNIT) and not run_tests._heavy('fsm.test')
