@@ -22,6 +22,7 @@ import glob
 import re
 import shutil
 import os
+import signal
 import subprocess
 import sys
 import tempfile
@@ -45,6 +46,8 @@ HEAVY = ('fault_matrix', 'sim_start')
 UNIT = 'unit tests'         # the unit tier, run as one heavy job beside the rostests (pytest
                             # keeps a core busy)
 TAIL_LINES = 60             # of a failed rostest's output, printed
+RUN_TIMEOUT_S = 900.0       # a rostest still running after this is killed, and failed (each
+                            # test node has its own time-limit, far below: this is for a hang)
 # a test that fails for a known, documented reason writes a line here (rosunit's XML cannot
 # say "skipped"); each line moves one case from passed to skipped. Each rostest writes its own
 # file (WARMUP_KNOWN_FAILURES, read by test/rostest/simtest.py), gathered into this one.
@@ -92,7 +95,7 @@ def run_unit(log_path=None):
     else:
         with open(log_path, 'w') as log:
             rc = subprocess.call(cmd, cwd=ROOT, stdout=log, stderr=subprocess.STDOUT)
-        with _known_lock, open(log_path) as log:
+        with _known_lock, open(log_path, errors='replace') as log:
             print(log.read(), end='', flush=True)
     if not os.path.exists(xml):
         return 0, 1, 0, ['unit tests did not run (pytest exit %d)' % rc]
@@ -126,8 +129,9 @@ def run_rostests(pattern, seeds=None, repeat=1, launch_args=(), jobs=DEFAULT_JOB
     if unit:
         runs.insert(0, (UNIT, None, UNIT))
     queue = _Queue(runs)
+    jobs = max(1, min(jobs, len(runs)))
 
-    def worker(slot):
+    def worker():
         out = []
         for run in iter(queue.take, None):
             try:
@@ -135,25 +139,42 @@ def run_rostests(pattern, seeds=None, repeat=1, launch_args=(), jobs=DEFAULT_JOB
                     out.append(run_unit(os.path.join(ARTIFACTS, 'unit.log')))
                 else:
                     out.append(run_one(run[0], run[1], run[2], env, results_dir, launch_args,
-                                       slot))
+                                       jobs))
+            except Exception as err:        # counted, never lost with the worker's results
+                out.append((0, 1, 0, ['%s: the runner failed: %r' % (run[2], err)]))
+                print('== %s: the runner failed: %r' % (run[2], err), flush=True)
             finally:
                 queue.done(run)
         return out
 
     passed = failed = skipped = 0
     names = []
-    jobs = max(1, min(jobs, len(runs)))
-    with concurrent.futures.ThreadPoolExecutor(max_workers=jobs) as pool:
-        for results in pool.map(worker, range(jobs)):
+    pool = concurrent.futures.ThreadPoolExecutor(max_workers=jobs)
+    try:
+        futures = [pool.submit(worker) for _ in range(jobs)]
+        for future in futures:
+            while True:                 # a short wait, so that Ctrl-C reaches this thread
+                try:
+                    results = future.result(timeout=1.0)
+                    break
+                except concurrent.futures.TimeoutError:
+                    continue
             for p, f, s, n in results:
                 passed, failed, skipped, names = passed + p, failed + f, skipped + s, names + n
+    except KeyboardInterrupt:
+        queue.stop()                    # nothing more starts; what runs is killed
+        _kill_running()
+        raise
+    finally:
+        pool.shutdown(wait=True)
     return passed, failed, skipped, names
 
 
 def _rank(name):
-    """Where a rostest file comes in the order of starting: LONG_FIRST's, then the rest."""
+    """Where a rostest file comes in the order of starting: LONG_FIRST's (by how its name
+    begins), then the rest."""
     for k, part in enumerate(LONG_FIRST):
-        if part in name:
+        if name.startswith(part):
             return k
     return len(LONG_FIRST)
 
@@ -171,6 +192,12 @@ class _Queue(object):
         self.runs = list(runs)
         self.heavy_running = 0
         self.cond = threading.Condition()
+
+    def stop(self):
+        """Hand out nothing more (Ctrl-C)."""
+        with self.cond:
+            self.runs = []
+            self.cond.notify_all()
 
     def take(self):
         with self.cond:
@@ -190,7 +217,34 @@ class _Queue(object):
             self.cond.notify_all()
 
 
-def run_one(name, seed, label, env, results_dir, launch_args=(), slot=0):
+_running = set()                # the rostest processes running now (Popen)
+_running_lock = threading.Lock()
+
+
+def _kill_running():
+    with _running_lock:
+        for proc in _running:
+            try:
+                os.killpg(proc.pid, signal.SIGINT)
+            except OSError:
+                pass
+
+
+def _slot(slots):
+    """An open, locked slot file: the first free one of `slots`, waiting for one if none is
+    (another run of this script may hold them)."""
+    while True:
+        for k in range(max(1, slots)):
+            lock = open('%s.%d' % (LOCK_PATH, k), 'w')
+            try:
+                fcntl.flock(lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
+                return lock
+            except OSError:
+                lock.close()
+        time.sleep(1.0)
+
+
+def run_one(name, seed, label, env, results_dir, launch_args=(), slots=1):
     """Run one rostest, its output into its folder; (passed, failed, skipped, failed names)."""
     results_dir = tempfile.mkdtemp(prefix='rostest-', dir=results_dir)
     known_path = os.path.join(results_dir, 'known_failures.txt')
@@ -203,12 +257,23 @@ def run_one(name, seed, label, env, results_dir, launch_args=(), slot=0):
     if seed is not None:
         cmd.append('seed:=%d' % seed)
     cmd += list(launch_args)
-    with open('%s.%d' % (LOCK_PATH, slot), 'w') as lock:
-        fcntl.flock(lock, fcntl.LOCK_EX)
+    with _slot(slots):
         print('== rostest %s' % label, flush=True)
         start = time.time()
         with open(log_path, 'w') as log:
-            rc = subprocess.call(cmd, env=env, stdout=log, stderr=subprocess.STDOUT)
+            proc = subprocess.Popen(cmd, env=env, stdout=log, stderr=subprocess.STDOUT,
+                                    start_new_session=True)     # its own group, to kill
+            with _running_lock:
+                _running.add(proc)
+            try:
+                rc = proc.wait(timeout=RUN_TIMEOUT_S)
+            except subprocess.TimeoutExpired:
+                os.killpg(proc.pid, signal.SIGKILL)
+                rc = proc.wait()
+                log.write('\n%s: killed after %.0f s\n' % (label, RUN_TIMEOUT_S))
+            finally:
+                with _running_lock:
+                    _running.discard(proc)
         xmls = sorted(glob.glob(os.path.join(out_dir, '*.xml')))
     p = f = 0
     names = []
@@ -235,7 +300,7 @@ def run_one(name, seed, label, env, results_dir, launch_args=(), slot=0):
             with open(KNOWN_FAILURES, 'a') as out:
                 out.write(''.join(line + '\n' for line in known))
         if f:
-            with open(log_path) as log:
+            with open(log_path, errors='replace') as log:
                 tail = log.readlines()[-TAIL_LINES:]
             print('-- the last %d lines of %s:\n%s' % (len(tail), log_path, ''.join(tail)))
         for line in known:
@@ -261,7 +326,8 @@ def main():
     parser.add_argument('--seeds', type=int, nargs='+', help="instead of each file's seeds")
     parser.add_argument('--repeat', type=int, default=1, help='run each rostest this often')
     parser.add_argument('--jobs', type=int, default=DEFAULT_JOBS,
-                        help='rostests at once (default %d)' % DEFAULT_JOBS)
+                        help='jobs at once (default %d): rostests, and the unit tier as one '
+                             'of them when both tiers run' % DEFAULT_JOBS)
     parser.add_argument('--arg', action='append', default=[], metavar='NAME:=VALUE',
                         help='a launch arg for every rostest (repeatable)')
     args = parser.parse_args()

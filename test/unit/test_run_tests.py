@@ -33,9 +33,20 @@ def test_a_heavy_rostest_waits_for_the_other_heavy_one_and_a_light_one_goes_firs
 
 
 def test_the_longest_start_first_and_the_unit_tier_counts_as_heavy():
-    names = ['compat_wall_neato.test', 'fault_matrix_obstacle_avoid.test', 'fsm.test',
-             'fault_matrix_wall_follow.test']
+    names = ['compat_wall_neato.test', 'fault_matrix_fsm.test', 'fsm.test',
+             'fault_matrix_obstacle_avoid.test']
     order = sorted(names, key=run_tests._rank)
-    assert order[0] == 'fault_matrix_obstacle_avoid.test'
-    assert order[-1] == 'compat_wall_neato.test'
+    assert order == ['fault_matrix_obstacle_avoid.test', 'fsm.test', 'fault_matrix_fsm.test',
+                     'compat_wall_neato.test']
     assert run_tests._heavy(run_tests.UNIT) and not run_tests._heavy('fsm.test')
+
+
+def test_a_run_that_raises_is_counted_failed_and_the_others_still_run(monkeypatch):
+    def fake(name, seed, label, *args):
+        if 'gazebo' in name:
+            raise UnicodeDecodeError('utf-8', b'\xff', 0, 1, 'bad log')
+        return 3, 0, 0, []
+    monkeypatch.setattr(run_tests, 'run_one', fake)
+    passed, failed, skipped, names = run_tests.run_rostests('compat_square', jobs=2)
+    assert (passed, failed, skipped) == (3, 1, 0)
+    assert len(names) == 1 and 'compat_square_gazebo.test' in names[0]

@@ -95,8 +95,9 @@ class FreeGrid(object):
         """The clearance of the widest way from start to goal: the largest c for which an
         8-connected path of cells joins them on which the body (ROBOT_RADIUS_M) keeps c from
         every surface (a maximin search on gap_m; a diagonal step counts its two side cells
-        too). Cell centres only, so it can fall short of the true value by up to half a
-        cell's diagonal. None when start or goal is off the grid; may be negative."""
+        too). From cell centres only, so within about half a cell's diagonal of the true
+        value, either way; at most the grid's PAD_M past the world's things. None when start or
+        goal is off the grid; may be negative."""
         start, goal = self.cell(start_xy), self.cell(goal_xy)
         if not (self.inside(start) and self.inside(goal)):
             return None
