@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 from hypothesis import given, strategies as st
 
-from warmup_project.control.clearance import ClearanceLimit
+from warmup_project.control.clearance import ClearanceLimit, sweep_ahead_m
 
 R = 0.17
 MAX = 0.3
@@ -65,3 +65,26 @@ def test_what_lies_past_the_end_of_the_side_does_not_block():
     assert limit.compute(wall_ahead, 0.3, remaining_m=0.5)[1]       # still in the way
     speed, blocked = limit.compute(wall_ahead, 0.3, remaining_m=0.05)
     assert not blocked and speed > 0.0                              # the turn comes first
+
+
+def test_a_wall_the_body_passes_at_the_end_of_the_side_does_not_block():
+    # the side ends 0.155 m ahead; a wall runs at 40 degrees to the way, crossing the heading
+    # 0.545 m ahead: the body at the end of the side keeps 8 cm from it, though the wall cuts
+    # into the strip of the body's width 0.31 m ahead, inside the stop distance
+    t = np.linspace(-1.0, 1.0, 201)
+    wall = np.column_stack((0.545 + t * math.cos(math.radians(40.0)),
+                            t * math.sin(math.radians(40.0))))
+    limit = ClearanceLimit(0.165)
+    strip = wall[np.abs(wall[:, 1]) <= limit.half_width_m]
+    assert strip[:, 0].min() < limit.stop_ahead_m       # a strip would call it blocked
+    assert limit.compute(wall, MAX, remaining_m=0.155)[1] is False
+    assert sweep_ahead_m(wall, limit.half_width_m) - limit.half_width_m == pytest.approx(
+        0.24, abs=0.01)                                 # driven on, the body meets it then
+
+
+def test_the_sweep_meets_a_point_beside_the_way_later_than_one_dead_ahead():
+    assert sweep_ahead_m([(0.5, 0.0)], 0.2) == pytest.approx(0.5)
+    beside = sweep_ahead_m([(0.5, 0.15)], 0.2)
+    assert beside == pytest.approx(0.5 - math.sqrt(0.2 ** 2 - 0.15 ** 2) + 0.2)
+    assert beside > 0.5
+    assert sweep_ahead_m([(0.5, 0.25), (-0.3, 0.0)], 0.2) == math.inf   # passed by, behind

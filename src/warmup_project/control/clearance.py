@@ -6,11 +6,16 @@ DriveSquare plans on odometry and does not steer round anything; the state machi
 it wherever the bump happened, often with the person or a wall beside or just ahead. The
 laser, when it is there, only limits its forward speed:
 
-  ahead   the nearest point in the strip the body sweeps (the body's half-width plus
-          sweep_margin_m each side): nearer than stop_ahead_m (from the centre) -> blocked,
-          speed 0; beyond it the speed may rise from crawl_mps by slow_gain_per_s per
-          metre, so the robot has slowed down well before it has to stop (and never stalls
-          short of the stop, where a pause's timeout would not see it);
+  ahead   the nearest point the body sweeps, a disc of the body's radius plus
+          sweep_margin_m driven straight ahead (`sweep_ahead_m`: a point beside the way is
+          met later than one dead ahead at the same x, and one the disc passes by not at
+          all): nearer than stop_ahead_m (from the centre, as for a point dead ahead) ->
+          blocked, speed 0; beyond it the speed may rise from crawl_mps by slow_gain_per_s
+          per metre, so the robot has slowed down well before it has to stop (and never
+          stalls short of the stop, where a pause's timeout would not see it). A strip of the
+          disc's width in place of the disc stopped the square 0.1 to 0.2 m short of its end
+          where a wall ran diagonally ahead of it, though the body would have cleared it by
+          8 cm (26 of 200 fresh scenes among clutter, 8 of 200 in the open);
   beside  the nearest point anywhere in front of the robot's back (x >= -body_radius_m):
           within side_margin_m of the body the speed is at most crawl_mps (a person
           walking into the robot's side then meets a robot that is all but standing),
@@ -27,7 +32,6 @@ import math
 import numpy as np
 
 from warmup_project.geometry import clamp
-from warmup_project.perception.wall import free_ahead_m
 
 DEFAULT_STOP_AHEAD_M = 0.32       # from the centre: 0.15 m in front of the bumper
 DEFAULT_SWEEP_MARGIN_M = 0.03
@@ -62,7 +66,7 @@ class ClearanceLimit(object):
     def compute(self, points_xy, max_linear_mps, remaining_m=math.inf):
         xy = np.asarray(points_xy, dtype=float).reshape(-1, 2)
         xy = xy[np.all(np.isfinite(xy), axis=1)]
-        ahead = free_ahead_m(xy, self.half_width_m)
+        ahead = sweep_ahead_m(xy, self.half_width_m)
         if ahead > max(0.0, remaining_m) + self.half_width_m:
             ahead = math.inf        # beyond the end of the run: the robot turns before it
         if ahead < self.stop_ahead_m:
@@ -77,6 +81,18 @@ class ClearanceLimit(object):
             share = clamp((gap - self.side_margin_m) / self.side_ramp_m, 0.0, 1.0)
             limit = min(limit, crawl + (max_linear_mps - crawl) * share)
         return max(0.0, limit), False
+
+
+def sweep_ahead_m(xy, radius_m):
+    """How far ahead a disc of radius_m, driven straight along +x from the origin, meets the
+    nearest of the points xy (base_link), told as the x at which a point dead ahead would be
+    met: x - sqrt(radius^2 - y^2) + radius for a point with |y| < radius_m, so radius_m
+    less than the centre's travel to the touch. inf when it meets none."""
+    xy = np.asarray(xy, dtype=float).reshape(-1, 2)
+    ahead = xy[(xy[:, 0] > 0.0) & (np.abs(xy[:, 1]) < radius_m)]
+    if not len(ahead):
+        return math.inf
+    return float(np.min(ahead[:, 0] - np.sqrt(radius_m ** 2 - ahead[:, 1] ** 2))) + radius_m
 
 
 def rear_clearance(xy, body_radius_m, half_width_m=None):
