@@ -142,10 +142,11 @@ def test_the_summary_counts_rates_and_lists_every_failure(tmp_path):
     assert '`c`' in text and '66.7 %' in text
 
 
-def test_bad_arguments_are_refused_with_a_message(capsys):
+def test_bad_arguments_are_refused_with_a_message(capsys, tmp_path):
     for argv in (['square', '--family', 'nope'], ['square', '--n', '0'],
                  ['wall', '--method', 'baseline'], ['nope'],
-                 ['obstacles', '--method', 'field', '--method', 'field']):
+                 ['obstacles', '--method', 'field', '--method', 'field'],
+                 ['square', '--scenes', str(tmp_path)]):       # a folder with no scene in it
         with pytest.raises(SystemExit) as err:
             cli.parse_args(argv)
         assert err.value.code == 2

@@ -84,6 +84,10 @@ def parse_args(argv):
         parser.error('--method: each method once')
     if args.scenes is not None and not os.path.isdir(args.scenes):
         parser.error('--scenes %s: no such folder' % args.scenes)
+    if args.scenes is not None and not glob.glob(os.path.join(args.scenes, '*' + TASK_SUFFIX)):
+        parser.error('--scenes %s: no scene in it (a scene is NAME%s beside its world, '
+                     'NAME%s, as evaluate writes them into OUT/scenes)'
+                     % (args.scenes, TASK_SUFFIX, WORLD_SUFFIX))
     if args.out is None:
         args.out = os.path.join('artifacts', 'eval', args.behaviour)
     return args
