@@ -82,9 +82,36 @@ def test_a_wall_the_body_passes_at_the_end_of_the_side_does_not_block():
         0.24, abs=0.01)                                 # driven on, the body meets it then
 
 
-def test_the_sweep_meets_a_point_beside_the_way_later_than_one_dead_ahead():
-    assert sweep_ahead_m([(0.5, 0.0)], 0.2) == pytest.approx(0.5)
-    beside = sweep_ahead_m([(0.5, 0.15)], 0.2)
-    assert beside == pytest.approx(0.5 - math.sqrt(0.2 ** 2 - 0.15 ** 2) + 0.2)
-    assert beside > 0.5
-    assert sweep_ahead_m([(0.5, 0.25), (-0.3, 0.0)], 0.2) == math.inf   # passed by, behind
+@given(st.floats(0.01, 2.0), st.floats(-0.3, 0.3))
+def test_the_sweep_is_where_the_driven_disc_first_touches_the_point(x, y):
+    r = 0.2
+    ahead = sweep_ahead_m([(x, y)], r)
+    if abs(y) > r:
+        assert ahead == math.inf                    # the disc passes it by
+        return
+    travel = ahead - r
+    if travel < 0.0:                                # inside the disc already
+        assert math.hypot(x, y) < r + 1e-9
+        return
+    assert math.hypot(x - travel, y) == pytest.approx(r, abs=1e-6)
+    if travel > 0.01:
+        assert math.hypot(x - (travel - 0.01), y) > r
+
+
+def test_the_sweep_ignores_what_is_behind_or_not_finite():
+    assert sweep_ahead_m([(-0.05, 0.0), (float('nan'), 0.0), (0.4, float('inf'))], 0.2) \
+        == math.inf
+    assert sweep_ahead_m([], 0.2) == math.inf
+
+
+def test_a_leg_just_off_the_line_past_the_corner_is_never_touched():
+    # a side with 1 m left; a leg 0.15 m to the left of the line, 0.15 m past its end: the
+    # robot may drive the side to its end (it turns on the spot there), but its body keeps the
+    # sweep margin from the leg all the way
+    limit = ClearanceLimit(0.165)
+    for k in range(101):
+        s = 0.01 * k
+        speed, blocked = limit.compute([(1.15 - s, 0.15)], MAX, remaining_m=1.0 - s)
+        assert math.hypot(1.15 - s, 0.15) - 0.165 >= 0.03
+        if blocked:
+            break

@@ -12,10 +12,14 @@ laser, when it is there, only limits its forward speed:
           all): nearer than stop_ahead_m (from the centre, as for a point dead ahead) ->
           blocked, speed 0; beyond it the speed may rise from crawl_mps by slow_gain_per_s
           per metre, so the robot has slowed down well before it has to stop (and never
-          stalls short of the stop, where a pause's timeout would not see it). A strip of the
-          disc's width in place of the disc stopped the square 0.1 to 0.2 m short of its end
-          where a wall ran diagonally ahead of it, though the body would have cleared it by
-          8 cm (26 of 200 fresh scenes among clutter, 8 of 200 in the open);
+          stalls short of the stop, where a pause's timeout would not see it). Only what the
+          disc would meet before the end of the side counts (the robot turns on the spot
+          there), so the body may end a side sweep_margin_m from a point just past it: a
+          strip of the disc's width in place of the disc stopped squares short of their end
+          where a wall ran diagonally ahead that the body would have cleared by 8 cm, and
+          counting what the disc meets up to 5 cm past the end stopped 25 of 200 squares
+          among clutter (seed 3) 0.1 m short. The disc is driven straight; the heading
+          hold's small curves are left to sweep_margin_m;
   beside  the nearest point anywhere in front of the robot's back (x >= -body_radius_m):
           within side_margin_m of the body the speed is at most crawl_mps (a person
           walking into the robot's side then meets a robot that is all but standing),
@@ -67,8 +71,8 @@ class ClearanceLimit(object):
         xy = np.asarray(points_xy, dtype=float).reshape(-1, 2)
         xy = xy[np.all(np.isfinite(xy), axis=1)]
         ahead = sweep_ahead_m(xy, self.half_width_m)
-        if ahead > max(0.0, remaining_m) + self.half_width_m:
-            ahead = math.inf        # beyond the end of the run: the robot turns before it
+        if ahead - self.half_width_m > max(0.0, remaining_m):
+            ahead = math.inf        # met only past the end of the run: the robot turns first
         if ahead < self.stop_ahead_m:
             return 0.0, True
         crawl = min(self.crawl_mps, max_linear_mps)
@@ -86,10 +90,12 @@ class ClearanceLimit(object):
 def sweep_ahead_m(xy, radius_m):
     """How far ahead a disc of radius_m, driven straight along +x from the origin, meets the
     nearest of the points xy (base_link), told as the x at which a point dead ahead would be
-    met: x - sqrt(radius^2 - y^2) + radius for a point with |y| < radius_m, so radius_m
-    less than the centre's travel to the touch. inf when it meets none."""
+    met: x - sqrt(radius^2 - y^2) + radius for a point with |y| <= radius_m, i.e. the
+    centre's travel to the touch plus radius_m (below radius_m: the point is inside the disc
+    already). Points at x <= 0 and non-finite ones are not met; inf when none is."""
     xy = np.asarray(xy, dtype=float).reshape(-1, 2)
-    ahead = xy[(xy[:, 0] > 0.0) & (np.abs(xy[:, 1]) < radius_m)]
+    xy = xy[np.all(np.isfinite(xy), axis=1)]
+    ahead = xy[(xy[:, 0] > 0.0) & (np.abs(xy[:, 1]) <= radius_m)]
     if not len(ahead):
         return math.inf
     return float(np.min(ahead[:, 0] - np.sqrt(radius_m ** 2 - ahead[:, 1] ** 2))) + radius_m

@@ -17,8 +17,9 @@ Params (~ private, or under the namespace given to the constructor):
   min_angular_radps (0.1), angular_gain (4.0 1/s), angular_decel_radps2 (6.0) turn approach
   heading_gain (3.0 1/s), cross_track_gain (3.0 1/m), max_hold_radps (0.6)   heading hold
   stop_ahead_m (0.32)          pause a side while the laser sees something this near ahead
-                               of the centre, in the strip the body sweeps (0 = never pause,
-                               and never slow down for what the laser sees)
+                               of the centre, where the body's disc driven on would meet it
+                               (control.clearance.sweep_ahead_m; 0 = never pause, and never
+                               slow down for what the laser sees)
   blocked_timeout_s (4.0)      give the square up (run() returns 'done', with a warning)
                                after a pause this long: the way counts as clear again only
                                after 1 s with nothing ahead, so missing beams do not restart it
