@@ -52,7 +52,7 @@ RUN_TIMEOUT_S = 900.0       # a rostest still running after this is killed, and 
 # say "skipped"); each line moves one case from passed to skipped. Each rostest writes its own
 # file (WARMUP_KNOWN_FAILURES, read by test/rostest/simtest.py), gathered into this one.
 KNOWN_FAILURES = os.path.join(ARTIFACTS, 'known_failures.txt')
-_known_lock = threading.Lock()
+_report_lock = threading.Lock()    # the known-failures file and what a finished job prints
 SEEDS_RE = re.compile(r'<!--\s*seeds:\s*([0-9 ]+)-->')
 
 
@@ -95,7 +95,7 @@ def run_unit(log_path=None):
     else:
         with open(log_path, 'w') as log:
             rc = subprocess.call(cmd, cwd=ROOT, stdout=log, stderr=subprocess.STDOUT)
-        with _known_lock, open(log_path, errors='replace') as log:
+        with _report_lock, open(log_path, errors='replace') as log:
             print(log.read(), end='', flush=True)
     if not os.path.exists(xml):
         return 0, 1, 0, ['unit tests did not run (pytest exit %d)' % rc]
@@ -106,8 +106,8 @@ def run_unit(log_path=None):
 
 
 def run_rostests(pattern, seeds=None, repeat=1, launch_args=(), jobs=DEFAULT_JOBS, unit=False):
-    """Every rostest that matches, `jobs` at a time; with unit=True the unit tier too, as one
-    more heavy job beside them (its output into artifacts/unit.log)."""
+    """Every rostest that matches, `jobs` jobs at a time; with unit=True the unit tier too, as
+    one of those jobs, a heavy one (its output into artifacts/unit.log)."""
     results_dir = os.path.join(ARTIFACTS, 'test_results')
     env = dict(os.environ, ROS_TEST_RESULTS_DIR=results_dir,
                ROS_HOME=os.path.join(ARTIFACTS, 'ros_home'))
@@ -180,7 +180,8 @@ def _rank(name):
 
 
 def _heavy(name):
-    return name == UNIT or any(part in name for part in HEAVY)
+    """True for the unit tier and the rostest files whose name begins as one of HEAVY's."""
+    return name == UNIT or name.startswith(HEAVY)
 
 
 class _Queue(object):
@@ -295,7 +296,7 @@ def run_one(name, seed, label, env, results_dir, launch_args=(), slots=1):
     for xml in xmls:
         shutil.move(xml, os.path.join(keep, os.path.basename(xml)))
     shutil.rmtree(results_dir, ignore_errors=True)
-    with _known_lock:
+    with _report_lock:
         if known:
             with open(KNOWN_FAILURES, 'a') as out:
                 out.write(''.join(line + '\n' for line in known))

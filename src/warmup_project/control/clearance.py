@@ -14,12 +14,11 @@ laser, when it is there, only limits its forward speed:
           per metre, so the robot has slowed down well before it has to stop (and never
           stalls short of the stop, where a pause's timeout would not see it). Only what the
           disc would meet before the end of the side counts (the robot turns on the spot
-          there), so the body may end a side sweep_margin_m from a point just past it: a
+          there), so the body may end a side sweep_margin_m from a point just past it. A
           strip of the disc's width in place of the disc stopped squares short of their end
-          where a wall ran diagonally ahead that the body would have cleared by 8 cm, and
-          counting what the disc meets up to 5 cm past the end stopped 25 of 200 squares
-          among clutter (seed 3) 0.1 m short. The disc is driven straight; the heading
-          hold's small curves are left to sweep_margin_m;
+          where a wall ran diagonally ahead that the body would have cleared; counting what
+          the disc meets a little past the end stopped squares short of it too. The disc is
+          driven straight; the heading hold's small curves are left to sweep_margin_m;
   beside  the nearest point anywhere in front of the robot's back (x >= -body_radius_m):
           within side_margin_m of the body the speed is at most crawl_mps (a person
           walking into the robot's side then meets a robot that is all but standing),
