@@ -41,6 +41,12 @@ def test_a_leg_beside_the_body_makes_it_crawl():
     assert v == MAX
 
 
+def test_without_a_side_margin_only_what_lies_ahead_limits():
+    # PersonFollow's: the person it follows is near it by design, beside as well as ahead
+    assert limit_of([(0.0, R + 0.05)], side_margin_m=None) == (MAX, False)
+    assert limit_of([(0.3, 0.0)], side_margin_m=None) == (0.0, True)
+
+
 def test_non_finite_points_are_ignored():
     assert limit_of([(math.nan, 0.0), (math.inf, 0.0)]) == (MAX, False)
 

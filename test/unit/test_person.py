@@ -503,3 +503,76 @@ def test_a_track_does_not_jump_to_furniture_at_the_edge_of_a_grown_gate():
         est = tracker.update(scan_xy(render(ORIGIN, circles, room(), rng, 0.3)), t, ORIGIN)
         if k >= 15 and est is not None:
             assert math.hypot(est.x_m - 1.0, est.y_m) < 0.35, (k, est)
+
+
+def test_a_person_standing_side_on_is_taken_not_the_drum_behind_them():
+    # side on, one leg hides the other: a lone leg of about 4 returns at 1 m (half the 7
+    # beams it subtends there). A drum 0.9 m behind them shows a well-seen arc. The person
+    # in front must be the track (a lone leg needed 5 points at any range, and the drum
+    # won: person_furniture_019, seed 3)
+    rng = np.random.default_rng(6)
+    tracker = P.PersonTracker()
+    drum = (1.9, 0.3, 0.18)
+    est = None
+    for k in range(15):
+        side_on = legs_of(1.0, 0.0, math.pi / 2.0)
+        ranges = render(ORIGIN, side_on + [drum], room(), rng)
+        keep = rng.random(len(ranges)) < 0.6           # cloth returns about half its beams
+        est = tracker.update(scan_xy(np.where(keep, ranges, 0.0)), k * SCAN_DT, ORIGIN)
+    assert est is not None and math.hypot(est.x_m - 1.0, est.y_m) < 0.3, est
+
+
+def test_lone_leg_strength_asks_for_half_the_beams_a_leg_subtends():
+    from warmup_project.perception import legs as L
+    assert L.strong_leg_alone_points(0.4) == L.STRONG_LEG_ALONE_POINTS
+    assert L.strong_leg_alone_points(1.0) == 4
+    assert L.strong_leg_alone_points(4.0) == L.STRONG_LEG_ALONE_MIN_POINTS
+    ranges = [L.strong_leg_alone_points(r) for r in np.linspace(0.2, 5.0, 50)]
+    assert ranges == sorted(ranges, reverse=True)      # fewer further off, never more
+
+
+def test_a_followed_person_who_stops_and_goes_unseen_now_and_then_is_kept():
+    # the person walks 1 m, then stands for 8 s; in every third scan the missing beams
+    # hide them. Those scans went into the background memory (the track was not matched
+    # there), the person turned static in it, and the track, a person's, refused them and
+    # was lost (person_furniture_002, seed 3)
+    rng = np.random.default_rng(8)
+    tracker = P.PersonTracker()
+    person = lambda t: (0.8 + 0.25 * min(t, 4.0), 0.0)
+    for k, t, pose, truth, xy in walk_scene(rng, 60, 0.3, person,
+                                            hidden={k for k in range(20, 60) if k % 3 == 0}):
+        est = tracker.update(xy, t, pose)
+        if k >= 10:
+            assert est is not None, k
+            assert math.hypot(est.x_m - truth[0], est.y_m - truth[1]) < 0.3, (k, est)
+
+
+def test_a_still_track_in_front_does_not_give_way_to_a_passer_by_further_off():
+    # the person stands 0.9 m ahead from the start (as still as furniture: a static track);
+    # a passer-by crosses 2.4 m off: they are no person to swap to (person_distractor_005)
+    rng = np.random.default_rng(9)
+    tracker = P.PersonTracker()
+    for k in range(40):
+        t = k * SCAN_DT
+        passer = legs_of(2.4, 1.6 - 0.3 * t, -math.pi / 2.0)
+        est = tracker.update(scan_xy(render(ORIGIN, legs_of(0.9, 0.0) + passer, room(),
+                                            rng, 0.3)), t, ORIGIN)
+        if k >= 10:
+            assert est is not None and math.hypot(est.x_m - 0.9, est.y_m) < 0.3, (k, est)
+
+
+def test_a_track_on_furniture_still_gives_way_to_a_person_walking_in_front_of_it():
+    # the track starts on a chair-like pair of posts 1.0 m ahead; then a person walks in,
+    # 1.3 m ahead: the person, no further in front than GIVE_WAY_MARGIN_M, takes over
+    rng = np.random.default_rng(10)
+    tracker = P.PersonTracker()
+    chair = [(1.0, -0.12, 0.03), (1.0, 0.12, 0.03)]
+    est = None
+    for k in range(50):
+        t = k * SCAN_DT
+        circles = list(chair)
+        if k >= 15:
+            circles += legs_of(1.3, -1.2 + 0.25 * (t - 3.0), math.pi / 2.0)
+        est = tracker.update(scan_xy(render(ORIGIN, circles, room(), rng, 0.2)), t, ORIGIN)
+    truth = (1.3, -1.2 + 0.25 * (49 * SCAN_DT - 3.0))
+    assert est is not None and math.hypot(est.x_m - truth[0], est.y_m - truth[1]) < 0.3, est

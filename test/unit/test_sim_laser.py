@@ -154,6 +154,18 @@ def test_close_legs_give_about_half_their_beams():
     assert np.count_nonzero(ranges[:360] > 0) < 0.3 * subtended
 
 
+@pytest.mark.parametrize('dropouts', ['surface', 'per_scan'])
+def test_a_person_standing_1_m_away_is_seen_in_almost_every_scan(dropouts):
+    """The labelled recordings: at 0.7 to 1.1 m the person has no return within 0.3 m of
+    their centre in 6 % of the scans. The per-scan model's runs of missing beams, drawn over
+    the legs as over a wall, hid them in 43 %."""
+    laser = Laser(np.random.default_rng(9), dropouts=dropouts)
+    legs = np.array([[1.0, 0.125, 0.06], [1.0, -0.125, 0.06]])
+    unseen = sum(np.count_nonzero(laser.scan(World(), Pose2D(0.0, 0.0, 0.0), legs)[:360] > 0)
+                 == 0 for _ in range(200))
+    assert unseen <= 0.06 * 200
+
+
 @pytest.mark.parametrize('kwargs', [{'dropouts': 'sometimes'}, {'stale_repeat': 1.5},
                                     {'leg_return_p': -0.1}, {'range_noise_sigma_m': -1.0}])
 def test_bad_keyword_arguments_are_refused(kwargs):

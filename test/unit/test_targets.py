@@ -77,9 +77,7 @@ def test_wall_following_in_rooms_and_in_the_corridor():
     assert share(results[:len(rooms)]) >= WALL_SHARE, report(results[:len(rooms)])
 
 
-PERSON_FLOOR = 0.9          # scenes in the band today: 10 of 11 (target 0.95 of the scenes;
-                            # person_furniture_001 of this seed loses the person among the
-                            # furniture and does not find them again, see doc/results.md)
+PERSON_SHARE = 0.95         # the target: scenes in the band (11 of 11 today)
 
 
 def test_person_following_keeps_the_band():
@@ -89,12 +87,12 @@ def test_person_following_keeps_the_band():
     results = run_all([(s, TEST_SEED) for s in scenes] + [(person, n) for n in NOISE_SEEDS])
     assert all(r['figures']['touches'] == 0 for r in results), report(results)
     assert share(results[len(scenes):]) == 1.0, report(results[len(scenes):])
-    assert share(results) >= PERSON_FLOOR, report(results)
+    assert share(results) >= PERSON_SHARE, report(results)
 
 
-DISTRACTOR_FLOOR = 0.5      # distractor scenes that pass today: 2 of 4 of this seed (target
-                            # 0.95; a passer-by taken for the person, or brushed past: see
-                            # doc/results.md)
+DISTRACTOR_FLOOR = 0.75     # distractor scenes that pass today: 3 of 4 of this seed (target
+                            # 0.95; a passer-by taken for the person where the two pass
+                            # within half a metre: see doc/results.md)
 
 
 def test_person_following_with_a_passer_by_does_no_worse_than_today():
@@ -139,13 +137,20 @@ def test_the_state_machine_completes_every_cycle():
 
 
 REGRESSION = os.path.join(ROOT, 'test', 'data', 'regression')
-REGRESSION_SEED = 2         # the noise seed each of them failed with (their README)
+REGRESSION_SEED = 2         # the noise seed each of them failed with (their README), or the
+SEED_SUFFIX = '_seed'       # one their name ends with after this
+
+
+def regression_seed(name):
+    base = name[:-len('.yaml')]
+    head, _, tail = base.rpartition(SEED_SUFFIX)
+    return int(tail) if head and tail.isdigit() else REGRESSION_SEED
 
 
 def test_the_regression_scenes_succeed():
     names = sorted(f for f in os.listdir(REGRESSION)
                    if f.endswith('.yaml') and not f.endswith('.task.yaml'))
     assert names
-    results = run_all([(load_scene(os.path.join(REGRESSION, n)), REGRESSION_SEED)
+    results = run_all([(load_scene(os.path.join(REGRESSION, n)), regression_seed(n))
                        for n in names])
     assert share(results) == 1.0, report(results)

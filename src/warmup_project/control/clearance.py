@@ -22,7 +22,8 @@ laser, when it is there, only limits its forward speed:
   beside  the nearest point anywhere in front of the robot's back (x >= -body_radius_m):
           within side_margin_m of the body the speed is at most crawl_mps (a person
           walking into the robot's side then meets a robot that is all but standing),
-          rising to the full speed over side_ramp_m more.
+          rising to the full speed over side_ramp_m more. side_margin_m None: no such limit
+          (PersonFollow, whose person is near it by design, limits ahead only).
 
 `rear_clearance` is the free length behind the body: PersonFollow backs away from a person
 who comes too close, and ObstacleAvoid's bump reflex backs off, only into free space.
@@ -79,7 +80,7 @@ class ClearanceLimit(object):
         if math.isfinite(ahead):
             limit = min(limit, crawl + self.slow_gain_per_s * (ahead - self.stop_ahead_m))
         front = xy[xy[:, 0] >= -self.body_radius_m]
-        if len(front):
+        if len(front) and self.side_margin_m is not None:
             gap = float(np.min(np.hypot(front[:, 0], front[:, 1]))) - self.body_radius_m
             share = clamp((gap - self.side_margin_m) / self.side_ramp_m, 0.0, 1.0)
             limit = min(limit, crawl + (max_linear_mps - crawl) * share)

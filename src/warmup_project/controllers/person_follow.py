@@ -8,7 +8,11 @@ the robot's own motion does not move the person:
   method 'baseline'  the original's: the centre of mass of the points in the front window.
 control.person_law turns the estimate into (v, w): proportional on distance and bearing, the
 person's forward speed fed forward (tracker only), reversing limited and never with something
-close behind. No estimate (never locked, or lost): the robot stops and waits.
+close behind. No estimate (never locked, or lost): the robot stops and waits. Whatever the
+estimate, the robot does not drive into what the laser sees ahead: its forward speed is
+limited by the body's sweep through the last memory_s of scans (control.clearance, ahead
+only: stop_ahead_m from the centre, slowing before), so a wrong estimate (a chair behind the
+person, a passer-by) never takes it through a leg, a box or a waiting walker.
 
 step() returns 'bumped' as soon as a bump switch is pressed (also a press shorter than one
 control period); a switch already closed when run() starts (stuck, or still held from the press
@@ -26,13 +30,14 @@ import math
 import rospy
 
 from warmup_project import markers, neato
-from warmup_project.control.clearance import rear_clearance
+from warmup_project.control.clearance import DEFAULT_STOP_AHEAD_M, ClearanceLimit, rear_clearance
 from warmup_project.control.person_law import (
     DEFAULT_FEEDFORWARD, DEFAULT_FOLLOW_M, DEFAULT_K_BEARING, DEFAULT_K_DISTANCE,
     DEFAULT_MAX_REVERSE_MPS, DEFAULT_REAR_MARGIN_M, MIN_FOLLOW_M, PersonLaw)
 from warmup_project.controllers.base import BUMPED, WARN_PERIOD_S, Controller, run_node
 from warmup_project.params import Param
 from warmup_project.perception import person
+from warmup_project.perception.scan_memory import MEMORY_S, ScanMemory
 
 TRACKER, BASELINE = 'tracker', 'baseline'
 DEFAULT_WINDOW_BEARING_RAD = math.radians(45.0)
@@ -71,6 +76,11 @@ class PersonFollow(Controller):
               low=0.0, high=neato.MAX_LINEAR_MPS),
         Param('rear_margin_m', DEFAULT_REAR_MARGIN_M, 'no backing off with anything this near '
               'behind the body, m', low=0.0, high=2.0),
+        Param('stop_ahead_m', DEFAULT_STOP_AHEAD_M, 'no driving on with something this near '
+              'ahead in the body\'s way (from the centre), m; slower before it (0: off)',
+              low=0.0, high=2.0),
+        Param('memory_s', MEMORY_S, "the laser's points are remembered this long for "
+              'stop_ahead_m, s', low=0.0, high=5.0),
     )
 
     def __init__(self, param_ns='~', overrides=None, **kwargs):
@@ -86,6 +96,9 @@ class PersonFollow(Controller):
                 acquire_range_m=p.window_range_m)
         else:
             self.estimator = person.CentroidBaseline(p.window_bearing_rad, p.window_range_m)
+        self.clearance = ClearanceLimit(neato.ROBOT_RADIUS_M, stop_ahead_m=p.stop_ahead_m,
+                                        side_margin_m=None)
+        self.memory = ScanMemory(window_s=p.memory_s)
         self.person = None          # the latest PersonEstimate (base_link) or None
         self._scan_used = None      # the scan object last given to the estimator
         self._bump_latched = False
@@ -109,6 +122,7 @@ class PersonFollow(Controller):
     def reset(self):
         super(PersonFollow, self).reset()
         self.estimator.reset()
+        self.memory.reset()
         self.person = None
         self._scan_used = None
         self._bump_latched = False
@@ -131,6 +145,7 @@ class PersonFollow(Controller):
             return BUMPED
         if self.scan is not self._scan_used:
             self._scan_used = self.scan
+            self.memory.add(self.scan_time_s, self.seen_from(), self.scan.xy)
             had = self.person is not None
             # the scan's points as seen from where the robot was, then the track from here
             self.person = self.estimator.update(self.scan.xy, self.scan_time_s,
@@ -149,9 +164,16 @@ class PersonFollow(Controller):
             rospy.loginfo_throttle(WARN_PERIOD_S, '%s: %s; waiting' % (
                 self.NAME, 'person lost' if self._ever_locked else 'no person in the window'))
             return 0.0, 0.0
-        return self.law.compute(self.person.range_m, self.person.bearing_rad,
-                                self.person.vx_mps,
-                                rear_clearance(self.scan.xy, neato.ROBOT_RADIUS_M))
+        linear, angular = self.law.compute(self.person.range_m, self.person.bearing_rad,
+                                           self.person.vx_mps,
+                                           rear_clearance(self.scan.xy, neato.ROBOT_RADIUS_M))
+        if linear > 0.0 and self.params.stop_ahead_m > 0.0:
+            limit, blocked = self.clearance.compute(self.points_now(now_s, self.memory), linear)
+            if blocked:
+                rospy.loginfo_throttle(WARN_PERIOD_S, '%s: something in the way ahead; '
+                                       'not driving on' % self.NAME)
+            linear = min(linear, limit)
+        return linear, angular
 
     def draw(self):
         frame = neato.BASE_FRAME

@@ -11,7 +11,8 @@ MAX_ROUND_RADIUS_M); as a leg, a flat piece wider than LEG_FLAT_MAX_M. A leg may
 point: a person 0.3 to 0.6 m away shows 1 to 4 points a leg, the Neato missing most beams.
 'Strong' candidates are the well-seen ones, by shape alone: a pair with STRONG_LEG_POINTS
 points on each leg, a wide cluster of STRONG_WIDE_POINTS points or more, a lone leg of
-STRONG_LEG_ALONE_POINTS points that are not on a line. Whether a candidate moves is not
+STRONG_LEG_ALONE_POINTS points, or half the beams a leg subtends where it is if fewer
+(strong_leg_alone_points), that are not on a line. Whether a candidate moves is not
 judged here (perception.background does that, against the scans before).
 
 PersonEstimate is what every person estimator hands out (perception.person_tracker,
@@ -23,7 +24,7 @@ from collections import namedtuple
 import numpy as np
 
 from warmup_project.geometry import finite_points, fit_line
-from warmup_project.neato import MIN_VISIBLE_RANGE_M
+from warmup_project.neato import MIN_VISIBLE_RANGE_M, SCAN_INCREMENT_RAD
 from warmup_project.perception.wall_runs import SENSOR_XY, find_walls
 
 # --- the person, as the recordings and the simulator show one ----------------------------
@@ -48,7 +49,11 @@ ROUND_RMS_M = 0.01                  # ...when its points fit one circle this wel
 ROUND_MIN_POINTS = 5                # ...judged only with at least this many points
 STRONG_LEG_POINTS = 2               # a track starts on a pair only if each leg has this many
 STRONG_WIDE_POINTS = 3              # ...or on a wide cluster with this many points...
-STRONG_LEG_ALONE_POINTS = 5         # ...or on a round lone leg seen with this many
+STRONG_LEG_ALONE_POINTS = 5         # ...or on a round lone leg seen with this many, or
+STRONG_LEG_ALONE_SHARE = 0.5        # ...with this share of the beams a leg subtends where it
+STRONG_LEG_ALONE_MIN_POINTS = 3     # is (fewer further off), but never fewer than this: a
+                                    # person standing side on shows one leg, the other behind
+                                    # it, and at 1 m a leg subtends 7 beams (4 returns)
 MIN_RANGE_M = MIN_VISIBLE_RANGE_M   # the laser sees nothing nearer
 
 PAIR, WIDE, LEG, COAST, CENTROID = 'pair', 'wide', 'leg', 'coast', 'centroid'
@@ -166,6 +171,15 @@ def is_big_round(pts, max_radius_m=MAX_ROUND_RADIUS_M, rms_m=ROUND_RMS_M,
     return fit is not None and fit[3] < rms_m and fit[2] > max_radius_m
 
 
+def strong_leg_alone_points(range_m):
+    """How many points make a lone leg at range_m (from the laser) strong: STRONG_LEG_ALONE_POINTS,
+    or STRONG_LEG_ALONE_SHARE of the beams a leg subtends there if fewer, but at least
+    STRONG_LEG_ALONE_MIN_POINTS."""
+    beams = 2.0 * LEG_RADIUS_M / (max(range_m, MIN_RANGE_M) * SCAN_INCREMENT_RAD)
+    return max(STRONG_LEG_ALONE_MIN_POINTS,
+               min(STRONG_LEG_ALONE_POINTS, int(math.ceil(STRONG_LEG_ALONE_SHARE * beams))))
+
+
 def is_straight(pts, rms_m=STRAIGHT_RMS_M, min_points=STRAIGHT_MIN_POINTS):
     """True for points lying on a line (a piece of a flat surface); legs are round."""
     return len(pts) >= min_points and fit_line(pts)[2] < rms_m
@@ -201,10 +215,12 @@ def person_candidates(groups, leg_max_width_m=LEG_MAX_WIDTH_M, pair_min_m=PAIR_M
                                  min(len(ga), len(gb)) >= STRONG_LEG_POINTS,
                                  np.vstack((ga, gb))))
     for c, w, g in legs:
-        # a lone leg well seen and round (its other leg lost in missing beams) may start a
-        # track too: its arc is no straight line
+        # a lone leg well seen and round (its other leg lost in missing beams, or behind it)
+        # may start a track too: its arc is no straight line
+        seen_from = math.hypot(c[0] - SENSOR_XY[0], c[1] - SENSOR_XY[1])
         out.append(Candidate(c[0], c[1], LEG, w, len(g),
-                             len(g) >= STRONG_LEG_ALONE_POINTS and not is_straight(g), g))
+                             len(g) >= strong_leg_alone_points(seen_from) and not is_straight(g),
+                             g))
     return out
 
 

@@ -35,7 +35,12 @@ to stand still). The estimate is in base_link.
      scan or two, was lost to a passer-by seen well). While the track has not shown itself
      a person, tentative tracks are still followed, and once the track has been matched to
      static things STATIC_RUN times in a row, a person confirmed among them takes its place
-     (furniture loses to a person).
+     (furniture loses to a person) if they are at most GIVE_WAY_MARGIN_M less in front (a
+     person standing still in front is as still as furniture, and a passer-by further off
+     does not take their place). A tentative track that has moved and been seen in
+     confirm_scans scans claims the candidates nearer its prediction than the track's (within
+     gate_m): the track does not take them (the person unseen for a scan, it took a passer-by
+     followed as a tentative track).
      For REACQUIRE_S after a loss, candidates near where the person was last seen
      (REACQUIRE_M plus a REACQUIRE_WALK_MPS walk since, at most REACQUIRE_MAX_M) may start
      one outside the window too. An odometry jump or time going backwards drops the track.
@@ -94,6 +99,7 @@ PERSON_RADIUS_M = 0.3              # a person's legs lie this near their centre 
 LEG_GATE_M = PAIR_MAX_M / 2.0       # a track last seen on a lone leg: its gate grows by this
 STATIC_RUN = 3                      # a track matched to static things this many times in a row
                                     # is on furniture, and gives way to a person
+GIVE_WAY_MARGIN_M = 1.0             # ...to a person at most this much less in front
 MOVING_MATCHES = 2                  # a track matched to moving candidates this often is a person
 MOVED_M = 0.4                       # ...and so is one that has moved this far in odom matched to
                                     # things that were not background all along (a person walking
@@ -233,7 +239,7 @@ class PersonTracker(object):
                 for c, s, m in zip(cands, self.static, self.moving)]
         used = set()
         if self.track is not None:
-            if not self._step(self.track, odom, time_s, dt, used):
+            if not self._step(self.track, odom, time_s, dt, used, self._claimed(odom, dt)):
                 self.lost = (self.track.seen_p.copy(), self.track.last_seen_s, time_s)
                 self.track = None
         if self.track is None or not self.track.person:
@@ -277,24 +283,47 @@ class PersonTracker(object):
             i += k
 
     def _remember(self, xy, pose, time_s):
-        """Add this scan to the background, without the points of a person being tracked."""
+        """Add this scan to the background, without the points of a person being tracked,
+        seen in this scan or not (a person who stands still and goes unmatched for a scan
+        or two must not turn into background from those scans: the track then refuses
+        their legs as static, and loses them)."""
         pts = to_parent_array(pose, xy)
         exclude = None
         t = self.track
-        if t is not None and t.person and t.matched is not None and len(pts):
+        if t is not None and t.person and len(pts):
             exclude = np.hypot(pts[:, 0] - t.p[0], pts[:, 1] - t.p[1]) <= PERSON_RADIUS_M
         self.background.add(time_s, to_parent(pose, SENSOR_XY), pts, exclude)
 
-    def _step(self, track, cands, time_s, dt, used):
-        """Match track to the cheapest candidate in its gate (and correct it), or coast it.
-        Returns False once it has gone unseen longer than coast_s."""
+    def _claimed(self, cands, dt):
+        """The candidates a tentative track claims from the track: within gate_m of the
+        tentative's prediction and nearer to it than to the track's (a passer-by followed
+        as a tentative track is not the person when the person goes unseen for a scan)."""
+        if not self.tentative or self.track is None:
+            return set()
+        pred = self.track.predicted(dt)
+        claimed = set()
+        for i, (c, z, static, moving) in enumerate(cands):
+            mine = float(np.hypot(*(z - pred)))
+            for t in self.tentative:
+                if t.moving_matches < 1 or t.matches < self.confirm_scans:
+                    continue
+                theirs = float(np.hypot(*(z - t.predicted(dt))))
+                if theirs <= self.gate_m and theirs < mine:
+                    claimed.add(i)
+                    break
+        return claimed
+
+    def _step(self, track, cands, time_s, dt, used, claimed=()):
+        """Match track to the cheapest candidate in its gate (and correct it), or coast it;
+        candidates in claimed are not its to take. Returns False once it has gone unseen
+        longer than coast_s."""
         pred = track.predicted(dt)
         gate = self.gate_m + min(GATE_GROWTH_MPS * (time_s - track.last_seen_s), GATE_GROWTH_MAX_M)
         if track.kind == LEG:
             gate += LEG_GATE_M      # on one leg, the person's centre may be half a stride off
         best, best_cost = None, None
         for i, (c, z, static, moving) in enumerate(cands):
-            if i in used or (static and track.person):
+            if i in used or i in claimed or (static and track.person):
                 continue
             d = float(np.hypot(*(z - pred)))
             # the gate grows for a person who walks on unseen, and by half a stride after a
@@ -373,9 +402,14 @@ class PersonTracker(object):
             if front not in ready:
                 ready = [t for t in ready if time_s - t.ready_s >= HOLD_S]
         if self.track is not None:
-            # only a track on something static gives way, and only to a person
-            ready = [t for t in ready if t.person] \
-                if self.track.static_run >= STATIC_RUN else []
+            # only a track on something static gives way, and only to a person not much
+            # less in front than it (a person standing still in front is as still as
+            # furniture, and a passer-by further off is not taken for them)
+            if self.track.static_run >= STATIC_RUN:
+                held = self._front_cost(self.track, pose) + GIVE_WAY_MARGIN_M
+                ready = [t for t in ready if t.person and self._front_cost(t, pose) <= held]
+            else:
+                ready = []
         if ready:
             self.track = min(ready, key=lambda t: self._front_cost(t, pose))
             self.tentative = [t for t in self.tentative if t is not self.track]

@@ -43,7 +43,7 @@ With noise (measured on the recordings in ../shared/bags, tools/sim_vs_bags.py):
     person's centre at 0.3 to 0.6 m. leg_return_p sets it per laser.
   dropouts='per_scan' is the older model: alternating runs of lognormal lengths in
   beams (MISS_RUN_*, HIT_RUN_*) drawn afresh for every scan, plus far and grazing
-  losses drawn per scan; dropouts='none' keeps every beam that hits something in
+  losses drawn per scan, the legs' beams by LEG_RETURN_P as above; dropouts='none' keeps every beam that hits something in
   range (the course's Gazebo).
 Without noise: exact ranges, every beam that hits something within range returns.
 
@@ -173,11 +173,11 @@ class Laser(object):
                                                   size=ranges.shape)
             if self.range_resolution_m > 0.0:
                 ranges = np.round(ranges / self.range_resolution_m) * self.range_resolution_m
+            first_leg = len(world.segments) + len(world.obstacles)
             if self.dropouts == 'surface':
-                first_leg = len(world.segments) + len(world.obstacles)
                 seen &= ~self.surface_dropout(world, ranges, cos_inc, surface, along, first_leg)
             elif self.dropouts == 'per_scan':
-                seen &= ~self.dropout(ranges, cos_inc)
+                seen &= ~self.dropout(ranges, cos_inc, surface >= first_leg)
             seen &= (ranges >= self.min_visible_m) & (ranges <= self.range_max_m)
         out = np.where(seen, ranges, self.no_return)
         if self.stale_repeat > 0.0:
@@ -206,10 +206,14 @@ class Laser(object):
         # flickers happen at the edges of the dark stretches (marginal returns)
         edge = (lost != np.roll(lost, 1)) | (lost != np.roll(lost, -1))
         lost ^= edge & (self.rng.random(n) < FLICKER_EDGE)
-        legs = surface >= first_leg
+        self._lose_leg_beams(lost, surface >= first_leg)
+        return lost
+
+    def _lose_leg_beams(self, lost, legs):
+        """In lost (a beam mask), the legs' beams (mask legs) drawn afresh: each is lost
+        unless it returns with leg_return_p."""
         if legs.any():
             lost[legs] = self.rng.random(int(legs.sum())) >= self.leg_return_p
-        return lost
 
     def _pattern(self, world, sid):
         key = (id(world), sid)
@@ -224,14 +228,19 @@ class Laser(object):
 
     # --- the per-scan model --------------------------------------------------------------------
 
-    def dropout(self, ranges, cos_inc):
-        """Boolean mask of the beams that lose their return: runs by chance, far, grazing."""
+    def dropout(self, ranges, cos_inc, legs=None):
+        """Boolean mask of the beams that lose their return: runs by chance, far, grazing;
+        the beams on legs (mask legs, if given) by chance alone, as in the surface model (the
+        runs, which hid a person standing 1 m away in 4 scans of 10, where the recordings'
+        labelled person has no return in 1 scan of 16 at most)."""
         n = len(ranges)
         lost = self.dropout_runs(n)
         chance = self.rng.random(n)
         far = np.clip((ranges - FAR_START_M) / (self.range_max_m - FAR_START_M), 0.0, 1.0)
         lost |= chance < far * FAR_DROP_MAX
         lost |= (cos_inc < GRAZING_COS) & (chance < GRAZING_DROP)
+        if legs is not None:
+            self._lose_leg_beams(lost, legs)
         return lost
 
     def dropout_runs(self, n):

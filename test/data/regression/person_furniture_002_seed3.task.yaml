@@ -1,0 +1,7 @@
+behaviour: person
+family: furniture
+duration_s: 60.0
+params: {}
+score: {task: person}
+events: []
+extra: {}
