@@ -28,6 +28,7 @@
   <arg name="gate_m" default="0.35" doc="tracker: a candidate this near the track's prediction continues it, m"/>
   <arg name="coast_s" default="1.0" doc="tracker: keep the track this long unseen, s"/>
   <arg name="max_reverse_mps" default="0.3" doc="fastest backing off, m/s"/>
+  <arg name="stop_ahead_m" default="0.32" doc="no driving on with something this near ahead in the body's way (from the centre), m; slower before it (0: off)"/>
 
   <include if="$(arg sim)" file="$(find warmup_project)/launch/sim.launch">
     <arg name="world" value="$(arg world)"/>
@@ -59,6 +60,7 @@
     <param name="gate_m" value="$(arg gate_m)"/>
     <param name="coast_s" value="$(arg coast_s)"/>
     <param name="max_reverse_mps" value="$(arg max_reverse_mps)"/>
+    <param name="stop_ahead_m" value="$(arg stop_ahead_m)"/>
   </node>
 
   <node if="$(arg score)" pkg="warmup_project" type="score" name="score" output="screen">

@@ -531,48 +531,81 @@ def test_lone_leg_strength_asks_for_half_the_beams_a_leg_subtends():
     assert ranges == sorted(ranges, reverse=True)      # fewer further off, never more
 
 
-def test_a_followed_person_who_stops_and_goes_unseen_now_and_then_is_kept():
-    # the person walks 1 m, then stands for 8 s; in every third scan the missing beams
-    # hide them. Those scans went into the background memory (the track was not matched
-    # there), the person turned static in it, and the track, a person's, refused them and
-    # was lost (person_furniture_002, seed 3)
+def test_a_followed_persons_points_stay_out_of_the_background_while_the_track_coasts():
+    # a scan in which the track goes unmatched (the person's points eaten by a wall fit, or
+    # merged with a bag beside them) went into the background memory whole: the person, who
+    # had stopped, turned static in it, the track, a person's, refused them and was lost
+    # (person_furniture_002, seed 3)
     rng = np.random.default_rng(8)
     tracker = P.PersonTracker()
-    person = lambda t: (0.8 + 0.25 * min(t, 4.0), 0.0)
-    for k, t, pose, truth, xy in walk_scene(rng, 60, 0.3, person,
-                                            hidden={k for k in range(20, 60) if k % 3 == 0}):
-        est = tracker.update(xy, t, pose)
-        if k >= 10:
-            assert est is not None, k
-            assert math.hypot(est.x_m - truth[0], est.y_m - truth[1]) < 0.3, (k, est)
+    for k, t, pose, truth, xy in walk_scene(rng, 20, 0.0, lambda t: (0.8 + 0.25 * t, 0.0)):
+        tracker.update(xy, t, pose)
+    assert tracker.track is not None and tracker.track.person
+    tracker.track.matched = None                      # as in a scan it coasted through
+    px = tracker.track.p
+    xy = scan_xy(render(ORIGIN, legs_of(px[0], px[1]), room(), rng))
+    tracker._remember(xy, ORIGIN, 20 * SCAN_DT)
+    kept = tracker.background.ranges[-1]
+    sensor = P.SENSOR_XY
+    bearing = math.atan2(px[1] - sensor[1], px[0] - sensor[0])
+    near = int(round(bearing / math.radians(1.0)))
+    around = kept[[(near + d) % len(kept) for d in range(-8, 9)]]
+    legs_at = math.hypot(px[0] - sensor[0], px[1] - sensor[1])
+    assert not np.any((around > 0) & (around < legs_at + 0.5)), around   # only the wall
+    assert np.count_nonzero(kept) > 100               # the room is remembered
 
 
 def test_a_still_track_in_front_does_not_give_way_to_a_passer_by_further_off():
     # the person stands 0.9 m ahead from the start (as still as furniture: a static track);
-    # a passer-by crosses 2.4 m off: they are no person to swap to (person_distractor_005)
+    # a passer-by crosses 2.4 m off at 0.8 m/s, in the window for less than GIVE_WAY_HOLD_S
+    # once ready: they are no person to swap to (person_distractor_005, seed 3)
     rng = np.random.default_rng(9)
     tracker = P.PersonTracker()
-    for k in range(40):
+    for k in range(50):
         t = k * SCAN_DT
-        passer = legs_of(2.4, 1.6 - 0.3 * t, -math.pi / 2.0)
+        passer = legs_of(2.4, 2.0 - 0.8 * t, -math.pi / 2.0)
         est = tracker.update(scan_xy(render(ORIGIN, legs_of(0.9, 0.0) + passer, room(),
                                             rng, 0.3)), t, ORIGIN)
         if k >= 10:
             assert est is not None and math.hypot(est.x_m - 0.9, est.y_m) < 0.3, (k, est)
 
 
-def test_a_track_on_furniture_still_gives_way_to_a_person_walking_in_front_of_it():
-    # the track starts on a chair-like pair of posts 1.0 m ahead; then a person walks in,
-    # 1.3 m ahead: the person, no further in front than GIVE_WAY_MARGIN_M, takes over
-    rng = np.random.default_rng(10)
+@pytest.mark.parametrize('beyond_m, by_s', [(1.3, 6.0), (2.2, 9.0)])
+def test_a_track_on_furniture_gives_way_to_a_person_walking_past_beyond_it(beyond_m, by_s):
+    # the track starts on a chair-like pair of posts 0.8 m ahead; from 3 s a person walks
+    # across beyond it: near (1.3 m, within GIVE_WAY_MARGIN_M of the chair) they take over at
+    # once; further off (2.2 m) once they have been ready for GIVE_WAY_HOLD_S (a margin
+    # alone kept the chair for good: found in review)
     tracker = P.PersonTracker()
-    chair = [(1.0, -0.12, 0.03), (1.0, 0.12, 0.03)]
-    est = None
-    for k in range(50):
-        t = k * SCAN_DT
-        circles = list(chair)
-        if k >= 15:
-            circles += legs_of(1.3, -1.2 + 0.25 * (t - 3.0), math.pi / 2.0)
-        est = tracker.update(scan_xy(render(ORIGIN, circles, room(), rng, 0.2)), t, ORIGIN)
-    truth = (1.3, -1.2 + 0.25 * (49 * SCAN_DT - 3.0))
-    assert est is not None and math.hypot(est.x_m - truth[0], est.y_m - truth[1]) < 0.3, est
+    chair = [(0.8, -0.12, 0.03), (0.8, 0.12, 0.03)]
+    for seed in range(5):
+        rng = np.random.default_rng(10 + seed)
+        tracker.reset()
+        est = None
+        for k in range(int(by_s / SCAN_DT) + 1):
+            t = k * SCAN_DT
+            circles = list(chair)
+            if t >= 3.0:
+                circles += legs_of(beyond_m, -1.0 + 0.25 * (t - 3.0), math.pi / 2.0)
+            est = tracker.update(scan_xy(render(ORIGIN, circles, room(), rng, 0.2)), t, ORIGIN)
+        truth = (beyond_m, -1.0 + 0.25 * (k * SCAN_DT - 3.0))
+        assert est is not None and \
+            math.hypot(est.x_m - truth[0], est.y_m - truth[1]) < 0.3, (seed, est)
+
+
+def test_a_tentative_track_that_moved_claims_its_candidates_but_not_one_on_the_person():
+    # the person unseen for a scan, the track took a passer-by's candidate that a tentative
+    # track was following (person_distractor_003, seed 3); a tentative track on the
+    # person's own other leg (a long stride) must not claim theirs
+    from warmup_project.perception.person_tracker import _Track
+    tracker = P.PersonTracker()
+    tracker.track = _Track((1.0, 0.0), 0.0, P.PAIR, True)
+    passer = _Track((1.6, -0.3), 0.0, P.PAIR, True, moving=True)
+    passer.matches = tracker.confirm_scans
+    stride = _Track((1.0, 0.35), 0.0, P.LEG, True, moving=True)
+    stride.matches = tracker.confirm_scans
+    tracker.tentative = [passer, stride]
+    cands = [(None, np.array(z), False, True) for z in ((1.55, -0.3), (1.05, 0.3), (1.0, 0.05))]
+    assert tracker._claimed(cands, 0.2) == {0}
+    passer.moving_matches = 0                           # never seen moving: no claim
+    assert tracker._claimed(cands, 0.2) == set()

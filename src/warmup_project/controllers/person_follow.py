@@ -9,10 +9,13 @@ the robot's own motion does not move the person:
 control.person_law turns the estimate into (v, w): proportional on distance and bearing, the
 person's forward speed fed forward (tracker only), reversing limited and never with something
 close behind. No estimate (never locked, or lost): the robot stops and waits. Whatever the
-estimate, the robot does not drive into what the laser sees ahead: its forward speed is
-limited by the body's sweep through the last memory_s of scans (control.clearance, ahead
-only: stop_ahead_m from the centre, slowing before), so a wrong estimate (a chair behind the
-person, a passer-by) never takes it through a leg, a box or a waiting walker.
+estimate, the tracker's robot does not drive into what the laser sees ahead: its forward
+speed is limited by the body's sweep through the last memory_s of scans (control.clearance,
+ahead only: stop_ahead_m from the centre, slowing before), so a wrong estimate (a chair
+behind the person, a passer-by) never takes it through a leg, a box or a waiting walker.
+The points within PERSON_CLEAR_M of each scan's estimate are left out of that memory: the
+followed person's steps of a second ago lie between the robot and them, and would hold it
+back (the law keeps the distance to the person). The baseline drives as the original did.
 
 step() returns 'bumped' as soon as a bump switch is pressed (also a press shorter than one
 control period); a switch already closed when run() starts (stuck, or still held from the press
@@ -37,7 +40,8 @@ from warmup_project.control.person_law import (
 from warmup_project.controllers.base import BUMPED, WARN_PERIOD_S, Controller, run_node
 from warmup_project.params import Param
 from warmup_project.perception import person
-from warmup_project.perception.scan_memory import MEMORY_S, ScanMemory
+from warmup_project.perception.person_tracker import PERSON_RADIUS_M
+from warmup_project.perception.scan_memory import MEMORY_S, MEMORY_SCANS, ScanMemory
 
 TRACKER, BASELINE = 'tracker', 'baseline'
 DEFAULT_WINDOW_BEARING_RAD = math.radians(45.0)
@@ -45,6 +49,7 @@ DEFAULT_WINDOW_RANGE_M = 2.0
 MAX_WINDOW_RANGE_M = neato.SCAN_RANGE_MAX_M
 WINDOW_ARC_STEPS = 16               # segments of the window's arc in its marker
 PERSON_MARKER_M = 0.25
+PERSON_CLEAR_M = PERSON_RADIUS_M    # the followed person's points: not in the way ahead
 NS_PERSON, NS_WINDOW = 'person', 'window'
 
 
@@ -80,7 +85,7 @@ class PersonFollow(Controller):
               'ahead in the body\'s way (from the centre), m; slower before it (0: off)',
               low=0.0, high=2.0),
         Param('memory_s', MEMORY_S, "the laser's points are remembered this long for "
-              'stop_ahead_m, s', low=0.0, high=5.0),
+              'stop_ahead_m (at most %d scans), s' % MEMORY_SCANS, low=0.0, high=2.0),
     )
 
     def __init__(self, param_ns='~', overrides=None, **kwargs):
@@ -145,11 +150,11 @@ class PersonFollow(Controller):
             return BUMPED
         if self.scan is not self._scan_used:
             self._scan_used = self.scan
-            self.memory.add(self.scan_time_s, self.seen_from(), self.scan.xy)
             had = self.person is not None
             # the scan's points as seen from where the robot was, then the track from here
             self.person = self.estimator.update(self.scan.xy, self.scan_time_s,
                                                 self.seen_from())
+            self.remember(self.person)
             if self.person is not None:
                 self.person = self.estimator.predict(now_s, self.pose)
             if self.person is not None and not had:
@@ -167,13 +172,21 @@ class PersonFollow(Controller):
         linear, angular = self.law.compute(self.person.range_m, self.person.bearing_rad,
                                            self.person.vx_mps,
                                            rear_clearance(self.scan.xy, neato.ROBOT_RADIUS_M))
-        if linear > 0.0 and self.params.stop_ahead_m > 0.0:
-            limit, blocked = self.clearance.compute(self.points_now(now_s, self.memory), linear)
+        if linear > 0.0 and self.params.stop_ahead_m > 0.0 and self.params.method == TRACKER:
+            limit, blocked = self.clearance.compute(self.memory.points(now_s, self.pose), linear)
             if blocked:
                 rospy.loginfo_throttle(WARN_PERIOD_S, '%s: something in the way ahead; '
                                        'not driving on' % self.NAME)
             linear = min(linear, limit)
         return linear, angular
+
+    def remember(self, seen):
+        """Add the latest scan to the memory of what may be in the way, without the points
+        near seen (the person estimate in the scan's base_link, or None)."""
+        xy = self.scan.xy
+        if seen is not None and len(xy):
+            xy = xy[(xy[:, 0] - seen.x_m) ** 2 + (xy[:, 1] - seen.y_m) ** 2 > PERSON_CLEAR_M ** 2]
+        self.memory.add(self.scan_time_s, self.seen_from(), xy)
 
     def draw(self):
         frame = neato.BASE_FRAME

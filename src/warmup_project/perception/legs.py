@@ -51,7 +51,8 @@ STRONG_LEG_POINTS = 2               # a track starts on a pair only if each leg 
 STRONG_WIDE_POINTS = 3              # ...or on a wide cluster with this many points...
 STRONG_LEG_ALONE_POINTS = 5         # ...or on a round lone leg seen with this many, or
 STRONG_LEG_ALONE_SHARE = 0.5        # ...with this share of the beams a leg subtends where it
-STRONG_LEG_ALONE_MIN_POINTS = 3     # is (fewer further off), but never fewer than this: a
+STRONG_LEG_ALONE_MIN_POINTS = 4     # is (fewer further off), but never fewer than this (3 points
+                                    # are any corner, and say little of a curve): a
                                     # person standing side on shows one leg, the other behind
                                     # it, and at 1 m a leg subtends 7 beams (4 returns)
 MIN_RANGE_M = MIN_VISIBLE_RANGE_M   # the laser sees nothing nearer

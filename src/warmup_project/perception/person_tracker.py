@@ -37,10 +37,11 @@ to stand still). The estimate is in base_link.
      static things STATIC_RUN times in a row, a person confirmed among them takes its place
      (furniture loses to a person) if they are at most GIVE_WAY_MARGIN_M less in front (a
      person standing still in front is as still as furniture, and a passer-by further off
-     does not take their place). A tentative track that has moved and been seen in
-     confirm_scans scans claims the candidates nearer its prediction than the track's (within
-     gate_m): the track does not take them (the person unseen for a scan, it took a passer-by
-     followed as a tentative track).
+     does not take their place), or to one further off, in the window, only once both have
+     stayed so for GIVE_WAY_HOLD_S. A tentative track matched to a moving candidate, seen in confirm_scans
+     scans and more than PAIR_MAX_M from the track claims the candidates
+     nearer its prediction than the track's (within gate_m): the track does not take them
+     (the person unseen for a scan, it took a passer-by followed as a tentative track).
      For REACQUIRE_S after a loss, candidates near where the person was last seen
      (REACQUIRE_M plus a REACQUIRE_WALK_MPS walk since, at most REACQUIRE_MAX_M) may start
      one outside the window too. An odometry jump or time going backwards drops the track.
@@ -99,7 +100,10 @@ PERSON_RADIUS_M = 0.3              # a person's legs lie this near their centre 
 LEG_GATE_M = PAIR_MAX_M / 2.0       # a track last seen on a lone leg: its gate grows by this
 STATIC_RUN = 3                      # a track matched to static things this many times in a row
                                     # is on furniture, and gives way to a person
-GIVE_WAY_MARGIN_M = 1.0             # ...to a person at most this much less in front
+GIVE_WAY_MARGIN_M = 1.0             # ...to a person at most this much less in front, or
+GIVE_WAY_HOLD_S = 3.0               # one further off, ready this long while the track stayed
+                                    # on static things (a passer-by is gone by then; a chair
+                                    # near the robot must not hold it from a person for good)
 MOVING_MATCHES = 2                  # a track matched to moving candidates this often is a person
 MOVED_M = 0.4                       # ...and so is one that has moved this far in odom matched to
                                     # things that were not background all along (a person walking
@@ -129,6 +133,7 @@ class _Track(object):
         self.kind = kind
         self.matched = None         # index of the candidate matched in the last scan
         self.static_run = 0         # its last matches in a row that were static (background)
+        self.static_since_s = None  # when that run began
         self.anchor = self.p.copy()  # where its run of matches to non-background things began
         self.moved = False          # it has moved MOVED_M from there
         self.ready_s = None         # tentative: when it was first ready to be confirmed
@@ -291,22 +296,29 @@ class PersonTracker(object):
         exclude = None
         t = self.track
         if t is not None and t.person and len(pts):
-            exclude = np.hypot(pts[:, 0] - t.p[0], pts[:, 1] - t.p[1]) <= PERSON_RADIUS_M
+            # where the track is, and where it was last seen (a coasting track moves on at
+            # its velocity, past a person who stopped)
+            exclude = (np.hypot(pts[:, 0] - t.p[0], pts[:, 1] - t.p[1]) <= PERSON_RADIUS_M) | \
+                (np.hypot(pts[:, 0] - t.seen_p[0], pts[:, 1] - t.seen_p[1]) <= PERSON_RADIUS_M)
         self.background.add(time_s, to_parent(pose, SENSOR_XY), pts, exclude)
 
     def _claimed(self, cands, dt):
         """The candidates a tentative track claims from the track: within gate_m of the
-        tentative's prediction and nearer to it than to the track's (a passer-by followed
-        as a tentative track is not the person when the person goes unseen for a scan)."""
+        tentative's prediction and nearer to it than to the track's, for a tentative track
+        matched to a moving candidate, seen in confirm_scans scans and more than PAIR_MAX_M
+        from the track (a passer-by followed as a tentative track is not the person when
+        the person goes unseen for a scan)."""
         if not self.tentative or self.track is None:
             return set()
         pred = self.track.predicted(dt)
+        # a tentative track on the person's own other leg (a long stride) is no claimer
+        claimers = [t for t in self.tentative if t.moving_matches >= 1 and
+                    t.matches >= self.confirm_scans
+                    and float(np.hypot(*(t.predicted(dt) - pred))) > PAIR_MAX_M]
         claimed = set()
         for i, (c, z, static, moving) in enumerate(cands):
             mine = float(np.hypot(*(z - pred)))
-            for t in self.tentative:
-                if t.moving_matches < 1 or t.matches < self.confirm_scans:
-                    continue
+            for t in claimers:
                 theirs = float(np.hypot(*(z - t.predicted(dt))))
                 if theirs <= self.gate_m and theirs < mine:
                     claimed.add(i)
@@ -352,6 +364,10 @@ class PersonTracker(object):
         track.strong_matches += 1 if c.strong or moving else 0
         track.moving_matches += 1 if moving else 0
         track.static_run = track.static_run + 1 if static else 0
+        if track.static_run == 1:
+            track.static_since_s = time_s
+        elif not static:
+            track.static_since_s = None
         if static or not self.judged:
             track.anchor = track.p.copy()   # background, or nothing to tell it from background
         elif float(np.hypot(*(track.p - track.anchor))) >= MOVED_M:
@@ -404,10 +420,14 @@ class PersonTracker(object):
         if self.track is not None:
             # only a track on something static gives way, and only to a person not much
             # less in front than it (a person standing still in front is as still as
-            # furniture, and a passer-by further off is not taken for them)
+            # furniture, and a passer-by further off is not taken for them), or to one
+            # further off in the window once both have stayed so for GIVE_WAY_HOLD_S
             if self.track.static_run >= STATIC_RUN:
                 held = self._front_cost(self.track, pose) + GIVE_WAY_MARGIN_M
-                ready = [t for t in ready if t.person and self._front_cost(t, pose) <= held]
+                ready = [t for t in ready if t.person and (
+                    self._front_cost(t, pose) <= held or (
+                        self._in_window(t, pose) and time_s - max(
+                            t.ready_s, self.track.static_since_s) >= GIVE_WAY_HOLD_S))]
             else:
                 ready = []
         if ready:
@@ -416,6 +436,12 @@ class PersonTracker(object):
             if self.track.person:
                 self.tentative = []
             self.lost = None
+
+    def _in_window(self, track, pose):
+        """True when track lies in the acquisition window."""
+        x, y = to_local(pose, track.p)
+        return math.hypot(x, y) <= self.acquire_range_m and \
+            abs(math.atan2(y, x)) <= self.acquire_bearing_rad
 
     @staticmethod
     def _front_cost(track, pose):

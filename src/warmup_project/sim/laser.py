@@ -43,8 +43,8 @@ With noise (measured on the recordings in ../shared/bags, tools/sim_vs_bags.py):
     person's centre at 0.3 to 0.6 m. leg_return_p sets it per laser.
   dropouts='per_scan' is the older model: alternating runs of lognormal lengths in
   beams (MISS_RUN_*, HIT_RUN_*) drawn afresh for every scan, plus far and grazing
-  losses drawn per scan, the legs' beams by LEG_RETURN_P as above; dropouts='none' keeps every beam that hits something in
-  range (the course's Gazebo).
+  losses drawn per scan, the legs' beams by LEG_RETURN_P as above; dropouts='none'
+  keeps every beam that hits something in range (the course's Gazebo).
 Without noise: exact ranges, every beam that hits something within range returns.
 
 stale_repeat (default 0, off): the share of beams that repeat, exactly, what the
