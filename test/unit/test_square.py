@@ -230,3 +230,19 @@ def test_sequencer_reads_the_recorded_odometry():
     assert seq.corners[0] == pytest.approx((first[1], first[2]))
     assert all(-math.pi <= h < math.pi for h in seq.headings)
     assert kinds    # it computed targets
+
+
+def test_a_wall_beside_the_first_side_does_not_make_the_square_crawl():
+    """Furniture or a wall 8 cm beside the way is background after a second: the square drives
+    past at speed (it crawled the whole side, and squares among furniture timed out)."""
+    from warmup_project.evaluate.episode import run_scene
+    from warmup_project.evaluate.scene import Scene
+    world = {'robot': {'x': 0.0, 'y': 0.0, 'yaw': 0.0},
+             'walls': [[[-3.0, -3.0], [3.0, -3.0], [3.0, 3.0], [-3.0, 3.0], [-3.0, -3.0]],
+                       [[-0.5, -0.25], [1.5, -0.25]]]}
+    scene = Scene('wall_beside', 'square', 'test', world, 45.0, {'side_m': 1.0},
+                  {'task': 'square', 'side_m': 1.0})
+    result = run_scene(scene, seed=1)
+    assert result['success'], result['why']
+    assert result['figures']['touches'] == 0
+    assert result['figures']['square_time_s'] < 25.0     # an open room's: 21 s

@@ -19,7 +19,9 @@ laser, when it is there, only limits its forward speed:
           where a wall ran diagonally ahead that the body would have cleared; counting what
           the disc meets a little past the end stopped squares short of it too. The disc is
           driven straight; the heading hold's small curves are left to sweep_margin_m;
-  beside  the nearest point anywhere in front of the robot's back (x >= -body_radius_m):
+  beside  the nearest point anywhere in front of the robot's back (x >= -body_radius_m), of
+          beside_xy if given (DriveSquare gives what is not background: furniture beside the
+          way does not walk into the robot, and crawling past it timed squares out):
           within side_margin_m of the body the speed is at most crawl_mps (a person
           walking into the robot's side then meets a robot that is all but standing),
           rising to the full speed over side_ramp_m more. side_margin_m None: no such limit
@@ -47,7 +49,8 @@ BACKOFF_REAR_MARGIN_M = 0.1       # a bump reflex backs off only with this much 
 
 
 class ClearanceLimit(object):
-    """compute(points_xy, max_linear_mps, remaining_m=inf) -> (speed limit in m/s, blocked).
+    """compute(points_xy, max_linear_mps, remaining_m=inf, beside_xy=None) -> (speed limit in
+    m/s, blocked); beside_xy: the points the beside limit judges (default: points_xy).
 
     remaining_m: how far the centre still drives straight ahead (to the end of a square's
     side). What lies beyond that, plus the body and the sweep margin, is not in the way:
@@ -67,7 +70,7 @@ class ClearanceLimit(object):
         self.side_ramp_m = side_ramp_m
         self.crawl_mps = crawl_mps
 
-    def compute(self, points_xy, max_linear_mps, remaining_m=math.inf):
+    def compute(self, points_xy, max_linear_mps, remaining_m=math.inf, beside_xy=None):
         xy = np.asarray(points_xy, dtype=float).reshape(-1, 2)
         xy = xy[np.all(np.isfinite(xy), axis=1)]
         ahead = sweep_ahead_m(xy, self.half_width_m)
@@ -79,6 +82,9 @@ class ClearanceLimit(object):
         limit = max_linear_mps
         if math.isfinite(ahead):
             limit = min(limit, crawl + self.slow_gain_per_s * (ahead - self.stop_ahead_m))
+        if beside_xy is not None:
+            xy = np.asarray(beside_xy, dtype=float).reshape(-1, 2)
+            xy = xy[np.all(np.isfinite(xy), axis=1)]
         front = xy[xy[:, 0] >= -self.body_radius_m]
         if len(front) and self.side_margin_m is not None:
             gap = float(np.min(np.hypot(front[:, 0], front[:, 1]))) - self.body_radius_m

@@ -26,8 +26,11 @@ Params (~ private, or under the namespace given to the constructor):
   memory_s (1.0)               the laser's points are remembered this long (in odom)
 The square runs on odometry alone; the laser, when it is there and fresh, only slows it
 down and pauses it (control/clearance.py: slower as something comes nearer ahead, a crawl
-with something right beside the body, a pause in front of it), judged on the points of the
-last memory_s of scans, since one scan misses half of the beams. The state machine starts a
+with something right beside the body that is not background, a pause in front of it), judged
+on the points of the last memory_s of scans, since one scan misses half of the beams. What
+is background (perception.background: seen in the same place in odom a second ago and more)
+does not make it crawl: a table beside the way does not walk into the robot, a person
+does. The state machine starts a
 square wherever the bump happened, often with the person or a wall just ahead or beside,
 and the real robot would otherwise drive its first side into them. A pause leaves the plan
 as it is, so the square still closes once the way is clear.
@@ -42,9 +45,11 @@ from warmup_project import markers, neato
 from warmup_project.control import square
 from warmup_project.control.clearance import DEFAULT_STOP_AHEAD_M, ClearanceLimit
 from warmup_project.controllers.base import Controller, DONE, WARN_PERIOD_S, run_node
-from warmup_project.geometry import to_local
+from warmup_project.geometry import to_local, to_parent, to_parent_array
 from warmup_project.params import Param
-from warmup_project.perception.scan_memory import ScanMemory
+from warmup_project.perception.background import StaticBackground
+from warmup_project.perception.scan_memory import ScanMemory, reframe_points
+from warmup_project.perception.wall_runs import SENSOR_XY
 
 _D = square.SquareConfig()
 ARROW_M = 0.3           # length of the target-heading arrow
@@ -99,6 +104,9 @@ class DriveSquare(Controller):
         self.state = square.CALC_FORWARD
         self.clearance = ClearanceLimit(neato.ROBOT_RADIUS_M, stop_ahead_m=p.stop_ahead_m)
         self.memory = ScanMemory(window_s=p.memory_s)
+        self.background = StaticBackground()
+        self._judged_scan = None    # the scan last judged against the background
+        self._unsettled_xy = None   # its points that are not background (base_link)
         self.blocked_since_s = None
         self.clear_since_s = None
 
@@ -106,6 +114,9 @@ class DriveSquare(Controller):
         super(DriveSquare, self).reset()
         self.sequencer.reset()
         self.state = self.sequencer.state
+        self.background.reset()
+        self._judged_scan = None
+        self._unsettled_xy = None
         self.blocked_since_s = None
         self.clear_since_s = None
 
@@ -116,8 +127,23 @@ class DriveSquare(Controller):
         if p.stop_ahead_m <= 0.0 or self.scan is None or self.scan_time_s is None or \
                 now_s - self.scan_time_s > p.stale_s:
             return linear_mps, False
+        beside = reframe_points(self._unsettled_xy, self.seen_from(), self.pose) \
+            if self._unsettled_xy is not None else None
         return self.clearance.compute(self.points_now(now_s, self.memory), linear_mps,
-                                      self.remaining_m())
+                                      self.remaining_m(), beside)
+
+    def judge_scan(self):
+        """The latest scan against the background memory (once per scan): its points that
+        are not background are what the beside limit judges."""
+        if self.scan is None or self.scan is self._judged_scan or self.scan_time_s is None:
+            return
+        self._judged_scan = self.scan
+        pose = self.seen_from()
+        xy = self.scan.xy
+        pts = to_parent_array(pose, xy)
+        static, _ = self.background.evidence(self.scan_time_s, pts)
+        self.background.add(self.scan_time_s, to_parent(pose, SENSOR_XY), pts)
+        self._unsettled_xy = xy[~static]
 
     def remaining_m(self):
         """How far the robot still drives straight ahead on this side (inf when turning)."""
@@ -127,6 +153,7 @@ class DriveSquare(Controller):
         return max(0.0, to_local(self.pose, (t.x, t.y))[0])
 
     def step(self, now_s):
+        self.judge_scan()
         self.state, linear, angular = self.sequencer.step(self.pose)
         if self.sequencer.done:
             return DONE

@@ -19,7 +19,10 @@ back (the law keeps the distance to the person). The baseline drives as the orig
 
 step() returns 'bumped' as soon as a bump switch is pressed (also a press shorter than one
 control period); a switch already closed when run() starts (stuck, or still held from the press
-that ended the last run) is ignored until it opens. reset() forgets the track and the press, so
+that ended the last run) is ignored until it opens, and while a front switch is so held the
+robot backs off at BACKOFF_MPS, into free space only, and does nothing else (a person whose
+leg touched the front of the robot as the square ended waited for it to move, and cmd_guard
+refused it forward: neither moved, and the next press went unseen). reset() forgets the track and the press, so
 that a new run() follows again.
 The state machine builds it as PersonFollow(param_ns='~follow/').
 
@@ -33,7 +36,9 @@ import math
 import rospy
 
 from warmup_project import markers, neato
-from warmup_project.control.clearance import DEFAULT_STOP_AHEAD_M, ClearanceLimit, rear_clearance
+from warmup_project.control.bump_reaction import BACKOFF_MPS
+from warmup_project.control.clearance import (BACKOFF_REAR_MARGIN_M, DEFAULT_STOP_AHEAD_M,
+                                              ClearanceLimit, rear_clearance)
 from warmup_project.control.person_law import (
     DEFAULT_FEEDFORWARD, DEFAULT_FOLLOW_M, DEFAULT_K_BEARING, DEFAULT_K_DISTANCE,
     DEFAULT_MAX_REVERSE_MPS, DEFAULT_REAR_MARGIN_M, MIN_FOLLOW_M, PersonLaw)
@@ -148,6 +153,12 @@ class PersonFollow(Controller):
         if self._bump_latched or (neato.any_pressed(self.bump) and not self._held_at_start):
             rospy.loginfo('%s: bumped; stopping' % self.NAME)
             return BUMPED
+        if self._held_at_start and neato.front_pressed(self.bump):
+            rospy.loginfo_throttle(WARN_PERIOD_S, '%s: the front bumper is still pressed; '
+                                   'backing off' % self.NAME)
+            free = rear_clearance(self.scan.xy, neato.ROBOT_RADIUS_M) \
+                if self.scan is not None else 0.0
+            return (-BACKOFF_MPS if free > BACKOFF_REAR_MARGIN_M else 0.0), 0.0
         if self.scan is not self._scan_used:
             self._scan_used = self.scan
             had = self.person is not None

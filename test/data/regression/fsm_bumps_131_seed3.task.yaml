@@ -1,0 +1,9 @@
+behaviour: fsm
+family: bumps
+duration_s: 120.0
+params: {}
+score: {}
+events:
+- {at_s: 11.04, press_bump: true}
+- {at_s: 37.541, press_bump: true}
+extra: {}
