@@ -124,11 +124,15 @@ def test_a_leg_just_off_the_line_past_the_corner_is_never_touched():
 
 
 def test_beside_points_given_apart_judge_the_crawl_and_all_points_the_way_ahead():
-    # DriveSquare gives what is not background as beside_xy: a wall beside, settled, lets it
-    # drive at speed; a leg beside that moves makes it crawl; what is ahead stops it always
+    # DriveSquare gives what is not background as beside_xy: a wall beside, settled, keeps
+    # it under settled_beside_mps, no crawl; a leg beside that moves makes it crawl; what is
+    # ahead stops it always
     wall = [(x, -(R + 0.05)) for x in np.linspace(-0.1, 0.5, 7)]
     assert ClearanceLimit(R).compute(np.array(wall), MAX, beside_xy=np.zeros((0, 2))) == \
-        (MAX, False)
+        (pytest.approx(0.15), False)
+    far_wall = [(x, -(R + 0.2)) for x in np.linspace(-0.1, 0.5, 7)]
+    assert ClearanceLimit(R).compute(np.array(far_wall), MAX,
+                                     beside_xy=np.zeros((0, 2))) == (MAX, False)
     v, _ = ClearanceLimit(R).compute(np.array(wall), MAX, beside_xy=np.array(wall[:1]))
     assert v == pytest.approx(0.05)
     assert ClearanceLimit(R).compute(np.array([(0.3, 0.0)]), MAX,

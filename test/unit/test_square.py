@@ -234,7 +234,7 @@ def test_sequencer_reads_the_recorded_odometry():
 
 def test_a_wall_beside_the_first_side_does_not_make_the_square_crawl():
     """Furniture or a wall 8 cm beside the way is background after a second: the square drives
-    past at speed (it crawled the whole side, and squares among furniture timed out)."""
+    past at SETTLED_BESIDE_MPS, not at a crawl (38 s: squares among furniture timed out)."""
     from warmup_project.evaluate.episode import run_scene
     from warmup_project.evaluate.scene import Scene
     world = {'robot': {'x': 0.0, 'y': 0.0, 'yaw': 0.0},
@@ -245,4 +245,4 @@ def test_a_wall_beside_the_first_side_does_not_make_the_square_crawl():
     result = run_scene(scene, seed=1)
     assert result['success'], result['why']
     assert result['figures']['touches'] == 0
-    assert result['figures']['square_time_s'] < 25.0     # an open room's: 21 s
+    assert result['figures']['square_time_s'] < 30.0     # 26 s; an open room's: 21 s

@@ -21,7 +21,8 @@ laser, when it is there, only limits its forward speed:
           driven straight; the heading hold's small curves are left to sweep_margin_m;
   beside  the nearest point anywhere in front of the robot's back (x >= -body_radius_m), of
           beside_xy if given (DriveSquare gives what is not background: furniture beside the
-          way does not walk into the robot, and crawling past it timed squares out):
+          way does not walk into the robot, and crawling past it timed squares out; the
+          rest, within side_margin_m, keeps it under settled_beside_mps):
           within side_margin_m of the body the speed is at most crawl_mps (a person
           walking into the robot's side then meets a robot that is all but standing),
           rising to the full speed over side_ramp_m more. side_margin_m None: no such limit
@@ -45,6 +46,7 @@ DEFAULT_SLOW_GAIN_PER_S = 1.0     # m/s of speed allowed per m of room beyond st
 DEFAULT_SIDE_MARGIN_M = 0.10
 DEFAULT_SIDE_RAMP_M = 0.30
 DEFAULT_CRAWL_MPS = 0.05
+SETTLED_BESIDE_MPS = 0.15         # with beside_xy: past background within the side margin
 BACKOFF_REAR_MARGIN_M = 0.1       # a bump reflex backs off only with this much free behind
 
 
@@ -59,7 +61,7 @@ class ClearanceLimit(object):
     def __init__(self, body_radius_m, stop_ahead_m=DEFAULT_STOP_AHEAD_M,
                  sweep_margin_m=DEFAULT_SWEEP_MARGIN_M, slow_gain_per_s=DEFAULT_SLOW_GAIN_PER_S,
                  side_margin_m=DEFAULT_SIDE_MARGIN_M, side_ramp_m=DEFAULT_SIDE_RAMP_M,
-                 crawl_mps=DEFAULT_CRAWL_MPS):
+                 crawl_mps=DEFAULT_CRAWL_MPS, settled_beside_mps=SETTLED_BESIDE_MPS):
         if side_ramp_m <= 0.0:
             raise ValueError('side_ramp_m must be > 0, got %r' % side_ramp_m)
         self.body_radius_m = body_radius_m
@@ -69,6 +71,14 @@ class ClearanceLimit(object):
         self.side_margin_m = side_margin_m
         self.side_ramp_m = side_ramp_m
         self.crawl_mps = crawl_mps
+        self.settled_beside_mps = settled_beside_mps
+
+    def _gap_m(self, xy):
+        """The gap from the body to the nearest of xy in front of its back (inf: none)."""
+        front = xy[xy[:, 0] >= -self.body_radius_m]
+        if not len(front):
+            return math.inf
+        return float(np.min(np.hypot(front[:, 0], front[:, 1]))) - self.body_radius_m
 
     def compute(self, points_xy, max_linear_mps, remaining_m=math.inf, beside_xy=None):
         xy = np.asarray(points_xy, dtype=float).reshape(-1, 2)
@@ -83,6 +93,9 @@ class ClearanceLimit(object):
         if math.isfinite(ahead):
             limit = min(limit, crawl + self.slow_gain_per_s * (ahead - self.stop_ahead_m))
         if beside_xy is not None:
+            if self.side_margin_m is not None and \
+                    self._gap_m(xy) <= self.side_margin_m:
+                limit = min(limit, max(self.settled_beside_mps, crawl))
             xy = np.asarray(beside_xy, dtype=float).reshape(-1, 2)
             xy = xy[np.all(np.isfinite(xy), axis=1)]
         front = xy[xy[:, 0] >= -self.body_radius_m]

@@ -29,8 +29,11 @@ down and pauses it (control/clearance.py: slower as something comes nearer ahead
 with something right beside the body that is not background, a pause in front of it), judged
 on the points of the last memory_s of scans, since one scan misses half of the beams. What
 is background (perception.background: seen in the same place in odom a second ago and more)
-does not make it crawl: a table beside the way does not walk into the robot, a person
-does. The state machine starts a
+does not make it crawl, only keeps it under SETTLED_BESIDE_MPS within the side margin: a table
+beside the way does not walk into the robot, and crawling past furniture timed squares out.
+A person standing still beside it for a second is background too; what lies ahead stops it,
+whatever it is. Scans swept while the robot turned fast are judged, not remembered (their
+bearings are smeared). The state machine starts a
 square wherever the bump happened, often with the person or a wall just ahead or beside,
 and the real robot would otherwise drive its first side into them. A pause leaves the plan
 as it is, so the square still closes once the way is clear.
@@ -43,18 +46,21 @@ import rospy
 
 from warmup_project import markers, neato
 from warmup_project.control import square
-from warmup_project.control.clearance import DEFAULT_STOP_AHEAD_M, ClearanceLimit
+from warmup_project.control.clearance import (DEFAULT_STOP_AHEAD_M, SETTLED_BESIDE_MPS,
+                                              ClearanceLimit)
 from warmup_project.controllers.base import Controller, DONE, WARN_PERIOD_S, run_node
-from warmup_project.geometry import to_local, to_parent, to_parent_array
+from warmup_project.geometry import to_local, to_parent, to_parent_array, wrap_angle
 from warmup_project.params import Param
 from warmup_project.perception.background import StaticBackground
-from warmup_project.perception.scan_memory import ScanMemory, reframe_points
+from warmup_project.perception.scan_memory import ScanMemory
 from warmup_project.perception.wall_runs import SENSOR_XY
 
 _D = square.SquareConfig()
 ARROW_M = 0.3           # length of the target-heading arrow
 TARGET_DIAMETER_M = 0.12
 CLEAR_S = 1.0           # the way counts as clear again after this long with nothing ahead
+SMEARED_RAD = 0.1       # a scan seen this much turned from the one before (0.5 rad/s at the
+                        # Neato's 5 Hz) is smeared: judged, but not remembered as background
 
 
 class DriveSquare(Controller):
@@ -102,11 +108,13 @@ class DriveSquare(Controller):
         self.sequencer = square.SquareSequencer(square.SquareConfig(
             **{name: getattr(p, name) for name in square.SquareConfig._fields}))
         self.state = square.CALC_FORWARD
-        self.clearance = ClearanceLimit(neato.ROBOT_RADIUS_M, stop_ahead_m=p.stop_ahead_m)
+        self.clearance = ClearanceLimit(neato.ROBOT_RADIUS_M, stop_ahead_m=p.stop_ahead_m,
+                                        settled_beside_mps=SETTLED_BESIDE_MPS)
         self.memory = ScanMemory(window_s=p.memory_s)
         self.background = StaticBackground()
         self._judged_scan = None    # the scan last judged against the background
-        self._unsettled_xy = None   # its points that are not background (base_link)
+        self._judged_yaw = None     # the yaw it was seen from
+        self.unsettled = ScanMemory(window_s=p.memory_s)   # the points that are not background
         self.blocked_since_s = None
         self.clear_since_s = None
 
@@ -116,7 +124,8 @@ class DriveSquare(Controller):
         self.state = self.sequencer.state
         self.background.reset()
         self._judged_scan = None
-        self._unsettled_xy = None
+        self._judged_yaw = None
+        self.unsettled.reset()
         self.blocked_since_s = None
         self.clear_since_s = None
 
@@ -127,23 +136,29 @@ class DriveSquare(Controller):
         if p.stop_ahead_m <= 0.0 or self.scan is None or self.scan_time_s is None or \
                 now_s - self.scan_time_s > p.stale_s:
             return linear_mps, False
-        beside = reframe_points(self._unsettled_xy, self.seen_from(), self.pose) \
-            if self._unsettled_xy is not None else None
+        beside = self.unsettled.points(now_s, self.pose) if self._judged_scan is not None \
+            else None
         return self.clearance.compute(self.points_now(now_s, self.memory), linear_mps,
                                       self.remaining_m(), beside)
 
     def judge_scan(self):
         """The latest scan against the background memory (once per scan): its points that
         are not background are what the beside limit judges."""
-        if self.scan is None or self.scan is self._judged_scan or self.scan_time_s is None:
+        if self.params.stop_ahead_m <= 0.0 or self.scan is None or \
+                self.scan is self._judged_scan or self.scan_time_s is None:
             return
         self._judged_scan = self.scan
         pose = self.seen_from()
         xy = self.scan.xy
         pts = to_parent_array(pose, xy)
         static, _ = self.background.evidence(self.scan_time_s, pts)
-        self.background.add(self.scan_time_s, to_parent(pose, SENSOR_XY), pts)
-        self._unsettled_xy = xy[~static]
+        turned = abs(wrap_angle(pose.yaw - self._judged_yaw)) \
+            if self._judged_yaw is not None else 0.0
+        self._judged_yaw = pose.yaw
+        if turned <= SMEARED_RAD:
+            laser = self.scan_laser_pose[:2] if self.scan_laser_pose is not None else SENSOR_XY
+            self.background.add(self.scan_time_s, to_parent(pose, laser), pts)
+        self.unsettled.add(self.scan_time_s, pose, xy[~static])
 
     def remaining_m(self):
         """How far the robot still drives straight ahead on this side (inf when turning)."""

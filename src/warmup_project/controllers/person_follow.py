@@ -19,10 +19,12 @@ back (the law keeps the distance to the person). The baseline drives as the orig
 
 step() returns 'bumped' as soon as a bump switch is pressed (also a press shorter than one
 control period); a switch already closed when run() starts (stuck, or still held from the press
-that ended the last run) is ignored until it opens, and while a front switch is so held the
-robot backs off at BACKOFF_MPS, into free space only, and does nothing else (a person whose
-leg touched the front of the robot as the square ended waited for it to move, and cmd_guard
-refused it forward: neither moved, and the next press went unseen). reset() forgets the track and the press, so
+that ended the last run) is ignored until it opens. While a front switch is so held the robot
+backs off at BACKOFF_MPS (or max_reverse_mps if slower), at most HELD_BACKOFF_M from where the
+run began and only with rear_margin_m (at least BACKOFF_REAR_MARGIN_M) free behind in the
+latest scan, and follows as usual otherwise (cmd_guard refuses it forward): a person whose leg
+touched the front of the robot as the square ended waited for it to move, neither moved, and
+the next press went unseen. A switch stuck closed costs one such short back-off, no more. reset() forgets the track and the press, so
 that a new run() follows again.
 The state machine builds it as PersonFollow(param_ns='~follow/').
 
@@ -55,6 +57,8 @@ MAX_WINDOW_RANGE_M = neato.SCAN_RANGE_MAX_M
 WINDOW_ARC_STEPS = 16               # segments of the window's arc in its marker
 PERSON_MARKER_M = 0.25
 PERSON_CLEAR_M = PERSON_RADIUS_M    # the followed person's points: not in the way ahead
+HELD_BACKOFF_M = 0.10               # a front switch held at the start: back off this far at
+                                    # most (a touch opens within millimetres)
 NS_PERSON, NS_WINDOW = 'person', 'window'
 
 
@@ -113,6 +117,7 @@ class PersonFollow(Controller):
         self._scan_used = None      # the scan object last given to the estimator
         self._bump_latched = False
         self._held_at_start = False
+        self._held_from = None
         self._ever_locked = False
 
     # --- the bumper ---------------------------------------------------------------------
@@ -128,6 +133,7 @@ class PersonFollow(Controller):
         super(PersonFollow, self).begin()
         self._bump_latched = False
         self._held_at_start = neato.any_pressed(self.bump)
+        self._held_from = self.pose     # where a back-off from a held switch is measured from
 
     def reset(self):
         super(PersonFollow, self).reset()
@@ -153,12 +159,25 @@ class PersonFollow(Controller):
         if self._bump_latched or (neato.any_pressed(self.bump) and not self._held_at_start):
             rospy.loginfo('%s: bumped; stopping' % self.NAME)
             return BUMPED
-        if self._held_at_start and neato.front_pressed(self.bump):
+        linear, angular = self.follow(now_s)
+        if self._held_at_start and neato.front_pressed(self.bump) and self.may_back_off():
             rospy.loginfo_throttle(WARN_PERIOD_S, '%s: the front bumper is still pressed; '
                                    'backing off' % self.NAME)
-            free = rear_clearance(self.scan.xy, neato.ROBOT_RADIUS_M) \
-                if self.scan is not None else 0.0
-            return (-BACKOFF_MPS if free > BACKOFF_REAR_MARGIN_M else 0.0), 0.0
+            return -min(BACKOFF_MPS, self.params.max_reverse_mps), 0.0
+        return linear, angular
+
+    def may_back_off(self):
+        """A back-off from a switch held since the start: not yet HELD_BACKOFF_M from where the
+        run began, and free space behind."""
+        if self._held_from is None:
+            self._held_from = self.pose
+        backed = math.hypot(self.pose.x - self._held_from.x, self.pose.y - self._held_from.y)
+        margin = max(BACKOFF_REAR_MARGIN_M, self.params.rear_margin_m)
+        return backed < HELD_BACKOFF_M and \
+            rear_clearance(self.scan.xy, neato.ROBOT_RADIUS_M) > margin
+
+    def follow(self, now_s):
+        """(linear, angular) to follow the person, from the latest scan and pose."""
         if self.scan is not self._scan_used:
             self._scan_used = self.scan
             had = self.person is not None
