@@ -98,9 +98,8 @@ class ClearanceLimit(object):
                 limit = min(limit, max(self.settled_beside_mps, crawl))
             xy = np.asarray(beside_xy, dtype=float).reshape(-1, 2)
             xy = xy[np.all(np.isfinite(xy), axis=1)]
-        front = xy[xy[:, 0] >= -self.body_radius_m]
-        if len(front) and self.side_margin_m is not None:
-            gap = float(np.min(np.hypot(front[:, 0], front[:, 1]))) - self.body_radius_m
+        gap = self._gap_m(xy)
+        if math.isfinite(gap) and self.side_margin_m is not None:
             share = clamp((gap - self.side_margin_m) / self.side_ramp_m, 0.0, 1.0)
             limit = min(limit, crawl + (max_linear_mps - crawl) * share)
         return max(0.0, limit), False

@@ -29,12 +29,12 @@ down and pauses it (control/clearance.py: slower as something comes nearer ahead
 with something right beside the body that is not background, a pause in front of it), judged
 on the points of the last memory_s of scans, since one scan misses half of the beams. What
 is background (perception.background: seen in the same place in odom a second ago and more)
-does not make it crawl, only keeps it under SETTLED_BESIDE_MPS within the side margin: a table
-beside the way does not walk into the robot, and crawling past furniture timed squares out.
-A person standing still beside it for a second is background too; what lies ahead stops it,
-whatever it is. Scans swept while the robot turned fast are judged, not remembered (their
-bearings are smeared). The state machine starts a
-square wherever the bump happened, often with the person or a wall just ahead or beside,
+does not make it crawl, only keeps it under control.clearance.SETTLED_BESIDE_MPS within the
+side margin: a table beside the way does not walk into the robot, and crawling past furniture
+timed squares out. A person standing still beside it for a second is background too; what
+lies ahead stops it, whatever it is. Scans swept while the robot turned fast are judged, not
+remembered (their bearings are smeared). The state machine starts a square wherever the bump
+happened, often with the person or a wall just ahead or beside,
 and the real robot would otherwise drive its first side into them. A pause leaves the plan
 as it is, so the square still closes once the way is clear.
 Markers on drive_square/markers (odom): the current target (sphere), the planned square
@@ -46,8 +46,7 @@ import rospy
 
 from warmup_project import markers, neato
 from warmup_project.control import square
-from warmup_project.control.clearance import (DEFAULT_STOP_AHEAD_M, SETTLED_BESIDE_MPS,
-                                              ClearanceLimit)
+from warmup_project.control.clearance import DEFAULT_STOP_AHEAD_M, ClearanceLimit
 from warmup_project.controllers.base import Controller, DONE, WARN_PERIOD_S, run_node
 from warmup_project.geometry import to_local, to_parent, to_parent_array, wrap_angle
 from warmup_project.params import Param
@@ -108,8 +107,7 @@ class DriveSquare(Controller):
         self.sequencer = square.SquareSequencer(square.SquareConfig(
             **{name: getattr(p, name) for name in square.SquareConfig._fields}))
         self.state = square.CALC_FORWARD
-        self.clearance = ClearanceLimit(neato.ROBOT_RADIUS_M, stop_ahead_m=p.stop_ahead_m,
-                                        settled_beside_mps=SETTLED_BESIDE_MPS)
+        self.clearance = ClearanceLimit(neato.ROBOT_RADIUS_M, stop_ahead_m=p.stop_ahead_m)
         self.memory = ScanMemory(window_s=p.memory_s)
         self.background = StaticBackground()
         self._judged_scan = None    # the scan last judged against the background

@@ -24,8 +24,8 @@ backs off at BACKOFF_MPS (or max_reverse_mps if slower), at most HELD_BACKOFF_M 
 run began and only with rear_margin_m (at least BACKOFF_REAR_MARGIN_M) free behind in the
 latest scan, and follows as usual otherwise (cmd_guard refuses it forward): a person whose leg
 touched the front of the robot as the square ended waited for it to move, neither moved, and
-the next press went unseen. A switch stuck closed costs one such short back-off, no more. reset() forgets the track and the press, so
-that a new run() follows again.
+the next press went unseen. A switch stuck closed costs one such short back-off, no more.
+reset() forgets the track and the press, so that a new run() follows again.
 The state machine builds it as PersonFollow(param_ns='~follow/').
 
 Markers on person_follow/markers (base_link): the person estimate (sphere: green when seen in

@@ -38,10 +38,10 @@ to stand still). The estimate is in base_link.
      (furniture loses to a person) if they are at most GIVE_WAY_MARGIN_M less in front (a
      person standing still in front is as still as furniture, and a passer-by further off
      does not take their place), or to one further off, in the window, only once both have
-     stayed so for GIVE_WAY_HOLD_S. A tentative track matched to a moving candidate, seen in confirm_scans
-     scans and more than PAIR_MAX_M from the track claims the candidates
-     nearer its prediction than the track's (within gate_m): the track does not take them
-     (the person unseen for a scan, it took a passer-by followed as a tentative track).
+     stayed so for GIVE_WAY_HOLD_S. A tentative track matched to a moving candidate, seen in
+     confirm_scans scans and more than PAIR_MAX_M from the track claims the candidates nearer
+     its prediction than the track's (within gate_m): the track does not take them (the
+     person unseen for a scan, it took a passer-by followed as a tentative track).
      For REACQUIRE_S after a loss, candidates near where the person was last seen
      (REACQUIRE_M plus a REACQUIRE_WALK_MPS walk since, at most REACQUIRE_MAX_M) may start
      one outside the window too. An odometry jump or time going backwards drops the track.
@@ -312,14 +312,14 @@ class PersonTracker(object):
             return set()
         pred = self.track.predicted(dt)
         # a tentative track on the person's own other leg (a long stride) is no claimer
-        claimers = [t for t in self.tentative if t.moving_matches >= 1 and
-                    t.matches >= self.confirm_scans
-                    and float(np.hypot(*(t.predicted(dt) - pred))) > PAIR_MAX_M]
+        claimers = [t.predicted(dt) for t in self.tentative
+                    if t.moving_matches >= 1 and t.matches >= self.confirm_scans]
+        claimers = [q for q in claimers if float(np.hypot(*(q - pred))) > PAIR_MAX_M]
         claimed = set()
         for i, (c, z, static, moving) in enumerate(cands):
             mine = float(np.hypot(*(z - pred)))
-            for t in claimers:
-                theirs = float(np.hypot(*(z - t.predicted(dt))))
+            for q in claimers:
+                theirs = float(np.hypot(*(z - q)))
                 if theirs <= self.gate_m and theirs < mine:
                     claimed.add(i)
                     break
