@@ -33,7 +33,7 @@
   <arg name="influence_m" default="1.0" doc="obstacle points nearer than this repel, m"/>
   <arg name="corridor_margin_m" default="0.09" doc="field: the corridor to the goal is the body plus this each side, m"/>
   <arg name="ahead_m" default="1.0" doc="field: how far ahead the corridor is checked, m"/>
-  <arg name="memory_s" default="1.0" doc="field: obstacle points are remembered this long (fills the missing beams), s"/>
+  <arg name="memory_s" default="1.0" doc="obstacle points are remembered this long (fills the missing beams): field's forces; planner's arc guard and bump reflex, s"/>
   <arg name="stuck_window_s" default="4.0" doc="field: progress is judged over this, s"/>
   <arg name="stuck_progress_m" default="0.15" doc="field: less progress than this over the window is a local minimum, m"/>
   <arg name="follow_m" default="0.45" doc="field: escape keeps the boundary this far, m"/>
@@ -46,6 +46,7 @@
   <arg name="planner_margin_m" default="0.02" doc="planner: paths keep the body plus at least this off what the grid holds, m"/>
   <arg name="planner_safe_margin_m" default="0.07" doc="planner: ... and this where there is a way so wide, m"/>
   <arg name="lookahead_m" default="0.3" doc="planner: pure pursuit steers for the point of the path this far ahead, m"/>
+  <arg name="arc_clearance_m" default="0.07" doc="planner: a pursuit command whose next 1.2 s of arc come nearer than this to the remembered scan points is steered (a few arcs beside it, control/arc_clearance.py) and slowed (0: never), m"/>
   <arg name="unreachable_s" default="3.0" doc="planner: no way to the goal for this long: stop, outcome 'unreachable', s"/>
   <arg name="scan_match" default="true" doc="planner: correct odometry by matching each scan to the grid (perception/scan_match.py); false: odometry alone"/>
   <arg name="give_up_s" default="60.0" doc="planner: not 0.3 m nearer the goal than ever before for this long: stop, outcome 'unreachable' (0: never), s"/>
@@ -98,6 +99,7 @@
     <param name="planner_margin_m" value="$(arg planner_margin_m)"/>
     <param name="planner_safe_margin_m" value="$(arg planner_safe_margin_m)"/>
     <param name="lookahead_m" value="$(arg lookahead_m)"/>
+    <param name="arc_clearance_m" value="$(arg arc_clearance_m)"/>
     <param name="unreachable_s" value="$(arg unreachable_s)"/>
     <param name="scan_match" value="$(arg scan_match)"/>
     <param name="give_up_s" value="$(arg give_up_s)"/>

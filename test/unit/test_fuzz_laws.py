@@ -24,8 +24,8 @@ import numpy as np
 from hypothesis import HealthCheck, assume, given, settings, strategies as st
 
 from warmup_project import neato
-from warmup_project.control import (bump_reaction, clearance, field_law, field_navigator,
-                                     person_law, square, wall_contour, wall_law)
+from warmup_project.control import (arc_clearance, bump_reaction, clearance, field_law,
+                                     field_navigator, person_law, square, wall_contour, wall_law)
 from warmup_project.geometry import Pose2D
 from warmup_project.perception import field, person, scan_memory, wall
 
@@ -217,6 +217,19 @@ def test_reframe_points_is_finite(xy, seen_from, now_at):
     out = scan_memory.reframe_points(np.array(xy, dtype=float).reshape(-1, 2), seen_from, now_at)
     assert out.shape == (len(xy), 2)
     assert np.all(np.isfinite(out))
+
+
+# --- control/arc_clearance.py ------------------------------------------------------------------
+
+@SETTINGS
+@given(points, any_float, any_float)
+def test_arc_clearance_any_input(xy, linear_mps, angular_radps):
+    guard = arc_clearance.ArcClearance()
+    v, w = guard.compute(np.asarray(xy, dtype=float).reshape(-1, 2), linear_mps, angular_radps)
+    assert math.isfinite(v) and math.isfinite(w)
+    if math.isfinite(linear_mps) and math.isfinite(angular_radps) and linear_mps > 0.0:
+        assert 0.0 <= v <= linear_mps + SLACK       # never faster, never backwards
+        assert abs(w) <= max(abs(angular_radps), neato.MAX_ANGULAR_RADPS) + SLACK
 
 
 # --- control/person_law.py, perception/person.py ---------------------------------------------

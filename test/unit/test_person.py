@@ -609,3 +609,49 @@ def test_a_tentative_track_that_moved_claims_its_candidates_but_not_one_on_the_p
     assert tracker._claimed(cands, 0.2) == {0}
     passer.moving_matches = 0                           # never seen moving: no claim
     assert tracker._claimed(cands, 0.2) == set()
+
+
+def test_two_people_passing_within_a_stride_are_not_swapped():
+    # the person walks slowly left 1 m ahead; a passer-by walks right, 0.4 to 0.5 m behind
+    # them, fast; they cross in front of the robot while the person is hidden for two scans.
+    # The track took the passer-by's legs (person_distractor_004 and _017, seed 3): the
+    # passer-by is now followed too, and claims what lies nearer their own prediction
+    runs = kept = 0
+    for seed in range(1, 11):
+        for behind_m in (0.4, 0.5):
+            rng = np.random.default_rng(seed)
+            tracker = P.PersonTracker()
+            off = 0
+            for k in range(40):
+                t = k * SCAN_DT
+                me, other = (1.0, -0.4 + 0.1 * t), (1.0 + behind_m, 1.6 - 0.4 * t)
+                circles = legs_of(other[0], other[1], -math.pi / 2.0)
+                if k not in (20, 21):
+                    circles = circles + legs_of(me[0], me[1], math.pi / 2.0)
+                est = tracker.update(scan_xy(render(ORIGIN, circles, room(), rng, 0.3)), t,
+                                     ORIGIN)
+                if k > 10 and (est is None or math.hypot(est.x_m - me[0], est.y_m - me[1]) > 0.3):
+                    off += 1
+            runs += 1
+            kept += off <= 4            # a scan or two coasting off them at the crossing
+    assert kept == runs, '%d of %d runs kept the person (3 of 20 before)' % (kept, runs)
+
+
+def test_another_walkers_track_claims_only_once_seen_twice_and_not_on_furniture():
+    # a chair leg misread once as moving got an 'other' track: it must not take the
+    # person's own leg from the track (the review of the change)
+    from warmup_project.perception.person_tracker import STATIC_RUN, _Track
+    tracker = P.PersonTracker()
+    tracker.track = _Track((1.0, 0.0), 0.0, P.PAIR, True, moving=True)
+    tracker.track.moving_matches = 2                    # the person
+    walker = _Track((1.45, 0.0), 0.0, P.PAIR, True, moving=True)
+    tracker.others = [walker]
+    cands = [(None, np.array(z), False, True) for z in ((1.4, 0.05), (1.2, 0.0))]
+    assert tracker._claimed(cands, 0.2) == set()        # seen once: not yet a walker's
+    walker.matches = 2
+    assert tracker._claimed(cands, 0.2) == {0}          # nearer the walker than the person
+    walker.static_run = 1                               # ...but now on something static
+    assert tracker._claimed(cands, 0.2) == set()
+    walker.static_run = STATIC_RUN
+    tracker._follow_others([], 0.2, 0.2, set())        # and dropped after STATIC_RUN of it
+    assert tracker.others == []

@@ -13,8 +13,11 @@ holds where a way so wide exists, else ~planner_margin_m. With ~scan_match each 
 matched to the grid so far (perception/scan_match.py), and the odometry pose corrected by that
 match is the one the grid, the plan, the pursuit and the goal's distance use: a long detour
 drifts odometry by 0.1 to 0.2 m, the grid remembers where things were. Pure pursuit
-(control/pursuit.py, ~lookahead_m) drives along the path, at up to ~cruise_mps. With no path
-at all the robot stands still. The grid, the match and the plan are the scan callback's
+(control/pursuit.py, ~lookahead_m) drives along the path, at up to ~cruise_mps; where the
+arc of its command comes within ~arc_clearance_m of the points of the last ~memory_s of scans,
+the command is steered and slowed (control/arc_clearance.py: the grid's cells put a path
+between two table legs up to a few cm off the middle of the gap, the points do not). With no
+path at all the robot stands still. The grid, the match and the plan are the scan callback's
 work (on rospy's subscriber thread, once a scan, while run() runs), and step() on the control
 loop only reads their latest path: a plan that takes 30 ms never holds back a command
 (as move_base plans on a thread of its own beside its controller loop); a plan that raises
@@ -50,7 +53,7 @@ from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import OccupancyGrid, Path
 
 from warmup_project import markers, neato
-from warmup_project.control import field_navigator
+from warmup_project.control import arc_clearance, field_navigator
 from warmup_project.control.bump_reaction import (
     BACKOFF_MPS, BACKOFF_S, BUMP_STUCK_S, BUMP_TURN_RADPS, BUMP_TURN_S, BumpReaction)
 from warmup_project.control.clearance import BACKOFF_REAR_MARGIN_M, rear_clearance
@@ -134,8 +137,9 @@ class ObstacleAvoid(Controller):
               'goal is the body plus this each side, m', low=0.0, high=1.0),
         Param('ahead_m', field.AHEAD_M, 'field: how far ahead the corridor is checked, m',
               low=0.2, high=5.0),
-        Param('memory_s', MEMORY_S, 'field: obstacle points are remembered this long '
-              '(fills the missing beams), s', low=0.0, high=5.0),
+        Param('memory_s', MEMORY_S, 'obstacle points are remembered this long (fills the '
+              "missing beams): field's forces; planner's arc guard and bump reflex, s",
+              low=0.0, high=5.0),
         Param('stuck_window_s', field_navigator.WINDOW_S,
               'field: progress is judged over this, s', low=0.5, high=60.0),
         Param('stuck_progress_m', field_navigator.MIN_PROGRESS_M, 'field: less progress than '
@@ -173,6 +177,10 @@ class ObstacleAvoid(Controller):
               'way so wide, m', low=0.0, high=0.5),
         Param('lookahead_m', PURSUIT_LOOKAHEAD_M, 'planner: pure pursuit steers for the point '
               'of the path this far ahead, m', low=0.1, high=2.0),
+        Param('arc_clearance_m', arc_clearance.WANT_M, 'planner: a pursuit command whose next '
+              '%g s of arc come nearer than this to the remembered scan points is steered (a '
+              'few arcs beside it, control/arc_clearance.py) and slowed (0: never), m'
+              % arc_clearance.HORIZON_S, low=0.0, high=0.3),
         Param('unreachable_s', UNREACHABLE_S, "planner: no way to the goal for this long: stop, "
               "outcome 'unreachable', s", low=0.5, high=60.0),
         Param('scan_match', True, 'planner: correct odometry by matching each scan to the '
@@ -206,6 +214,7 @@ class ObstacleAvoid(Controller):
         self.memory = ScanMemory(p.memory_s)
         self.give_up = GiveUpWatch(p.give_up_s, GIVE_UP_PROGRESS_M)
         self.local = self.pursuit = self.tight_pursuit = self.pursuing = self.matcher = None
+        self.arc_guard = None
         self.grid_pub = self.path_pub = None
         if self.planner:
             self.local = LocalPlanner(p.planner_margin_m, p.planner_safe_margin_m)
@@ -217,6 +226,9 @@ class ObstacleAvoid(Controller):
                 max_linear_mps=TIGHT_SPEED_FRACTION * p.cruise_mps,
                 max_angular_radps=p.max_turn_radps, turn_in_place_rad=TIGHT_TURN_IN_PLACE_RAD)
             self.pursuing = self.pursuit            # the one that drove the last step
+            self.arc_guard = arc_clearance.ArcClearance(
+                neato.ROBOT_RADIUS_M, want_m=p.arc_clearance_m,
+                max_angular_radps=p.max_turn_radps) if p.arc_clearance_m > 0.0 else None
             self.grid_pub = self.io.publisher(self.NAME + '/grid', OccupancyGrid)
             self.path_pub = self.io.publisher(self.NAME + '/path', Path)
         self.goal_odom = None
@@ -328,7 +340,7 @@ class ObstacleAvoid(Controller):
             if cmd is not None:
                 return cmd
         if self.planner:
-            return self.follow_path()
+            return self.follow_path(points)
         state = self.navigator.update(now_s, points, self.goal_local)
         self.forces, self.mode = state.forces, state.mode
         clearance = field.clearance_ahead(points, state.forces.total)
@@ -416,9 +428,10 @@ class ObstacleAvoid(Controller):
             return located, self.correction
         return refined, compose(refined, inverse(seen_from_odom))
 
-    def follow_path(self):
+    def follow_path(self, points=None):
         """(v, w) along the kept path by pure pursuit; no path (none yet, or the last one
-        blocked and no new one found): stand still.
+        blocked and no new one found): stand still. With ~arc_clearance_m, the pursuit's
+        command is steered off what the points (base_link) show within it.
 
         Pursuit directly, not the field drawn to the pursuit's point: on the evaluator's
         obstacle scenes the field's repulsion (a mean over the remembered points, so a wall
@@ -433,7 +446,10 @@ class ObstacleAvoid(Controller):
         pose = self.located()
         tight = self.local.clearance_m(pose) < TIGHT_CLEARANCE_M
         self.pursuing = self.tight_pursuit if tight else self.pursuit
-        return self.pursuing.compute(path, pose)
+        cmd = self.pursuing.compute(path, pose)
+        if self.arc_guard is not None and points is not None:
+            cmd = self.arc_guard.compute(points, *cmd)
+        return cmd
 
     def publish_plan(self, now_s):
         """The path at every plan and the grid at most every GRID_PERIOD_S, for rviz."""

@@ -1,0 +1,7 @@
+behaviour: person
+family: distractor
+duration_s: 60.0
+params: {}
+score: {task: person}
+events: []
+extra: {}
