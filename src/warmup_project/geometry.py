@@ -115,6 +115,17 @@ def to_local_array(pose, xy):
     return rotate_array(-pose[2], xy - np.array([pose[0], pose[1]], dtype=float))
 
 
+def arc_positions(linear_mps, angular_radps, times_s):
+    """(len(times_s), 2): where a body driving at (v, w) from the origin, heading along x, is
+    after each time: the exact arc (a straight line for w near 0)."""
+    t = np.asarray(times_s, dtype=float)
+    if abs(angular_radps) < 1e-9:
+        return np.stack((linear_mps * t, np.zeros_like(t)), axis=1)
+    r = linear_mps / angular_radps
+    a = angular_radps * t
+    return np.stack((r * np.sin(a), r * (1.0 - np.cos(a))), axis=1)
+
+
 def distance(a, b):
     """Euclidean distance between two points (x, y, ...), using the first two values."""
     return math.hypot(a[0] - b[0], a[1] - b[1])

@@ -44,6 +44,7 @@ import math
 import numpy as np
 
 from warmup_project import neato
+from warmup_project.geometry import arc_positions, clamp, finite_points
 
 WANT_M = 0.07               # an arc that keeps this clear needs no steering (the evaluator
                             # asks for 0.05 m; the laser's noise and the arc's error to spare)
@@ -57,17 +58,6 @@ TURN_COST_M_PER_RADPS = 0.01  # a candidate's cost of turning off the path's w
 LATER_WEIGHT = 0.3          # ...and its gain from the room it leaves over its second half
 CRAWL_MPS = 0.04            # the slowest it slows a forward command to
 EPS = 1e-9
-
-
-def arc_positions(linear_mps, angular_radps, times_s):
-    """(len(times_s), 2): where the centre is after each time on the arc of (v, w) from the
-    origin, heading along x."""
-    t = np.asarray(times_s, dtype=float)
-    if abs(angular_radps) < EPS:
-        return np.stack((linear_mps * t, np.zeros_like(t)), axis=1)
-    r = linear_mps / angular_radps
-    a = angular_radps * t
-    return np.stack((r * np.sin(a), r * (1.0 - np.cos(a))), axis=1)
 
 
 class ArcClearance(object):
@@ -110,10 +100,8 @@ class ArcClearance(object):
         given = linear_mps, angular_radps
         # the arcs of what the robot can drive (the command goes out through the wheel limit)
         linear_mps = min(linear_mps, neato.MAX_LINEAR_MPS)
-        angular_radps = float(np.clip(angular_radps, -self.max_angular_radps,
-                                      self.max_angular_radps))
-        pts = pts.reshape(-1, 2)
-        pts = pts[np.all(np.isfinite(pts), axis=1)]
+        angular_radps = clamp(angular_radps, -self.max_angular_radps, self.max_angular_radps)
+        pts = finite_points(pts)
         reach = linear_mps * self.times_s[-1] + self.body_radius_m + self.want_m
         pts = pts[np.hypot(pts[:, 0], pts[:, 1]) <= reach]
         here = float(np.min(self.gaps_m(pts, linear_mps, angular_radps)))
@@ -123,8 +111,8 @@ class ArcClearance(object):
         half = len(self.times_s) // 2
         best = None
         for dw in self.spread:
-            w = float(np.clip(angular_radps + dw, -self.max_angular_radps,
-                              self.max_angular_radps))
+            w = clamp(angular_radps + float(dw), -self.max_angular_radps,
+                      self.max_angular_radps)
             gaps = self.gaps_m(pts, linear_mps, w)
             clear = float(np.min(gaps))
             score = min(clear, self.want_m) + \

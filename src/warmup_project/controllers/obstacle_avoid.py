@@ -428,7 +428,7 @@ class ObstacleAvoid(Controller):
             return located, self.correction
         return refined, compose(refined, inverse(seen_from_odom))
 
-    def follow_path(self, points=None):
+    def follow_path(self, points):
         """(v, w) along the kept path by pure pursuit; no path (none yet, or the last one
         blocked and no new one found): stand still. With ~arc_clearance_m, the pursuit's
         command is steered off what the points (base_link) show within it.
@@ -447,7 +447,7 @@ class ObstacleAvoid(Controller):
         tight = self.local.clearance_m(pose) < TIGHT_CLEARANCE_M
         self.pursuing = self.tight_pursuit if tight else self.pursuit
         cmd = self.pursuing.compute(path, pose)
-        if self.arc_guard is not None and points is not None:
+        if self.arc_guard is not None:
             cmd = self.arc_guard.compute(points, *cmd)
         return cmd
 

@@ -43,8 +43,9 @@ to stand still). The estimate is in base_link.
      its prediction than the track's (within gate_m): the track does not take them (the
      person unseen for a scan, it took a passer-by followed as a tentative track). While a
      person is tracked, other walkers are followed too (up to MAX_OTHERS, each started on a
-     moving candidate well off the track), and one that has moved like a person claims the
-     same way: two people passing within a stride of each other are not swapped.
+     moving candidate well off the track), and one matched OTHER_CLAIM_MATCHES times, its last
+     match not static, claims the same way: two people passing within a stride of each other
+     are not swapped.
      For REACQUIRE_S after a loss, candidates near where the person was last seen
      (REACQUIRE_M plus a REACQUIRE_WALK_MPS walk since, at most REACQUIRE_MAX_M) may start
      one outside the window too. An odometry jump or time going backwards drops the track.
@@ -348,9 +349,8 @@ class PersonTracker(object):
         from the track (a passer-by followed as a tentative track is not the person when
         the person goes unseen for a scan), and, while a person is tracked, another walker's
         track (started on a moving candidate) matched OTHER_CLAIM_MATCHES times, its last match
-        not something static (two
-        people passing within a stride of each other: the track took the other one's legs).
-        """
+        not something static (two people passing within a stride of each other: the track
+        took the other one's legs)."""
         if self.track is None or not (self.tentative or self.others):
             return set()
         pred = self.track.predicted(dt)
