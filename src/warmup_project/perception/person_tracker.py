@@ -41,11 +41,7 @@ to stand still). The estimate is in base_link.
      stayed so for GIVE_WAY_HOLD_S. A tentative track matched to a moving candidate, seen in
      confirm_scans scans and more than PAIR_MAX_M from the track claims the candidates nearer
      its prediction than the track's (within gate_m): the track does not take them (the
-     person unseen for a scan, it took a passer-by followed as a tentative track). While a
-     person is tracked, other walkers are followed too (up to MAX_OTHERS, each started on a
-     moving candidate well off the track), and one matched OTHER_CLAIM_MATCHES times, its last
-     match not static, claims the same way: two people passing within a stride of each other
-     are not swapped.
+     person unseen for a scan, it took a passer-by followed as a tentative track).
      For REACQUIRE_S after a loss, candidates near where the person was last seen
      (REACQUIRE_M plus a REACQUIRE_WALK_MPS walk since, at most REACQUIRE_MAX_M) may start
      one outside the window too. An odometry jump or time going backwards drops the track.
@@ -113,8 +109,6 @@ MOVED_M = 0.4                       # ...and so is one that has moved this far i
                                     # things that were not background all along (a person walking
                                     # straight away is seldom seen through: the beams beside hit
                                     # where they were a moment before; furniture does not move)
-MAX_OTHERS = 3                      # other walkers followed while a person is tracked...
-OTHER_CLAIM_MATCHES = 2             # ...each claims its candidates once matched this often
 REACQUIRE_M = 1.0                   # a lost person is looked for this near where last seen,
 REACQUIRE_WALK_MPS = 0.3            # ...plus as far as they can have walked since (a walk),
 REACQUIRE_MAX_M = 2.5               # ...at most this far...
@@ -207,7 +201,6 @@ class PersonTracker(object):
         """Forget the track, the tentative ones and the background."""
         self.track = None           # the confirmed _Track
         self.tentative = []         # _Tracks not confirmed yet
-        self.others = []            # _Tracks on other walkers, while a person is tracked
         self.lost = None            # (odom xy, time last seen, time lost) of the lost track
         self.last_time_s = None
         self.last_pose = None
@@ -221,7 +214,6 @@ class PersonTracker(object):
     def reset_track(self):
         self.track = None
         self.tentative = []
-        self.others = []
         self.lost = None
 
     @property
@@ -242,7 +234,7 @@ class PersonTracker(object):
         self.last_pose = pose
         self.last_time_s = time_s
         outage_s = max(0.0, dt - OUTAGE_GAP_S)
-        for t in ([self.track] if self.track is not None else []) + self.tentative + self.others:
+        for t in ([self.track] if self.track is not None else []) + self.tentative:
             t.outage_s += min(outage_s, max(0.0, OUTAGE_MAX_S - t.outage_s))
         cands, self.walls, _, xy = detect(scan_xy, self.cluster_gap_m)
         cands = [c for c in cands if math.hypot(c.x_m, c.y_m) >= self.min_range_m]
@@ -256,11 +248,9 @@ class PersonTracker(object):
                 self.lost = (self.track.seen_p.copy(), self.track.last_seen_s, time_s)
                 self.track = None
         if self.track is None or not self.track.person:
-            self.others = []
             self._acquire(odom, pose, time_s, dt, used)
         else:
-            self.tentative = []     # a person is tracked: no one else is looked for...
-            self._follow_others(odom, time_s, dt, used)     # ...but passers-by are followed
+            self.tentative = []     # a person is tracked: nothing else is looked for
         self._remember(xy, pose, time_s)
         if self.track is None:
             self.estimate = None
@@ -312,54 +302,19 @@ class PersonTracker(object):
                 (np.hypot(pts[:, 0] - t.seen_p[0], pts[:, 1] - t.seen_p[1]) <= PERSON_RADIUS_M)
         self.background.add(time_s, to_parent(pose, SENSOR_XY), pts, exclude)
 
-    def _follow_others(self, cands, time_s, dt, used):
-        """While a person is tracked: carry on the tracks of other walkers on the candidates
-        the track left but those within PERSON_RADIUS_M of it or nearer to it than to the
-        walker's prediction, dropping one matched to static things STATIC_RUN times in a row
-        (furniture once misread as moving); then start one (up to MAX_OTHERS) on each moving
-        candidate left that is neither within PERSON_RADIUS_M + gate_m of the track nor within
-        gate_m of another walker's track (so none starts on the person's own legs). They are
-        dropped with the track: carried into the search for the person, a passer-by's would be
-        ready to confirm at once."""
-        # the person's legs are not another walker's: what lies within PERSON_RADIUS_M of the
-        # track, or nearer to it than to the walker's prediction, is left to it (a walker's
-        # track that lost its walker drifted onto the person, then claimed their legs)
-        near = [float(np.hypot(*(z - self.track.p))) for c, z, static, moving in cands]
-        kept = []
-        for t in self.others:
-            pred = t.predicted(dt)
-            mine = set(i for i, (c, z, static, moving) in enumerate(cands) if near[i] <=
-                       PERSON_RADIUS_M or near[i] < float(np.hypot(*(z - pred))))
-            if self._step(t, cands, time_s, dt, used, mine) and t.static_run < STATIC_RUN:
-                kept.append(t)
-        self.others = kept
-        for i, (c, z, static, moving) in enumerate(cands):
-            if i in used or not moving or len(self.others) >= MAX_OTHERS:
-                continue
-            if float(np.hypot(*(z - self.track.p))) <= PERSON_RADIUS_M + self.gate_m or \
-                    any(float(np.hypot(*(z - t.p))) <= self.gate_m for t in self.others):
-                continue
-            self.others.append(_Track(z, time_s, c.kind, c.strong, moving))
-            used.add(i)
-
     def _claimed(self, cands, dt):
-        """The candidates other tracks claim from the track: within gate_m of a claimer's
-        prediction and nearer to it than to the track's. Claimers: a tentative track
+        """The candidates a tentative track claims from the track: within gate_m of the
+        tentative's prediction and nearer to it than to the track's, for a tentative track
         matched to a moving candidate, seen in confirm_scans scans and more than PAIR_MAX_M
         from the track (a passer-by followed as a tentative track is not the person when
-        the person goes unseen for a scan), and, while a person is tracked, another walker's
-        track (started on a moving candidate) matched OTHER_CLAIM_MATCHES times, its last match
-        not something static (two people passing within a stride of each other: the track
-        took the other one's legs)."""
-        if self.track is None or not (self.tentative or self.others):
+        the person goes unseen for a scan)."""
+        if not self.tentative or self.track is None:
             return set()
         pred = self.track.predicted(dt)
         # a tentative track on the person's own other leg (a long stride) is no claimer
         claimers = [t.predicted(dt) for t in self.tentative
                     if t.moving_matches >= 1 and t.matches >= self.confirm_scans]
         claimers = [q for q in claimers if float(np.hypot(*(q - pred))) > PAIR_MAX_M]
-        claimers += [t.predicted(dt) for t in self.others
-                     if t.matches >= OTHER_CLAIM_MATCHES and t.static_run == 0]
         claimed = set()
         for i, (c, z, static, moving) in enumerate(cands):
             mine = float(np.hypot(*(z - pred)))

@@ -1,7 +1,0 @@
-behaviour: person
-family: distractor
-duration_s: 60.0
-params: {}
-score: {task: person}
-events: []
-extra: {}
