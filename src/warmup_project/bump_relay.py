@@ -42,5 +42,5 @@ class BumpRelay(object):
 def main():
     def build():
         BumpRelay()
-        return rospy.spin
+        return ros_node.spin
     ros_node.run_node('bump_relay', build)

@@ -115,12 +115,15 @@ class WarmupMachine(object):
         self.publish_state(name)
 
     def publish_state(self, label):
-        self.state_pub.publish(String(data=label))
-        if self.marker_pub is None:         # nobody looks (the evaluator)
-            return
-        self.marker_pub.publish(markers.array([
-            markers.text('fsm_state', 0, MARKER_FRAME, (0.0, 0.0), label, color='white',
-                         z_m=STATE_TEXT_Z_M, frame_locked=True)]))
+        try:
+            self.state_pub.publish(String(data=label))
+            if self.marker_pub is None:         # nobody looks (the evaluator)
+                return
+            self.marker_pub.publish(markers.array([
+                markers.text('fsm_state', 0, MARKER_FRAME, (0.0, 0.0), label, color='white',
+                             z_m=STATE_TEXT_Z_M, frame_locked=True)]))
+        except rospy.ROSException as err:   # rospy closed the topics: it is shutting down
+            rospy.logdebug('fsm: state %s not published: %s' % (label, err))
 
     def status_line(self):
         """One line: the state and the active controller's status (the person's distance, or
@@ -154,7 +157,7 @@ class WarmupMachine(object):
 
 def plug_smach_into_ros():
     """What smach_ros does: ROS's shutdown check and loggers for the smach library."""
-    smach.set_shutdown_check(rospy.is_shutdown)
+    smach.set_shutdown_check(ros_node.is_shutdown)
     smach.set_loggers(rospy.loginfo, rospy.logwarn, rospy.logdebug, rospy.logerr)
 
 

@@ -9,6 +9,8 @@ publishes cmd_vel (to the robot). Params (read once):
   ~rate_hz (default 20)             how often the timeout is checked
 """
 
+import threading
+
 import rospy
 from geometry_msgs.msg import Twist
 from std_msgs.msg import Int8MultiArray
@@ -35,17 +37,23 @@ class GuardNode(object):
         self.guard = CommandGuard(params.timeout_s, params.max_linear_mps,
                                   params.max_angular_radps)
         self.pub = rospy.Publisher('cmd_vel', Twist, queue_size=1)
+        self._send_lock = threading.RLock()     # commands (callbacks) against the hook's stop
         rospy.Subscriber('cmd_vel_in', Twist, self.on_command, queue_size=1)
         rospy.Subscriber('bump', Int8MultiArray, self.on_bump, queue_size=BUMP_QUEUE_SIZE)
         rospy.on_shutdown(lambda: self.send(STOP))
 
     def send(self, command):
-        msg = Twist()
-        msg.linear.x, msg.angular.z = command
-        try:
-            self.pub.publish(msg)
-        except rospy.ROSException:
-            pass
+        """Publish command; once a stop signal came, a stop. The check and the send are one
+        step, so a command forwarded as the signal comes cannot follow the hook's stop."""
+        with self._send_lock:
+            if ros_node.stop_requested():
+                command = STOP
+            msg = Twist()
+            msg.linear.x, msg.angular.z = command
+            try:
+                self.pub.publish(msg)
+            except rospy.ROSException:
+                pass
 
     def on_command(self, msg):
         command, why = self.guard.on_command(rospy.get_time(), msg.linear.x, msg.angular.z)
@@ -67,7 +75,7 @@ class GuardNode(object):
 
     def spin(self):
         rate = rospy.Rate(self.params.rate_hz)
-        while not rospy.is_shutdown():
+        while not ros_node.is_shutdown():
             if self.guard.on_tick(rospy.get_time()) is not None:
                 rospy.logwarn('cmd_guard: no command for %.2f s: robot stopped'
                               % self.params.timeout_s)

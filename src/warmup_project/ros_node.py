@@ -15,11 +15,27 @@ with a 0.5 s timeout and loops while rospy is not shut down. rospy's shutdown wa
 thread goes back to sleep for another 0.5 s, and signal_shutdown then waits for it to end.
 The hook added here wakes it again once the flag is up: it sees the shutdown and ends at
 once. (What is left: rospy's fixed 0.1 s pause at the end of signal_shutdown.)
+
+Signals. rospy's own SIGINT/SIGTERM handler runs the shutdown hooks inside the signal
+handler, that is on the main thread, in the middle of whatever the main thread was doing.
+A hook that publishes (every node's zero Twist) or preempts the state machine then waits
+for a lock the interrupted code holds: rospy's queued connection's, or SMACH's transition
+lock. The node hangs until it is killed, the robot on its last command (seen once in CI:
+SIGINT 3 ms after the fsm entered DRIVE_SQUARE). So init_node replaces that handler: a
+signal only raises a flag (stop_requested(), which RosIO.is_shutdown() reads, so every
+loop ends at its next turn and stops the robot itself, with ROS still up), and a thread
+started for the purpose then calls rospy.signal_shutdown (once the loop has returned, or
+after SHUTDOWN_GRACE_WALL_S), whose hooks wait for those locks like any other thread.
+Loops check is_shutdown() here, or RosIO's; spin() replaces rospy.spin(). A second Ctrl-C
+raises KeyboardInterrupt, for a node that will not end.
 """
+import signal
 import sys
+import threading
 
 import rospy
 import rospy.core
+import rospy.rostime
 from rospy.impl.registration import RegManager, get_registration_listeners
 
 from warmup_project.params import ParamError
@@ -43,12 +59,83 @@ def _wake(managers):
     return hook
 
 
+def _wake_sleepers(_reason):
+    """A thread in rospy.sleep on sim time wakes on each /clock message, or after 0.5 s: once
+    the shutdown has closed /clock, wake it now to see the shutdown."""
+    cond = rospy.rostime.get_rostime_cond()
+    with cond:
+        cond.notify_all()
+
+
+SHUTDOWN_GRACE_WALL_S = 2.0     # how long a node's loop has to end before rospy shuts down
+SHUTDOWN_JOIN_WALL_S = 5.0      # how long a node's end waits for rospy's hooks to finish
+SPIN_POLL_WALL_S = 0.05
+STOP_SIGNALS = (signal.SIGINT, signal.SIGTERM)
+_stop = threading.Event()       # a stop signal came
+_loop_done = threading.Event()  # the node's loop has returned
+_signals = []                   # which, for rospy's shutdown reason
+_shutdown_thread = []           # the thread that shuts rospy down once a signal came
+
+
+def stop_requested():
+    """True from the moment SIGINT or SIGTERM arrived (before rospy is shut down)."""
+    return _stop.is_set()
+
+
+def is_shutdown():
+    """What a node's loop checks: a stop signal came, or rospy is shut down."""
+    return _stop.is_set() or rospy.is_shutdown()
+
+
+def spin():
+    """rospy.spin() that also ends on a stop signal."""
+    while not is_shutdown():
+        rospy.rostime.wallsleep(SPIN_POLL_WALL_S)
+
+
+def _on_signal(signum, _frame):
+    # runs on the main thread, between two of its bytecodes: take no lock it may hold
+    if _stop.is_set():
+        if signum == signal.SIGINT:
+            raise KeyboardInterrupt
+        return
+    _signals.append(signum)
+    _stop.set()
+
+
+def _shut_down_once_signalled():
+    _stop.wait()
+    # the loop ends first, with ROS still up, so that its own last words (a zero Twist, the
+    # machine's outcome) go out: rospy closes every topic before it raises its shutdown flag,
+    # and a publish in between fails
+    _loop_done.wait(SHUTDOWN_GRACE_WALL_S)
+    rospy.signal_shutdown('signal-%d' % _signals[0])
+
+
+def _take_signals():
+    """Signals raise the flag; a thread of ours shuts rospy down (module docstring)."""
+    thread = threading.Thread(target=_shut_down_once_signalled, name='signal_shutdown',
+                              daemon=True)
+    thread.start()
+    _shutdown_thread.append(thread)
+    for signum in STOP_SIGNALS:
+        signal.signal(signum, _on_signal)
+
+
 def init_node(name, **kwargs):
-    """rospy.init_node(name, **kwargs), then the prompt-shutdown hook (module docstring)."""
+    """rospy.init_node(name, **kwargs), then the prompt-shutdown hook (module docstring).
+
+    Unless disable_signals is given (a node handling its own), a stop signal is taken as
+    the module docstring says."""
+    own_signals = 'disable_signals' not in kwargs
+    kwargs.setdefault('disable_signals', True)
     rospy.init_node(name, **kwargs)
+    if own_signals:
+        _take_signals()
     managers = _registration_managers()
     if managers:
         rospy.core.add_shutdown_hook(_wake(managers))
+    rospy.core.add_shutdown_hook(_wake_sleepers)
 
 
 def run_node(name, build, refused=(ParamError, WorldError), **init_kwargs):
@@ -60,4 +147,10 @@ def run_node(name, build, refused=(ParamError, WorldError), **init_kwargs):
     except refused as err:
         rospy.logfatal('%s: %s' % (name, err))
         sys.exit(EXIT_REFUSED)
-    return loop()
+    try:
+        return loop()
+    finally:
+        _loop_done.set()
+        if stop_requested():    # let rospy's hooks (the zero Twists) finish before the exit
+            for thread in _shutdown_thread:
+                thread.join(SHUTDOWN_JOIN_WALL_S)

@@ -163,7 +163,7 @@ class ScoreNode(object):
         return TriggerResponse(success=True, message=self.figures_json())
 
     def spin(self):
-        while not rospy.is_shutdown():
+        while not ros_node.is_shutdown():
             self.pub.publish(String(data=self.figures_json()))
             try:
                 rospy.sleep(self.params.period_s)

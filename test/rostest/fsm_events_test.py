@@ -32,6 +32,7 @@ STANDOFF = ('found 2026-12-15 with the new contact model: the person who walks i
 STOP_WITHIN_SIM_S = 0.5
 PRESSED = [1, 0, 1, 0]          # sim/press_bump: both front switches (a contact closes one side)
 PRESS_SEEN_WALL_S = 10.0
+KEEP_AWAY_SIM_S = 2.0           # the person walks 0.5 m of the 1.6 m to the robot between resets
 TMUX_WAIT_S = 30.0
 
 
@@ -125,6 +126,23 @@ class FsmEventsTest(unittest.TestCase):
             m.interrupt()
             m.kill()
 
+    def follow_with_the_person_away(self, timeout_wall_s=60):
+        """Wait for the machine to follow, with the sim reset every KEEP_AWAY_SIM_S: the
+        person walks into the robot about 6.5 s after a reset (fsm_contact.yaml), and a
+        machine slow to start (seconds of wall time on a loaded machine) must not find them
+        there: their contact, not the press, would start the square."""
+        deadline = time.time() + timeout_wall_s
+        reset_at = None
+        while self.state() != 'PERSON_FOLLOW':
+            now = rospy.get_time()
+            if reset_at is None or now < reset_at or now - reset_at > KEEP_AWAY_SIM_S:
+                simtest.reset_sim()
+                reset_at = rospy.get_time()
+            if time.time() > deadline:
+                raise AssertionError('timed out after %.0f s (wall) waiting for fsm state '
+                                     'PERSON_FOLLOW' % timeout_wall_s)
+            time.sleep(simtest.POLL_WALL_S)
+
     def press_starts_the_square(self, name, press):
         """Start a machine, press the bumper with press(), and see the square begin on a
         both-front-switches press (not the world's contact, which closes one side)."""
@@ -133,12 +151,18 @@ class FsmEventsTest(unittest.TestCase):
         self.bumps.clear()
         m = Machine(name, status_period_s=0)
         try:
-            self.wait_state('PERSON_FOLLOW')
+            self.follow_with_the_person_away()
+            self.bumps.clear()
             simtest.reset_sim()         # the person back at the start, 2 m away
             press()
             self.wait_state('DRIVE_SQUARE', PRESS_SEEN_WALL_S)
-            pressed = [list(msg.data) for _, msg in self.bumps.snapshot() if any(msg.data)]
-            self.assertIn(PRESSED, pressed)
+
+            def presses():
+                return [list(msg.data) for _, msg in self.bumps.snapshot() if any(msg.data)]
+            # the bump topic reaches this test and the machine separately: wait for it here
+            simtest.wait_until(lambda: presses(), PRESS_SEEN_WALL_S, 'the press on /bump')
+            self.assertEqual(presses()[0], PRESSED, 'the square began on something else '
+                             'than the press: %s' % presses())
         finally:
             m.interrupt()
             m.kill()

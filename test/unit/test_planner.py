@@ -186,6 +186,38 @@ def test_the_keeper_drops_a_blocked_path_even_for_a_dearer_one():
     assert keeper.choose(None, cost, to_cell, (0.0, 0.0)) is None  # blocked and no other way
 
 
+def margin_costs(occupied, margin_m):
+    return cost_grid(occupancy.distance_transform(occupied) * RES_M,
+                     neato.ROBOT_RADIUS_M + margin_m)
+
+
+def test_a_tight_way_being_driven_is_kept_against_a_long_way_round_not_a_short_one():
+    # two posts 4 cells either side of the straight path: free with 0.02 m to spare, not 0.07
+    occ = np.zeros((N, N), dtype=bool)
+    for y_m in (0.22, -0.18):
+        occ[tuple(to_cell((1.0, y_m)))] = True
+    safe, tight = margin_costs(occ, 0.07), margin_costs(occ, 0.02)
+    assert planner.blocked(safe, to_cell, STRAIGHT)
+    assert not planner.blocked(tight, to_cell, STRAIGHT)
+    # from (0.8, 0), the straight way costs 2.2 by the tight grid (beside the posts), the ways
+    # round 1.6 and 1.75 times that by the safe one
+    short_way = polyline((0.8, 0.0), (0.75, 0.5), (1.3, 0.5), (2.0, 0.0))
+    long_way = polyline((0.8, 0.0), (0.8, 1.0), (1.8, 1.0), (2.0, 0.0))
+    keeper = PathKeeper(detour_factor=1.7)
+    keeper.choose(STRAIGHT, tight, to_cell, (0.0, 0.0))
+    kept = keeper.choose(long_way, safe, to_cell, (0.8, 0.0), tight_cost=tight)
+    assert np.array_equal(kept[-1], (2, 0)) and np.abs(kept[:, 1]).max() < RES_M
+    assert np.array_equal(keeper.choose(short_way, safe, to_cell, (0.8, 0.0),
+                                        tight_cost=tight), short_way)
+    # a way the tight margin shuts as well is dropped for any other
+    keeper = PathKeeper()
+    keeper.choose(STRAIGHT, tight, to_cell, (0.0, 0.0))
+    occ[tuple(to_cell((1.5, 0.0)))] = True
+    shut = margin_costs(occ, 0.02)
+    assert np.array_equal(keeper.choose(long_way, margin_costs(occ, 0.07), to_cell, (0.0, 0.0),
+                                        tight_cost=shut), long_way)
+
+
 def test_the_keeper_replans_when_the_robot_strays_or_the_goal_moves():
     keeper = PathKeeper()
     bent = polyline((0.0, 0.0), (1.0, 0.2), (2.0, 0.0))

@@ -33,7 +33,12 @@ body, inflated by a margin, never enters an occupied cell's inflation):
          spot just seen blocked, unless another way is clearly cheaper;
   keep   control.planner.PathKeeper: a new plan replaces the current path only when that one is
          blocked, left behind, leads elsewhere or costs clearly more; a failed plan keeps a current
-         path that is still free. A kept path that ends on the border within the keeper's
+         path that is still free. A current path that the plan's margin blocks but the tight one
+         lets through gives way only to a plan at most the keeper's detour_factor (1.5) times
+         as dear: a gap planned through at the safe margin reads a few millimetres narrower as
+         the robot comes near, and dropping the path there for the way round turned the robot
+         round in the gap, and often back (the obstacles world, seeds 3, 15 and 28 in lockstep,
+         1 run of 4 in ROS: 7 m of path, 0.3 m short at 60 s). A kept path that ends on the border within the keeper's
          same_goal_m of a goal now in the window goes on to the goal, once a plan has found
          the goal reachable (PathKeeper.extend_to).
 A failed plan (None from control.planner.plan: the goal enclosed, or in an obstacle's inflation)
@@ -140,14 +145,14 @@ class LocalPlanner(object):
         self.clipped = not grid.contains(goal_xy)
         margins = (self.safe_margin_m, 0.5 * (self.safe_margin_m + self.margin_m),
                    self.margin_m) if self.safe_margin_m > self.margin_m else (self.margin_m,)
-        for margin_m in margins:
-            cost = planner.cost_grid(distance_m, neato.ROBOT_RADIUS_M + margin_m,
-                                     clearance_weight=self.clearance_weight,
-                                     prefer_m=self.prefer_m)
+        for i, margin_m in enumerate(margins):
+            cost = self._cost(distance_m, margin_m)
             cells = self._plan(self._keep_to_the_way(cost), robot_pose, goal_xy)
             if cells is not None:
                 break
         self.margin_used_m = margin_m if cells is not None else None
+        # the path being driven is a tight way if only the tightest margin lets it through
+        tight_cost = self._cost(distance_m, margins[-1]) if i + 1 < len(margins) else None
         self.plans += 1
         candidate = None
         if cells is not None:
@@ -163,7 +168,7 @@ class LocalPlanner(object):
         self.planned = cells is not None
         # the keeper judges the current path by the margin that found this plan: a tight path is
         # dropped as blocked once a safe one exists, and kept while only a tight one does
-        path = self.keeper.choose(candidate, cost, grid.world_to_cell, robot_pose)
+        path = self.keeper.choose(candidate, cost, grid.world_to_cell, robot_pose, tight_cost)
         if self.planned and not self.clipped:
             # a path kept from when the goal was outside the window ends on a border cell a
             # few centimetres from it (the keeper keeps it when the ends are within its
@@ -173,6 +178,10 @@ class LocalPlanner(object):
             path = self.keeper.extend_to(goal_xy)
         self.path_xy, self._seen = path, seen      # together, for the control loop's thread
         return self.path_xy
+
+    def _cost(self, distance_m, margin_m):
+        return planner.cost_grid(distance_m, neato.ROBOT_RADIUS_M + margin_m,
+                                 clearance_weight=self.clearance_weight, prefer_m=self.prefer_m)
 
     def _keep_to_the_way(self, cost):
         """The cost grid with every passable cell more than CORRIDOR_M from the current path

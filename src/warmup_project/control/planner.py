@@ -39,7 +39,9 @@ no bounds checks.
 current one is blocked (a point past its start is impassable now), the robot has strayed more
 than rejoin_m (default 0.3 m) from it, the goal has moved (ends over same_goal_m, 0.1 m, apart),
 or the new one is cheaper by switch_factor (default 25 %). Otherwise the robot would swap ways
-round an obstacle whenever the noise in a scan made the other one a little cheaper.
+round an obstacle whenever the noise in a scan made the other one a little cheaper. A current
+path blocked only by the plan's margin, not by the tightest (given as tight_cost), is kept
+unless the new one costs at most detour_factor (1.5) times as much.
 """
 import heapq
 import math
@@ -57,6 +59,7 @@ INFLATED_COST = 1000.0          # the inflated ring: impassable, except to leave
 CLEARANCE_WEIGHT = 3.0
 PREFER_M = 0.6
 SWITCH_FACTOR = 0.25
+DETOUR_FACTOR = 1.5             # a tight way being driven gives way to a wider one this dear
 REJOIN_M = 0.3
 SAME_GOAL_M = 0.1
 SQRT2 = math.sqrt(2.0)
@@ -236,8 +239,10 @@ class PathKeeper(object):
     The current path is kept from its point nearest the robot on; see the module docstring for
     when a candidate (the new plan, or None when there is none) replaces it."""
 
-    def __init__(self, switch_factor=SWITCH_FACTOR, rejoin_m=REJOIN_M, same_goal_m=SAME_GOAL_M):
+    def __init__(self, switch_factor=SWITCH_FACTOR, rejoin_m=REJOIN_M, same_goal_m=SAME_GOAL_M,
+                 detour_factor=DETOUR_FACTOR):
         self.switch_factor = switch_factor
+        self.detour_factor = detour_factor
         self.rejoin_m = rejoin_m
         self.same_goal_m = same_goal_m
         self.path_xy = None
@@ -245,16 +250,23 @@ class PathKeeper(object):
     def reset(self):
         self.path_xy = None
 
-    def choose(self, candidate_xy, cost, to_cell, robot_xy):
+    def choose(self, candidate_xy, cost, to_cell, robot_xy, tight_cost=None):
+        """tight_cost: the cost grid of the tightest margin (LocalPlanner's), when the plan's
+        was wider: a current path blocked by the plan's margin but free by that one is a tight
+        way; it gives way to the candidate only if that costs at most detour_factor times as
+        much, else the robot stays on it rather than turn round for a long way round."""
         robot = np.asarray(robot_xy[:2], dtype=float)
         new = None if candidate_xy is None else np.asarray(candidate_xy, float).reshape(-1, 2)
         if self.path_xy is not None:
             gaps = np.hypot(*(self.path_xy - robot).T)
             nearest = int(np.argmin(gaps))
             self.path_xy = self.path_xy[nearest:]
-            if gaps[nearest] > self.rejoin_m or blocked(cost, to_cell, self.path_xy):
+            if gaps[nearest] > self.rejoin_m or blocked(cost, to_cell, self.path_xy) and (
+                    tight_cost is None or blocked(tight_cost, to_cell, self.path_xy) or
+                    new is None or path_cost(cost, to_cell, new) <= self.detour_factor * (
+                        gaps[nearest] + path_cost(tight_cost, to_cell, self.path_xy))):
                 self.path_xy = None
-            elif new is not None:
+            elif new is not None and not blocked(cost, to_cell, self.path_xy):
                 moved = np.hypot(*(new[-1] - self.path_xy[-1])) > self.same_goal_m
                 old_cost = gaps[nearest] + path_cost(cost, to_cell, self.path_xy)
                 if moved or path_cost(cost, to_cell, new) < (1.0 - self.switch_factor) * old_cost:

@@ -30,6 +30,7 @@ Common params (each read once at construction, under `param_ns`, default '~'):
                               all-missing scan (a real room gives 65 to 155 returns of 361)
 """
 import math
+import threading
 
 import rospy
 from geometry_msgs.msg import Twist
@@ -91,6 +92,7 @@ class Controller(object):
         self._odom = OdomContinuity()
         self._history = PoseHistory()
         self.cmd_pub = self.io.publisher(cmd_topic, Twist)
+        self._cmd_lock = threading.RLock()      # publish() against the shutdown hook's stop()
         self.marker_pub = self.io.publisher(marker_topic or (self.NAME + '/markers'),
                                             MarkerArray)
         self._subs = []
@@ -279,22 +281,29 @@ class Controller(object):
         return outcome
 
     def publish(self, linear_mps, angular_radps):
-        """Send a command, clamped to the params' limits and the driver's wheel limit."""
+        """Send a command, clamped to the params' limits and the driver's wheel limit; once
+        the run is over (a shutdown has begun), a stop instead."""
         v, w = neato.clamp_twist(linear_mps, angular_radps, self.params.max_linear_mps,
                                  self.params.max_angular_radps)
         if not (math.isfinite(linear_mps) and math.isfinite(angular_radps)):
             rospy.logwarn_throttle(WARN_PERIOD_S, '%s: non-finite command (%r, %r) replaced '
                                    'by a stop' % (self.NAME, linear_mps, angular_radps))
-        cmd = Twist()
-        cmd.linear.x, cmd.angular.z = v, w
-        self.cmd_pub.publish(cmd)
+        # the check and the send are one step: the shutdown hook's stop (another thread)
+        # comes either before the check, and this becomes a stop, or after this command
+        with self._cmd_lock:
+            if self.io.is_shutdown():
+                v = w = 0.0
+            cmd = Twist()
+            cmd.linear.x, cmd.angular.z = v, w
+            self.cmd_pub.publish(cmd)
 
     def stop(self):
         """A zero Twist; safe to call during shutdown."""
-        try:
-            self.cmd_pub.publish(Twist())
-        except Exception:   # publishing after the node has shut down: nothing left to stop
-            pass
+        with self._cmd_lock:
+            try:
+                self.cmd_pub.publish(Twist())
+            except Exception:   # publishing after the node has shut down: nothing to stop
+                pass
 
     def close(self):
         """Unsubscribe (the state machine keeps controllers alive; tests build many)."""

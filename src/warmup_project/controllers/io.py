@@ -22,6 +22,7 @@ A subscription's handle has unregister().
 import rospy
 import tf2_ros
 
+from warmup_project import ros_node
 from warmup_project.geometry import yaw_from_quaternion
 
 TF_TIMEOUT_S = 0.05       # how long one TF look-up may wait
@@ -43,7 +44,8 @@ class RosIO(object):
         return rospy.Rate(hz)
 
     def is_shutdown(self):
-        return rospy.is_shutdown()
+        # a stop signal ends the loops at once, before rospy's own shutdown (ros_node)
+        return ros_node.is_shutdown()
 
     def on_shutdown(self, fn):
         rospy.on_shutdown(fn)

@@ -50,13 +50,13 @@ def run(params, stream):
     if not stream.isatty():
         rospy.loginfo('bump_key: standard input is not a terminal; use '
                       '`rosservice call /%s` to bump the robot' % SERVICE)
-        rospy.spin()
+        ros_node.spin()
         return
     saved = termios.tcgetattr(stream)
     try:
         tty.setcbreak(stream.fileno())
         rospy.loginfo(HINT)
-        while not rospy.is_shutdown():
+        while not ros_node.is_shutdown():
             ready, _, _ = select.select([stream], [], [], params.poll_s)
             if ready:
                 key = os.read(stream.fileno(), 1).decode('utf-8', 'replace')
