@@ -47,6 +47,7 @@
   <arg name="planner_safe_margin_m" default="0.07" doc="planner: ... and this where there is a way so wide, m"/>
   <arg name="lookahead_m" default="0.3" doc="planner: pure pursuit steers for the point of the path this far ahead, m"/>
   <arg name="arc_clearance_m" default="0.07" doc="planner: a pursuit command whose next 1.2 s of arc come nearer than this to the remembered scan points is steered (a few arcs beside it, control/arc_clearance.py) and slowed (0: never), m"/>
+  <arg name="near_memory_s" default="3.0" doc="planner: the arc guard also keeps the points within 0.4 m of the body this long, s (0: only the last ~memory_s): what the laser stops seeing up close, a wall end seen edge on or missed by its dropouts"/>
   <arg name="unreachable_s" default="3.0" doc="planner: no way to the goal for this long: stop, outcome 'unreachable', s"/>
   <arg name="scan_match" default="true" doc="planner: correct odometry by matching each scan to the grid (perception/scan_match.py); false: odometry alone"/>
   <arg name="give_up_s" default="60.0" doc="planner: not 0.3 m nearer the goal than ever before for this long: stop, outcome 'unreachable' (0: never), s"/>
@@ -100,6 +101,7 @@
     <param name="planner_safe_margin_m" value="$(arg planner_safe_margin_m)"/>
     <param name="lookahead_m" value="$(arg lookahead_m)"/>
     <param name="arc_clearance_m" value="$(arg arc_clearance_m)"/>
+    <param name="near_memory_s" value="$(arg near_memory_s)"/>
     <param name="unreachable_s" value="$(arg unreachable_s)"/>
     <param name="scan_match" value="$(arg scan_match)"/>
     <param name="give_up_s" value="$(arg give_up_s)"/>

@@ -5,11 +5,12 @@ import pytest
 import rospy
 from nav_msgs.msg import OccupancyGrid, Path
 
-from warmup_project import score
+from warmup_project import neato, score
 from warmup_project.controllers import obstacle_avoid
 from warmup_project.controllers.base import DONE, UNREACHABLE
 from warmup_project.controllers.obstacle_avoid import ObstacleAvoid, grid_message, path_message
 from warmup_project.evaluate.lockstep import Lockstep, LockstepIO, quiet_ros_logging
+from warmup_project.geometry import Pose2D
 from warmup_project.perception.occupancy import LocalGrid
 from warmup_project.world import load_world, world_from_dict
 
@@ -236,3 +237,25 @@ def test_a_planner_that_raises_ends_the_run_stopped_not_driving_on(monkeypatch):
     assert 'a planner bug' in controller._plan_error
     assert ended_s < 5.0
     assert runner.core.wheels_cmd == (0.0, 0.0)
+
+
+def test_the_arc_guard_keeps_what_it_saw_near_the_body_after_the_laser_stops_seeing_it():
+    # a wall end seen edge on, or in a run of dropped beams: seen in one scan, then not
+    runner = Lockstep(load_world('obstacles'), {'seed': 1}, duration_s=10.0)
+    controller = ObstacleAvoid(io=runner.io, overrides={'method': 'planner'})
+    here = Pose2D(0.0, 0.0, 0.0)
+    controller.pose = controller.scan_pose = here
+
+    def scan_at(t_s, *points):
+        controller.scan, controller.scan_time_s = neato.Scan(list(points), 361), t_s
+        runner.advance_to(t_s)
+        return controller.guarded_points(controller.points_now(t_s, controller.memory))
+
+    near, far, wall = (0.35, 0.1), (1.5, 0.0), (0.0, 1.0)
+    first = scan_at(0.0, near, far, wall)
+    assert len(first) >= 3
+    later = scan_at(2.0, wall)          # past ~memory_s: only the near point is still held
+    assert any(np.allclose(p, near) for p in later)
+    assert not any(np.allclose(p, far) for p in later)
+    gone = scan_at(3.5, wall)           # past ~near_memory_s
+    assert not any(np.allclose(p, near) for p in gone)

@@ -14,8 +14,8 @@ matched to the grid so far (perception/scan_match.py), and the odometry pose cor
 match is the one the grid, the plan, the pursuit and the goal's distance use: a long detour
 drifts odometry by 0.1 to 0.2 m, the grid remembers where things were. Pure pursuit
 (control/pursuit.py, ~lookahead_m) drives along the path, at up to ~cruise_mps; where the
-arc of its command comes within ~arc_clearance_m of the points of the last ~memory_s of scans,
-the command is steered and slowed (control/arc_clearance.py: the grid's cells put a path
+arc of its command comes within ~arc_clearance_m of the points of the last ~memory_s of scans
+(and those of the last ~near_memory_s near the body), the command is steered and slowed (control/arc_clearance.py: the grid's cells put a path
 between two table legs up to a few cm off the middle of the gap, the points do not). With no
 path at all the robot stands still. The grid, the match and the plan are the scan callback's
 work (on rospy's subscriber thread, once a scan, while run() runs), and step() on the control
@@ -110,6 +110,10 @@ TIGHT_CLEARANCE_M = 0.12
 TIGHT_LOOKAHEAD_M = 0.15
 TIGHT_SPEED_FRACTION = 0.6
 TIGHT_TURN_IN_PLACE_RAD = math.radians(25.0)
+NEAR_MEMORY_S = 3.0             # the arc guard keeps the points near the body this long...
+NEAR_M = 0.4                    # ...within this of it: the arc's reach (1.2 s at 0.3 m/s)
+NEAR_MEMORY_SCANS_PER_S = 6.0   # the Neato's laser gives 5 a second
+NEAR_KEEP_M = 0.4               # a scan's points this much farther off are kept too (it moves)
 NO_PATH, PURSUIT = 'no path', 'pursuit'
 
 
@@ -181,6 +185,10 @@ class ObstacleAvoid(Controller):
               '%g s of arc come nearer than this to the remembered scan points is steered (a '
               'few arcs beside it, control/arc_clearance.py) and slowed (0: never), m'
               % arc_clearance.HORIZON_S, low=0.0, high=0.3),
+        Param('near_memory_s', NEAR_MEMORY_S, 'planner: the arc guard also keeps the points '
+              'within %g m of the body this long, s (0: only the last ~memory_s): what the laser '
+              'stops seeing up close, a wall end seen edge on or missed by its dropouts'
+              % NEAR_M, low=0.0, high=10.0),
         Param('unreachable_s', UNREACHABLE_S, "planner: no way to the goal for this long: stop, "
               "outcome 'unreachable', s", low=0.5, high=60.0),
         Param('scan_match', True, 'planner: correct odometry by matching each scan to the '
@@ -214,7 +222,7 @@ class ObstacleAvoid(Controller):
         self.memory = ScanMemory(p.memory_s)
         self.give_up = GiveUpWatch(p.give_up_s, GIVE_UP_PROGRESS_M)
         self.local = self.pursuit = self.tight_pursuit = self.pursuing = self.matcher = None
-        self.arc_guard = None
+        self.arc_guard = self.near_memory = None
         self.grid_pub = self.path_pub = None
         if self.planner:
             self.local = LocalPlanner(p.planner_margin_m, p.planner_safe_margin_m)
@@ -229,6 +237,8 @@ class ObstacleAvoid(Controller):
             self.arc_guard = arc_clearance.ArcClearance(
                 neato.ROBOT_RADIUS_M, want_m=p.arc_clearance_m,
                 max_angular_radps=p.max_turn_radps) if p.arc_clearance_m > 0.0 else None
+            self.near_memory = ScanMemory(p.near_memory_s, max_scans=int(
+                math.ceil(p.near_memory_s * NEAR_MEMORY_SCANS_PER_S)) + 1)
             self.grid_pub = self.io.publisher(self.NAME + '/grid', OccupancyGrid)
             self.path_pub = self.io.publisher(self.NAME + '/path', Path)
         self.goal_odom = None
@@ -246,6 +256,8 @@ class ObstacleAvoid(Controller):
         self.give_up.reset()
         self.reflex.reset()
         self.memory.reset()
+        if self.near_memory is not None:
+            self.near_memory.reset()
         self._bump_latched = None
         self.forces = None
         self.mode = field_navigator.FIELD
@@ -448,8 +460,27 @@ class ObstacleAvoid(Controller):
         self.pursuing = self.tight_pursuit if tight else self.pursuit
         cmd = self.pursuing.compute(path, pose)
         if self.arc_guard is not None:
-            cmd = self.arc_guard.compute(points, *cmd)
+            cmd = self.arc_guard.compute(self.guarded_points(points), *cmd)
         return cmd
+
+    def guarded_points(self, points):
+        """What the arc guard steers off: points (the last ~memory_s of scans), and the points
+        of the last ~near_memory_s that are within NEAR_M of the body. Up close the laser
+        stops seeing what it saw from further off: a thin wall's end edge on (few or no
+        returns at that incidence), a table leg in a run of dropped beams. In a cluttered
+        scene (the evaluator's clutter_129 of seed 3) a door's jamb was in one scan, out of
+        the memory a second later, and the guard, seeing open space, drove the body to
+        0.011 m of it."""
+        if self.near_memory is None or self.near_memory.window_s <= 0.0:
+            return points
+        xy = self.scan.xy       # what is near now or soon: the rest would only cost time
+        soon = np.hypot(xy[:, 0], xy[:, 1]) <= neato.ROBOT_RADIUS_M + NEAR_M + NEAR_KEEP_M
+        self.near_memory.add(self.scan_time_s, self.seen_from(), xy[soon])
+        older = self.near_memory.points(self.io.now_s(), self.pose)
+        if not len(older):
+            return points
+        near = np.hypot(older[:, 0], older[:, 1]) <= neato.ROBOT_RADIUS_M + NEAR_M
+        return np.vstack((np.asarray(points, dtype=float).reshape(-1, 2), older[near]))
 
     def publish_plan(self, now_s):
         """The path at every plan and the grid at most every GRID_PERIOD_S, for rviz."""
