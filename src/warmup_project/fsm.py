@@ -146,7 +146,8 @@ class WarmupMachine(object):
             self.io.timer(self.params.status_period_s,
                           lambda: rospy.loginfo('fsm: ' + self.status_line()))
         self.io.on_shutdown(self.on_shutdown)
-        outcome = self.machine.execute()
+        # None when the machine ended between two states (a stop signal as one ended)
+        outcome = self.machine.execute() or PREEMPTED
         self.follow.stop()
         self.square.stop()
         self.state = outcome.upper()

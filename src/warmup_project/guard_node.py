@@ -43,10 +43,10 @@ class GuardNode(object):
         rospy.on_shutdown(lambda: self.send(STOP))
 
     def send(self, command):
-        """Publish command; once a stop signal came, a stop. The check and the send are one
+        """Publish command; once a stop signal came (or the shutdown began), a stop. The check and the send are one
         step, so a command forwarded as the signal comes cannot follow the hook's stop."""
         with self._send_lock:
-            if ros_node.stop_requested():
+            if ros_node.is_shutdown():
                 command = STOP
             msg = Twist()
             msg.linear.x, msg.angular.z = command

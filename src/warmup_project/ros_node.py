@@ -24,14 +24,17 @@ lock. The node hangs until it is killed, the robot on its last command (seen onc
 SIGINT 3 ms after the fsm entered DRIVE_SQUARE). So init_node replaces that handler: a
 signal only raises a flag (stop_requested(), which RosIO.is_shutdown() reads, so every
 loop ends at its next turn and stops the robot itself, with ROS still up), and a thread
-started for the purpose then calls rospy.signal_shutdown (once the loop has returned, or
-after SHUTDOWN_GRACE_WALL_S), whose hooks wait for those locks like any other thread.
-Loops check is_shutdown() here, or RosIO's; spin() replaces rospy.spin(). A second Ctrl-C
-raises KeyboardInterrupt, for a node that will not end.
+started for the purpose then calls rospy.signal_shutdown (once the loop has returned, after
+SHUTDOWN_GRACE_WALL_S, or as soon as sim time stands still: a loop asleep on a simulator's
+clock that has stopped cannot end), whose hooks wait for those locks like any other thread.
+Loops check is_shutdown() here, or RosIO's; spin() replaces rospy.spin(). The first shutdown
+hook raises a flag they read too, for a shutdown that is not a signal (`rosnode kill`). Ctrl-C
+again, once the grace is over, raises KeyboardInterrupt, for a node that will not end.
 """
 import signal
 import sys
 import threading
+import time
 
 import rospy
 import rospy.core
@@ -68,12 +71,15 @@ def _wake_sleepers(_reason):
 
 
 SHUTDOWN_GRACE_WALL_S = 2.0     # how long a node's loop has to end before rospy shuts down
+CLOCK_STALL_WALL_S = 0.3        # ...unless sim time stood still this long (the sim has gone)
+SHUTDOWN_POLL_WALL_S = 0.05
 SHUTDOWN_JOIN_WALL_S = 5.0      # how long a node's end waits for rospy's hooks to finish
 SPIN_POLL_WALL_S = 0.05
 STOP_SIGNALS = (signal.SIGINT, signal.SIGTERM)
 _stop = threading.Event()       # a stop signal came
+_ending = threading.Event()     # rospy's shutdown has begun, however it was asked for
 _loop_done = threading.Event()  # the node's loop has returned
-_signals = []                   # which, for rospy's shutdown reason
+_signals = []                   # (signal number, wall time) of the first stop signal
 _shutdown_thread = []           # the thread that shuts rospy down once a signal came
 
 
@@ -83,8 +89,9 @@ def stop_requested():
 
 
 def is_shutdown():
-    """What a node's loop checks: a stop signal came, or rospy is shut down."""
-    return _stop.is_set() or rospy.is_shutdown()
+    """What a node's loop checks: a stop signal came, or rospy's shutdown has begun (a signal,
+    `rosnode kill`, a node of the same name, the node's own end)."""
+    return _stop.is_set() or _ending.is_set() or rospy.is_shutdown()
 
 
 def spin():
@@ -96,20 +103,36 @@ def spin():
 def _on_signal(signum, _frame):
     # runs on the main thread, between two of its bytecodes: take no lock it may hold
     if _stop.is_set():
-        if signum == signal.SIGINT:
+        # Ctrl-C again, once the node has had its time to end: it will not
+        if signum == signal.SIGINT and time.time() - _signals[0][1] > SHUTDOWN_GRACE_WALL_S:
             raise KeyboardInterrupt
         return
-    _signals.append(signum)
+    _signals.append((signum, time.time()))
     _stop.set()
+
+
+def _sim_time_s():
+    """ROS time on a simulated clock, or None (the wall clock, or rospy not initialised)."""
+    try:
+        return None if rospy.rostime.is_wallclock() else rospy.get_time()
+    except rospy.ROSException:
+        return None
 
 
 def _shut_down_once_signalled():
     _stop.wait()
     # the loop ends first, with ROS still up, so that its own last words (a zero Twist, the
     # machine's outcome) go out: rospy closes every topic before it raises its shutdown flag,
-    # and a publish in between fails
-    _loop_done.wait(SHUTDOWN_GRACE_WALL_S)
-    rospy.signal_shutdown('signal-%d' % _signals[0])
+    # and a publish in between fails. A loop asleep on sim time cannot end once the
+    # simulator has stopped its clock (roslaunch stops every node at once): then at once.
+    deadline = time.time() + SHUTDOWN_GRACE_WALL_S
+    sim_s, since = _sim_time_s(), time.time()
+    while not _loop_done.wait(SHUTDOWN_POLL_WALL_S) and time.time() < deadline:
+        if _sim_time_s() != sim_s:
+            sim_s, since = _sim_time_s(), time.time()
+        elif sim_s is not None and time.time() - since > CLOCK_STALL_WALL_S:
+            break
+    rospy.signal_shutdown('signal-%d' % _signals[0][0])
 
 
 def _take_signals():
@@ -130,6 +153,9 @@ def init_node(name, **kwargs):
     own_signals = 'disable_signals' not in kwargs
     kwargs.setdefault('disable_signals', True)
     rospy.init_node(name, **kwargs)
+    # the first of the shutdown hooks: from here on the loops and the command publishers
+    # send stops (the others, the controllers' zero Twists, come after it)
+    rospy.on_shutdown(_ending.set)
     if own_signals:
         _take_signals()
     managers = _registration_managers()

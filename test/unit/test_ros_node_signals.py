@@ -42,7 +42,8 @@ SECOND_CTRL_C_INTERRUPTS = r'''
 import os, signal, time
 from warmup_project import ros_node
 
-ros_node._stop.set()            # a first signal came, and the node is still running
+ros_node._signals.append((signal.SIGINT, time.time() - 10.0))
+ros_node._stop.set()            # a first signal came 10 s ago, and the node is still running
 try:
     os.kill(os.getpid(), signal.SIGINT)
     time.sleep(1.0)
@@ -69,7 +70,7 @@ def test_a_shutdown_hook_waits_for_the_main_threads_lock_instead_of_deadlocking(
     assert out.returncode == 0 and out.stdout.strip().endswith('ok'), out.stdout
 
 
-def test_a_second_ctrl_c_interrupts_a_node_that_does_not_end():
+def test_ctrl_c_again_interrupts_a_node_that_did_not_end():
     pytest.importorskip('rospy')
     out = run_child(SECOND_CTRL_C_INTERRUPTS)
     assert out.returncode == 0 and out.stdout.strip().endswith('ok'), out.stdout

@@ -473,9 +473,13 @@ class ObstacleAvoid(Controller):
         0.011 m of it."""
         if self.near_memory is None or self.near_memory.window_s <= 0.0:
             return points
+        # the stamp and its pose before the points: on_scan (another thread) stores the
+        # points first, so these may be a scan newer than the stamp (added again under its
+        # own), never older points under a newer stamp and pose
+        stamp_s, seen_from = self.scan_time_s, self.seen_from()
         xy = self.scan.xy       # what is near now or soon: the rest would only cost time
         soon = np.hypot(xy[:, 0], xy[:, 1]) <= neato.ROBOT_RADIUS_M + NEAR_M + NEAR_KEEP_M
-        self.near_memory.add(self.scan_time_s, self.seen_from(), xy[soon])
+        self.near_memory.add(stamp_s, seen_from, xy[soon])
         older = self.near_memory.points(self.io.now_s(), self.pose)
         if not len(older):
             return points
