@@ -38,9 +38,9 @@ body, inflated by a margin, never enters an occupied cell's inflation):
          as dear: a gap planned through at the safe margin reads a few millimetres narrower as
          the robot comes near, and dropping the path there for the way round turned the robot
          round in the gap, and often back (the obstacles world, seeds 3, 15 and 28 in lockstep,
-         1 run of 4 in ROS: 7 m of path, 0.3 m short at 60 s). A kept path that ends on the border within the keeper's
-         same_goal_m of a goal now in the window goes on to the goal, once a plan has found
-         the goal reachable (PathKeeper.extend_to).
+         1 run of 4 in ROS: 7 m of path, 0.3 m short at 60 s). A kept path that ends on the
+         border within the keeper's same_goal_m of a goal now in the window goes on to the
+         goal, once a plan has found the goal reachable (PathKeeper.extend_to).
 A failed plan (None from control.planner.plan: the goal enclosed, or in an obstacle's inflation)
 starts, or extends, a run of failures; `no_path_s` is its length in time, from the first failed
 plan to now, and a successful plan ends it. The caller gives up after some seconds of it: one

@@ -15,7 +15,8 @@ match is the one the grid, the plan, the pursuit and the goal's distance use: a 
 drifts odometry by 0.1 to 0.2 m, the grid remembers where things were. Pure pursuit
 (control/pursuit.py, ~lookahead_m) drives along the path, at up to ~cruise_mps; where the
 arc of its command comes within ~arc_clearance_m of the points of the last ~memory_s of scans
-(and those of the last ~near_memory_s near the body), the command is steered and slowed (control/arc_clearance.py: the grid's cells put a path
+(and those of the last ~near_memory_s near the body), the command is steered and slowed
+(control/arc_clearance.py: the grid's cells put a path
 between two table legs up to a few cm off the middle of the gap, the points do not). With no
 path at all the robot stands still. The grid, the match and the plan are the scan callback's
 work (on rospy's subscriber thread, once a scan, while run() runs), and step() on the control
