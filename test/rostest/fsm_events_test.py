@@ -26,9 +26,6 @@ import simtest  # noqa: E402
 STILL_MPS = 0.01
 MOVING_MPS = 0.05
 CRAWLING_MPS = 0.02         # DriveSquare crawls at 0.05 m/s with something beside its body
-STANDOFF = ('found 2026-12-15 with the new contact model: the person who walks into the '
-            "robot's left closes the front-left switch too, so cmd_guard refuses forward motion, "
-            'and the person waits for the robot to move away: neither moves (2 runs of the last 4)')
 STOP_WITHIN_SIM_S = 0.5
 PRESSED = [1, 0, 1, 0]          # sim/press_bump: both front switches (a contact closes one side)
 PRESS_SEEN_WALL_S = 10.0
@@ -117,11 +114,9 @@ class FsmEventsTest(unittest.TestCase):
             self.assertTrue(pressed, 'DRIVE_SQUARE without a bump switch closing')
             self.assertTrue(any(d[1] or d[0] for d in pressed),
                             'the person came from the left: a left switch should close')
-            try:
-                simtest.wait_until(lambda: self.speed() > CRAWLING_MPS, 30,
-                                   'the square to start')
-            except AssertionError as err:
-                simtest.known_failure(self, str(err), STANDOFF)
+            # the person stays against the robot's side: the square's first side leads away
+            # from them (unit test: test_fsm_contact.py)
+            simtest.wait_until(lambda: self.speed() > CRAWLING_MPS, 30, 'the square to start')
         finally:
             m.interrupt()
             m.kill()

@@ -137,3 +137,21 @@ def test_beside_points_given_apart_judge_the_crawl_and_all_points_the_way_ahead(
     assert v == pytest.approx(0.05)
     assert ClearanceLimit(R).compute(np.array([(0.3, 0.0)]), MAX,
                                      beside_xy=np.zeros((0, 2))) == (0.0, True)
+
+
+def test_a_leg_against_the_side_does_not_hold_the_robot_but_one_ahead_does():
+    # a person's leg (radius 0.06 m) pressed against the left of a 0.165 m body, its centre
+    # 2.5 cm behind the wheels' axis: its near face reaches a little ahead of the axis, and
+    # driving on only draws away from it (the state machine's square stood still for good)
+    body = 0.165
+    leg = np.array([(-0.025 + 0.06 * math.cos(a), 0.22 + 0.06 * math.sin(a))
+                    for a in np.linspace(-math.pi, 0.0, 13)])
+    v, blocked = ClearanceLimit(body).compute(leg, MAX)
+    assert not blocked and v > 0.0
+    # the same leg 0.1 m further ahead, where driving on runs into it: blocked
+    v, blocked = ClearanceLimit(body).compute(leg + (0.1, 0.0), MAX)
+    assert blocked and v == 0.0
+    # a wall along the side within the sweep's margin still holds it, as before
+    wall = [(x, 0.18) for x in np.arange(-0.2, 0.5, 0.02)]
+    assert ClearanceLimit(body).compute(np.array(wall), MAX)[1]
+    assert ClearanceLimit(body, graze_m=0.0).compute(leg, MAX)[1]    # without the rule: held

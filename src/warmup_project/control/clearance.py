@@ -42,6 +42,10 @@ from warmup_project.geometry import clamp
 
 DEFAULT_STOP_AHEAD_M = 0.32       # from the centre: 0.15 m in front of the bumper
 DEFAULT_SWEEP_MARGIN_M = 0.03
+DEFAULT_GRAZE_M = 0.01            # a point beside the body that driving on brings less than
+                                  # this much nearer is not in the way (a person's leg against
+                                  # the body's side, a little ahead of the wheels, held a square
+                                  # from its first side: sweep_ahead_m)
 DEFAULT_SLOW_GAIN_PER_S = 1.0     # m/s of speed allowed per m of room beyond stop_ahead_m
 DEFAULT_SIDE_MARGIN_M = 0.10
 DEFAULT_SIDE_RAMP_M = 0.30
@@ -61,7 +65,8 @@ class ClearanceLimit(object):
     def __init__(self, body_radius_m, stop_ahead_m=DEFAULT_STOP_AHEAD_M,
                  sweep_margin_m=DEFAULT_SWEEP_MARGIN_M, slow_gain_per_s=DEFAULT_SLOW_GAIN_PER_S,
                  side_margin_m=DEFAULT_SIDE_MARGIN_M, side_ramp_m=DEFAULT_SIDE_RAMP_M,
-                 crawl_mps=DEFAULT_CRAWL_MPS, settled_beside_mps=SETTLED_BESIDE_MPS):
+                 crawl_mps=DEFAULT_CRAWL_MPS, settled_beside_mps=SETTLED_BESIDE_MPS,
+                 graze_m=DEFAULT_GRAZE_M):
         if side_ramp_m <= 0.0:
             raise ValueError('side_ramp_m must be > 0, got %r' % side_ramp_m)
         self.body_radius_m = body_radius_m
@@ -72,6 +77,7 @@ class ClearanceLimit(object):
         self.side_ramp_m = side_ramp_m
         self.crawl_mps = crawl_mps
         self.settled_beside_mps = settled_beside_mps
+        self.graze_m = graze_m
 
     def _gap_m(self, xy):
         """The gap from the body to the nearest of xy in front of its back (inf: none)."""
@@ -83,7 +89,7 @@ class ClearanceLimit(object):
     def compute(self, points_xy, max_linear_mps, remaining_m=math.inf, beside_xy=None):
         xy = np.asarray(points_xy, dtype=float).reshape(-1, 2)
         xy = xy[np.all(np.isfinite(xy), axis=1)]
-        ahead = sweep_ahead_m(xy, self.half_width_m)
+        ahead = sweep_ahead_m(xy, self.half_width_m, self.graze_m)
         if ahead - self.half_width_m > max(0.0, remaining_m):
             ahead = math.inf        # met only past the end of the run: the robot turns first
         if ahead < self.stop_ahead_m:
@@ -105,15 +111,19 @@ class ClearanceLimit(object):
         return max(0.0, limit), False
 
 
-def sweep_ahead_m(xy, radius_m):
+def sweep_ahead_m(xy, radius_m, graze_m=0.0):
     """How far ahead a disc of radius_m, driven straight along +x from the origin, meets the
     nearest of the points xy (base_link), told as the x at which a point dead ahead would be
     met: x - sqrt(radius^2 - y^2) + radius for a point with |y| <= radius_m, i.e. the
     centre's travel to the touch plus radius_m (below radius_m: the point is inside the disc
-    already). Points at x <= 0 and non-finite ones are not met; inf when none is."""
+    already). Points at x <= 0 and non-finite ones are not met; inf when none is. Nor is a
+    point that driving on brings less than graze_m nearer to the centre than it is now
+    (hypot(x, y) - |y| < graze_m): it lies beside the body, and driving on only grazes it."""
     xy = np.asarray(xy, dtype=float).reshape(-1, 2)
     xy = xy[np.all(np.isfinite(xy), axis=1)]
     ahead = xy[(xy[:, 0] > 0.0) & (np.abs(xy[:, 1]) <= radius_m)]
+    if graze_m > 0.0:
+        ahead = ahead[np.hypot(ahead[:, 0], ahead[:, 1]) - np.abs(ahead[:, 1]) >= graze_m]
     if not len(ahead):
         return math.inf
     return float(np.min(ahead[:, 0] - np.sqrt(radius_m ** 2 - ahead[:, 1] ** 2))) + radius_m
