@@ -25,6 +25,7 @@
   <arg name="angular_radps" default="2.0" doc="top turn rate, rad/s"/>
   <arg name="position_tolerance_m" default="0.005" doc="side end tolerance, m"/>
   <arg name="angle_tolerance_rad" default="0.01" doc="turn end tolerance, rad"/>
+  <arg name="fit_square" default="true" doc="plan the square where the laser sees room for it: of the four with a corner at the start and the same turns, the first free one (control/square_fit.py; false: always straight on)"/>
   <arg name="rate_hz" default="10.0" doc="control loop rate, Hz"/>
 
   <include if="$(arg sim)" file="$(find warmup_project)/launch/sim.launch">
@@ -57,6 +58,7 @@
     <param name="angular_radps" value="$(arg angular_radps)"/>
     <param name="position_tolerance_m" value="$(arg position_tolerance_m)"/>
     <param name="angle_tolerance_rad" value="$(arg angle_tolerance_rad)"/>
+    <param name="fit_square" value="$(arg fit_square)"/>
     <param name="rate_hz" value="$(arg rate_hz)"/>
   </node>
 

@@ -24,6 +24,7 @@
        doc="after a square the person may be anywhere: look for them within this bearing"/>
   <arg name="search_range_m" default="3.5" doc="and this range"/>
   <arg name="side_m" default="1.0" doc="side length, m"/>
+  <arg name="fit_square" default="true" doc="plan the square where the laser sees room for it: of the four with a corner at the start and the same turns, the first free one (control/square_fit.py; false: always straight on)"/>
   <arg name="status_period_s" default="1.0" doc="live status line period, s; 0 = never"/>
 
   <include if="$(arg sim)" file="$(find warmup_project)/launch/sim.launch">
@@ -52,6 +53,7 @@
     <param name="follow/window_bearing_rad" value="$(arg search_bearing_rad)"/>
     <param name="follow/window_range_m" value="$(arg search_range_m)"/>
     <param name="square/side_m" value="$(arg side_m)"/>
+    <param name="square/fit_square" value="$(arg fit_square)"/>
   </node>
 
   <!-- the bumper from the keyboard of this terminal (b or space); in rviz, the Publish Point

@@ -246,3 +246,20 @@ def test_a_wall_beside_the_first_side_does_not_make_the_square_crawl():
     assert result['success'], result['why']
     assert result['figures']['touches'] == 0
     assert result['figures']['square_time_s'] < 30.0     # 26 s; an open room's: 21 s
+
+
+@pytest.mark.parametrize('offset', [0.5 * math.pi, -0.5 * math.pi, math.pi])
+def test_a_square_planned_turned_turns_first_then_drives_the_square(offset):
+    start = (0.4, -0.3, 0.7)
+    seq = SquareSequencer(SquareConfig(turn='left'))
+    seq.plan(start, offset)
+    samples, states, _ = drive(seq, start)
+    assert states[0] == square.MOVE_TURN and states[-1] == square.STOP
+    # after the first turn: the square as driven from a start facing its first side
+    turned = next(i for i, row in enumerate(samples) if i and row[4] > 0.0) - 1
+    assert_square(figures_of(samples[turned:]))
+    first_corner = seq.corners[1]
+    assert math.atan2(first_corner[1] - start[1], first_corner[0] - start[0]) == \
+        pytest.approx(wrap_angle(start[2] + offset), abs=1e-9)
+    assert abs(wrap_angle(samples[-1][3] - start[2] - offset)) <= \
+        2 * seq.config.angle_tolerance_rad

@@ -2,9 +2,11 @@
 
     CALC_FORWARD -> MOVE_FORWARD -> CALC_TURN -> MOVE_TURN -> (next side) ... -> STOP
 
-The plan is fixed when the first pose arrives after reset(): corner k of the square
-and the heading of side k are computed once, in the odometry frame, from that start
-pose. A CALC state reads its target off the plan (the end of side k, or the heading
+The plan is fixed when the first pose arrives after reset(), or by plan(pose, offset) with
+the first side turned offset from the robot's heading (control/square_fit.py: where the
+square fits; the robot turns to it first, then drives the polygon as from a start facing
+its first side, and ends so): corner k of the square and the heading of side k are computed once, in
+the odometry frame, from that start pose. A CALC state reads its target off the plan (the end of side k, or the heading
 of side k+1), so errors do not add up from side to side as they do when each target
 is "the current pose plus one side". Improvements on the original, which stopped
 0.2 m and 8 degrees short and compared angles unwrapped:
@@ -91,9 +93,26 @@ class SquareSequencer(object):
     def reset(self):
         self.state = CALC_FORWARD
         self.side = 0               # the side being driven, or just driven and now turned from
+                                    # (-1: the turn to the first side, when it is turned)
         self.corners = None         # planned corners in odom, after the first step
         self.headings = None
+        self.offset_rad = 0.0       # the first side's heading from the start's
         self.target = None          # Target, set by the CALC states
+
+    def plan(self, pose, heading_offset_rad=0.0):
+        """Plan from pose (x, y, yaw) with the first side heading heading_offset_rad from
+        the robot's heading (control.square_fit): the robot turns to it first, then drives
+        the polygon as it would from a start facing its first side (and ends facing it).
+        step() plans with no offset when it is not called after reset()."""
+        x, y, yaw = float(pose[0]), float(pose[1]), wrap_angle(float(pose[2]))
+        self.offset_rad = wrap_angle(float(heading_offset_rad))
+        self.corners, self.headings = plan_polygon((x, y, yaw + self.offset_rad),
+                                                   self.config.side_m, self.config.sides,
+                                                   self.turn_sign)
+        if self.offset_rad != 0.0:
+            self.side = -1
+            self.target = Target('heading', x, y, self.headings[0])
+            self.state = MOVE_TURN
 
     @property
     def done(self):
@@ -111,8 +130,7 @@ class SquareSequencer(object):
             return self.state, 0.0, 0.0     # a pose that is no pose: stop, plan unchanged
         yaw = wrap_angle(yaw)
         if self.corners is None:
-            self.corners, self.headings = plan_polygon((x, y, yaw), self.config.side_m,
-                                                       self.config.sides, self.turn_sign)
+            self.plan((x, y, yaw))
         if self.state == CALC_FORWARD:
             ex, ey = self.corners[self.side + 1]
             self.target = Target('point', ex, ey, self.headings[self.side])

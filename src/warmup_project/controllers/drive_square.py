@@ -24,6 +24,12 @@ Params (~ private, or under the namespace given to the constructor):
                                after a pause this long: the way counts as clear again only
                                after 1 s with nothing ahead, so missing beams do not restart it
   memory_s (1.0)               the laser's points are remembered this long (in odom)
+  fit_square (true)            plan the square where the laser sees room for it: of the four
+                               squares with a corner at the start and the same turns, the
+                               first free one (control/square_fit.py): straight on, else first
+                               turned a quarter (its square still ahead), the other quarter, or
+                               half round (the robot turns to the first side, then drives the
+                               square as from there, and ends facing that side)
 The square runs on odometry alone; the laser, when it is there and fresh, only slows it
 down and pauses it (control/clearance.py: slower as something comes nearer ahead, a crawl
 with something right beside the body that is not background, a pause in front of it), judged
@@ -45,7 +51,7 @@ import math
 import rospy
 
 from warmup_project import markers, neato
-from warmup_project.control import square
+from warmup_project.control import square, square_fit
 from warmup_project.control.clearance import DEFAULT_STOP_AHEAD_M, ClearanceLimit
 from warmup_project.controllers.base import Controller, DONE, WARN_PERIOD_S, run_node
 from warmup_project.geometry import to_local, to_parent, to_parent_array, wrap_angle
@@ -99,6 +105,9 @@ class DriveSquare(Controller):
               low=0.1, high=600.0),
         Param('memory_s', 1.0, "the laser's points are remembered this long, s",
               low=0.0, high=10.0),
+        Param('fit_square', True, 'plan the square where the laser sees room for it: of the '
+              'four with a corner at the start and the same turns, the first free one '
+              '(control/square_fit.py; false: always straight on)'),
     )
 
     def __init__(self, param_ns='~', overrides=None, **kwargs):
@@ -165,8 +174,28 @@ class DriveSquare(Controller):
             return math.inf
         return max(0.0, to_local(self.pose, (t.x, t.y))[0])
 
+    def plan(self, now_s):
+        """Plan the square from here (once after reset()): turned to where it fits
+        (~fit_square), with a fresh scan; straight on without one."""
+        p = self.params
+        pose = (self.pose.x, self.pose.y, self.pose.yaw)
+        if not all(math.isfinite(v) for v in pose):
+            return                  # no plan from a pose that is no pose (the sequencer stops)
+        offset = 0.0
+        if p.fit_square and self.scan is not None and self.scan_time_s is not None and \
+                now_s - self.scan_time_s <= p.stale_s:
+            offset = square_fit.fit_offset(self.points_now(now_s, self.memory), p.side_m,
+                                           p.sides, square.TURN_SIGN[p.turn],
+                                           neato.ROBOT_RADIUS_M)
+            if offset != 0.0:
+                rospy.loginfo('%s: something in the way of the square straight on; its first '
+                              'side turned %.0f deg' % (self.NAME, math.degrees(offset)))
+        self.sequencer.plan(pose, offset)
+
     def step(self, now_s):
         self.judge_scan()
+        if self.sequencer.corners is None:
+            self.plan(now_s)
         self.state, linear, angular = self.sequencer.step(self.pose)
         if self.sequencer.done:
             return DONE
@@ -198,6 +227,8 @@ class DriveSquare(Controller):
             return 'done'
         if self.blocked_since_s is not None:
             return 'paused: something ahead'
+        if seq.side < 0:
+            return 'turning to the first side'
         return 'side %d of %d, %s' % (min(seq.side + 1, self.params.sides), self.params.sides,
                                       self.state)
 

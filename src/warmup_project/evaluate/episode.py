@@ -38,6 +38,7 @@ SQUARE_CLOSURE_M = 0.05
 WALL_BAND_FRACTION = 0.95
 PERSON_BAND_FRACTION = 0.90
 GOAL_M = 0.2
+SQUARE_DRIVEN_SHARE = 0.9       # fsm: a square's cycle counts when this much of it was driven
 TRACK_M = 0.3                   # fast walkers: an estimate this near the person is on them
 TRACK_REACH_M = 2.0             # ...judged while they are this near the robot (the follower's
                                 # window is 2 m deep: a walker who outruns it is out of reach)
@@ -310,9 +311,26 @@ def widest_clearance_m(scene, world):
     return None if widest is None else round(widest, 3)
 
 
+def _square_param(scene, name):
+    value = scene.params.get('square/' + name)
+    if value is None:
+        value = next(p.default for p in DriveSquare.PARAMS if p.name == name)
+    return float(value)
+
+
+def _driven_m(path, t0, t1):
+    """The length of the robot's true path (rec.path) between t0 and t1."""
+    xy = [(x, y) for t, x, y in path if t0 <= t <= t1]
+    return sum(math.hypot(b[0] - a[0], b[1] - a[1]) for a, b in zip(xy, xy[1:]))
+
+
 def _judge_fsm(scene, f, extra, runner, rec):
+    """Every press while following starts a square that is driven (at least
+    SQUARE_DRIVEN_SHARE of its perimeter: a square given up, blocked, is not a cycle), and
+    following again after it."""
     states = [(t, m.data) for t, m in runner.io.published.get('fsm/state', [])]
     presses = [float(e['at_s']) for e in scene.events if e.get('press_bump')]
+    perimeter_m = _square_param(scene, 'sides') * _square_param(scene, 'side_m')
     why, cycles = [], 0
     for t in presses:
         state_at = None
@@ -321,11 +339,17 @@ def _judge_fsm(scene, f, extra, runner, rec):
                 state_at = name
         if state_at != 'PERSON_FOLLOW':
             continue                      # pressed during a square: ignored by design
-        after = [name for ts, name in states if ts > t]
-        if after[:2] == ['DRIVE_SQUARE', 'PERSON_FOLLOW']:
-            cycles += 1
-        else:
-            why.append('press at %.1f s: then %s' % (t, ' -> '.join(after[:2]) or 'nothing'))
+        after = [(ts, name) for ts, name in states if ts > t]
+        if [name for _, name in after[:2]] != ['DRIVE_SQUARE', 'PERSON_FOLLOW']:
+            why.append('press at %.1f s: then %s' % (
+                t, ' -> '.join(name for _, name in after[:2]) or 'nothing'))
+            continue
+        driven = _driven_m(rec.path, after[0][0], after[1][0])
+        if driven < SQUARE_DRIVEN_SHARE * perimeter_m:
+            why.append('press at %.1f s: the square was given up after %.2f m of %.2f m'
+                       % (t, driven, perimeter_m))
+            continue
+        cycles += 1
     extra.update(cycles=cycles, transitions=len(states))
     return why
 
