@@ -116,7 +116,8 @@ class FsmEventsTest(unittest.TestCase):
                             'the person came from the left: a left switch should close')
             # the person stays against the robot's side: the square's first side leads away
             # from them (unit test: test_fsm_contact.py)
-            simtest.wait_until(lambda: self.speed() > CRAWLING_MPS, 30, 'the square to start')
+            simtest.wait_until(lambda: abs(self.truth.twist()[0]) > CRAWLING_MPS, 30,
+                               'the square to start driving')
         finally:
             m.interrupt()
             m.kill()

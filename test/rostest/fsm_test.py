@@ -181,8 +181,14 @@ class FsmTest(unittest.TestCase):
         rospy.loginfo('fsm_test: square closure %.3f m, corners %s deg, sides %s m'
                       % (fig['closure_error_m'], fig['corners_deg'], fig['sides_m']))
         self.assertLessEqual(fig['closure_error_m'], CLOSURE_M)
-        self.assertEqual(len(fig['corners_deg']), 4, fig)
-        for corner in fig['corners_deg']:
+        self.assertEqual(len(fig['sides_m']), 4, fig)
+        for side in fig['sides_m']:
+            self.assertAlmostEqual(side, SIDE_M, delta=CLOSURE_M)
+        # the corners between the sides (the square may be planned turned, ~fit_square: its
+        # first turn comes before its first side, and its last brings it back to the start's
+        # heading, half round or not at all)
+        self.assertGreaterEqual(len(fig['corners_deg']), 3, fig)
+        for corner in fig['corners_deg'][:3]:
             self.assertAlmostEqual(corner, 90.0, delta=CORNER_TOL_DEG)
 
         # 4. and follows again: finds the person, closes in, keeps the band

@@ -249,17 +249,30 @@ def test_a_wall_beside_the_first_side_does_not_make_the_square_crawl():
 
 
 @pytest.mark.parametrize('offset', [0.5 * math.pi, -0.5 * math.pi, math.pi])
-def test_a_square_planned_turned_turns_first_then_drives_the_square(offset):
+@pytest.mark.parametrize('turn', ['left', 'right'])
+def test_a_square_planned_turned_turns_first_and_ends_at_the_start_heading(offset, turn):
     start = (0.4, -0.3, 0.7)
-    seq = SquareSequencer(SquareConfig(turn='left'))
+    seq = SquareSequencer(SquareConfig(turn=turn))
     seq.plan(start, offset)
     samples, states, _ = drive(seq, start)
     assert states[0] == square.MOVE_TURN and states[-1] == square.STOP
-    # after the first turn: the square as driven from a start facing its first side
+    # after the first turn: four sides of the square, closed
     turned = next(i for i, row in enumerate(samples) if i and row[4] > 0.0) - 1
-    assert_square(figures_of(samples[turned:]))
+    fig = figures_of(samples[turned:])
+    assert fig['closure_error_m'] <= 0.02, fig
+    assert len(fig['sides_m']) == 4 and all(abs(s - 1.0) <= 0.02 for s in fig['sides_m']), fig
     first_corner = seq.corners[1]
     assert math.atan2(first_corner[1] - start[1], first_corner[0] - start[0]) == \
         pytest.approx(wrap_angle(start[2] + offset), abs=1e-9)
-    assert abs(wrap_angle(samples[-1][3] - start[2] - offset)) <= \
-        2 * seq.config.angle_tolerance_rad
+    assert abs(wrap_angle(samples[-1][3] - start[2])) <= 2 * seq.config.angle_tolerance_rad
+
+
+def test_a_plan_that_is_no_plan_changes_nothing():
+    seq = SquareSequencer()
+    seq.plan((float('nan'), 0.0, 0.0), 0.5)
+    seq.plan((0.0, 0.0, 0.0), float('nan'))
+    assert seq.corners is None
+    seq.plan((0.0, 0.0, 0.0), 0.5 * math.pi)
+    seq.plan((0.0, 0.0, 0.0), 0.0)           # planned again, straight on: no turn first
+    assert seq.side == 0 and seq.state == square.CALC_FORWARD
+    assert seq.step((0.0, 0.0, 0.0))[0] == square.MOVE_FORWARD

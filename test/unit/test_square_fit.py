@@ -37,11 +37,15 @@ def test_a_wall_on_the_left_gives_the_square_ahead_to_the_right():
     assert fit_offset(wall, 1.0, 4, -1.0, R) == 0.0
 
 
-def test_what_touches_the_start_does_not_count():
-    # the leg that pressed the bumper, against the front: no square avoids it, none is blamed
+def test_a_leg_against_the_front_puts_the_square_behind():
+    # the leg that pressed the bumper: the squares ahead run into it (first side or last)
     a = np.linspace(0.0, 2.0 * math.pi, 12, endpoint=False)
     leg = np.c_[R + 0.06 + 0.06 * np.cos(a), 0.06 * np.sin(a)]
-    assert fit_offset(leg, 1.0, 4, 1.0, R) == 0.0
+    offset = fit_offset(leg, 1.0, 4, 1.0, R)
+    assert offset == pytest.approx(HALF_PI)
+    assert np.all(polygon(1.0, 4, 1.0, offset)[:, 0] <= 1e-9)
+    # against the back: the squares behind run into it, the configured one ahead is free
+    assert fit_offset(leg * (-1.0, 1.0), 1.0, 4, 1.0, R) == 0.0
 
 
 def test_boxed_in_the_fewest_points_win():

@@ -89,7 +89,7 @@ class ClearanceLimit(object):
     def compute(self, points_xy, max_linear_mps, remaining_m=math.inf, beside_xy=None):
         xy = np.asarray(points_xy, dtype=float).reshape(-1, 2)
         xy = xy[np.all(np.isfinite(xy), axis=1)]
-        ahead = sweep_ahead_m(xy, self.half_width_m, self.graze_m)
+        ahead = sweep_ahead_m(xy, self.half_width_m, self.graze_m, self.body_radius_m)
         if ahead - self.half_width_m > max(0.0, remaining_m):
             ahead = math.inf        # met only past the end of the run: the robot turns first
         if ahead < self.stop_ahead_m:
@@ -111,19 +111,22 @@ class ClearanceLimit(object):
         return max(0.0, limit), False
 
 
-def sweep_ahead_m(xy, radius_m, graze_m=0.0):
+def sweep_ahead_m(xy, radius_m, graze_m=0.0, body_radius_m=None):
     """How far ahead a disc of radius_m, driven straight along +x from the origin, meets the
     nearest of the points xy (base_link), told as the x at which a point dead ahead would be
     met: x - sqrt(radius^2 - y^2) + radius for a point with |y| <= radius_m, i.e. the
     centre's travel to the touch plus radius_m (below radius_m: the point is inside the disc
     already). Points at x <= 0 and non-finite ones are not met; inf when none is. Nor is a
-    point that driving on brings less than graze_m nearer to the centre than it is now
-    (hypot(x, y) - |y| < graze_m): it lies beside the body, and driving on only grazes it."""
+    point beside the body (|y| >= body_radius_m, default radius_m: the body does not touch
+    it driving on) that driving on brings less than graze_m nearer to the centre than it is
+    now (hypot(x, y) - |y| < graze_m): the body passes it, within radius_m's margin only."""
     xy = np.asarray(xy, dtype=float).reshape(-1, 2)
     xy = xy[np.all(np.isfinite(xy), axis=1)]
     ahead = xy[(xy[:, 0] > 0.0) & (np.abs(xy[:, 1]) <= radius_m)]
     if graze_m > 0.0:
-        ahead = ahead[np.hypot(ahead[:, 0], ahead[:, 1]) - np.abs(ahead[:, 1]) >= graze_m]
+        side = np.abs(ahead[:, 1])
+        body = radius_m if body_radius_m is None else body_radius_m
+        ahead = ahead[(np.hypot(ahead[:, 0], ahead[:, 1]) - side >= graze_m) | (side < body)]
     if not len(ahead):
         return math.inf
     return float(np.min(ahead[:, 0] - np.sqrt(radius_m ** 2 - ahead[:, 1] ** 2))) + radius_m

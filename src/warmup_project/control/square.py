@@ -4,8 +4,8 @@
 
 The plan is fixed when the first pose arrives after reset(), or by plan(pose, offset) with
 the first side turned offset from the robot's heading (control/square_fit.py: where the
-square fits; the robot turns to it first, then drives the polygon as from a start facing
-its first side, and ends so): corner k of the square and the heading of side k are computed once, in
+square fits; the robot turns to it first, and its last turn brings it back to the heading
+it started with): corner k of the square and the heading of side k are computed once, in
 the odometry frame, from that start pose. A CALC state reads its target off the plan (the end of side k, or the heading
 of side k+1), so errors do not add up from side to side as they do when each target
 is "the current pose plus one side". Improvements on the original, which stopped
@@ -101,11 +101,16 @@ class SquareSequencer(object):
 
     def plan(self, pose, heading_offset_rad=0.0):
         """Plan from pose (x, y, yaw) with the first side heading heading_offset_rad from
-        the robot's heading (control.square_fit): the robot turns to it first, then drives
-        the polygon as it would from a start facing its first side (and ends facing it).
-        step() plans with no offset when it is not called after reset()."""
-        x, y, yaw = float(pose[0]), float(pose[1]), wrap_angle(float(pose[2]))
-        self.offset_rad = wrap_angle(float(heading_offset_rad))
+        the robot's heading (control.square_fit): the robot turns to it first, drives the
+        polygon, and its last turn brings it back to the heading it started with (where the
+        person it followed was). step() plans with no offset when plan() is not called
+        after reset(). A non-finite pose or offset plans nothing."""
+        x, y, yaw = float(pose[0]), float(pose[1]), float(pose[2])
+        offset = float(heading_offset_rad)
+        if not all(math.isfinite(v) for v in (x, y, yaw, offset)):
+            return
+        yaw = wrap_angle(yaw)
+        self.offset_rad = wrap_angle(offset)
         self.corners, self.headings = plan_polygon((x, y, yaw + self.offset_rad),
                                                    self.config.side_m, self.config.sides,
                                                    self.turn_sign)
@@ -113,6 +118,8 @@ class SquareSequencer(object):
             self.side = -1
             self.target = Target('heading', x, y, self.headings[0])
             self.state = MOVE_TURN
+        else:
+            self.side, self.target, self.state = 0, None, CALC_FORWARD
 
     @property
     def done(self):
@@ -142,6 +149,8 @@ class SquareSequencer(object):
             self.state = CALC_TURN
         if self.state == CALC_TURN:
             next_heading = wrap_angle(self.headings[self.side] + self.turn_sign * 0.5 * math.pi)
+            if self.side == self.config.sides - 1:
+                next_heading = wrap_angle(next_heading - self.offset_rad)   # the start's
             cx, cy = self.corners[self.side + 1]
             self.target = Target('heading', cx, cy, next_heading)
             self.state = MOVE_TURN

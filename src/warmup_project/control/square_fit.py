@@ -12,10 +12,10 @@ straight on (offset 0, the configured square), or turned a quarter, or a half tu
     offset_rad = fit_offset(points_xy, side_m, sides, turn_sign, body_radius_m)
 
 Each candidate's sides are swept by the body's disc plus margin_m; the points (a second or
-so of scans, perception.scan_memory) in that band count against it. What lies within
-start_clear_m of the start is left out: the bump was something touching the robot there
-(the person, a wall), every candidate would meet it, and it is what the square leads away
-from. The first candidate, in the order of OFFSET_ORDER (straight on, the quarter turn whose
+so of scans, perception.scan_memory) in that band count against it, but those within the
+band's half-width of the start: they are in every band (what the bump touched: the person,
+a wall), and tell none apart. What touched the front counts against the squares whose first
+side (or last) runs into it, so the square leads away from it. The first candidate, in the order of OFFSET_ORDER (straight on, the quarter turn whose
 square still lies ahead, the other quarter, the half turn), with no point in its band is
 chosen; with none free, the one with the fewest points (the first of equals): the square is
 driven where it is least in the way, and still pauses for what it meets (DriveSquare).
@@ -27,7 +27,6 @@ import numpy as np
 from warmup_project.geometry import finite_points
 
 MARGIN_M = 0.03             # the band: the body's radius plus this (DriveSquare's sweep margin)
-START_CLEAR_M = 0.3         # points this near the start are not counted (what was touched)
 # the offsets tried, in turns of the configured direction: straight on, then a quarter turn
 # the other way (its square lies ahead, on the other side), a quarter turn this way (behind),
 # a half turn
@@ -61,13 +60,12 @@ def points_in_band(points_xy, corners, half_width_m):
     return int(np.sum(near))
 
 
-def fit_offset(points_xy, side_m, sides, turn_sign, body_radius_m, margin_m=MARGIN_M,
-               start_clear_m=START_CLEAR_M):
+def fit_offset(points_xy, side_m, sides, turn_sign, body_radius_m, margin_m=MARGIN_M):
     """The heading of the first side, relative to the robot's, of the square to drive
     (0.0: the configured one). points_xy: (N, 2) in base_link; non-finite ones are left
     out; with none, 0.0."""
     pts = finite_points(np.asarray(points_xy, dtype=float).reshape(-1, 2))
-    pts = pts[np.hypot(pts[:, 0], pts[:, 1]) > start_clear_m]
+    pts = pts[np.hypot(pts[:, 0], pts[:, 1]) > body_radius_m + margin_m]
     best = None
     for offset in OFFSET_ORDER:
         offset = turn_sign * offset if offset != math.pi else offset

@@ -28,8 +28,9 @@ Params (~ private, or under the namespace given to the constructor):
                                squares with a corner at the start and the same turns, the
                                first free one (control/square_fit.py): straight on, else first
                                turned a quarter (its square still ahead), the other quarter, or
-                               half round (the robot turns to the first side, then drives the
-                               square as from there, and ends facing that side)
+                               half round (the robot turns to the first side first, and ends
+                               facing the way it started); it looks FIT_WAIT_S at the room
+                               first, standing (one scan misses most beams)
 The square runs on odometry alone; the laser, when it is there and fresh, only slows it
 down and pauses it (control/clearance.py: slower as something comes nearer ahead, a crawl
 with something right beside the body that is not background, a pause in front of it), judged
@@ -64,6 +65,8 @@ _D = square.SquareConfig()
 ARROW_M = 0.3           # length of the target-heading arrow
 TARGET_DIAMETER_M = 0.12
 CLEAR_S = 1.0           # the way counts as clear again after this long with nothing ahead
+FIT_WAIT_S = 0.6        # fit_square: the scans of this long after a reset are looked at (the
+                        # Neato misses half of its beams, in runs) before the square is planned
 SMEARED_RAD = 0.1       # a scan seen this much turned from the one before (0.5 rad/s at the
                         # Neato's 5 Hz) is smeared: judged, but not remembered as background
 
@@ -118,12 +121,14 @@ class DriveSquare(Controller):
         self.state = square.CALC_FORWARD
         self.clearance = ClearanceLimit(neato.ROBOT_RADIUS_M, stop_ahead_m=p.stop_ahead_m)
         self.memory = ScanMemory(window_s=p.memory_s)
+        self.fit_memory = ScanMemory(window_s=FIT_WAIT_S)  # what fit_square looks at
         self.background = StaticBackground()
         self._judged_scan = None    # the scan last judged against the background
         self._judged_yaw = None     # the yaw it was seen from
         self.unsettled = ScanMemory(window_s=p.memory_s)   # the points that are not background
         self.blocked_since_s = None
         self.clear_since_s = None
+        self._fit_from_s = None     # when the first step after reset() looked for room
 
     def reset(self):
         super(DriveSquare, self).reset()
@@ -133,8 +138,10 @@ class DriveSquare(Controller):
         self._judged_scan = None
         self._judged_yaw = None
         self.unsettled.reset()
+        self.fit_memory.reset()
         self.blocked_since_s = None
         self.clear_since_s = None
+        self._fit_from_s = None
 
     def speed_limit(self, now_s, linear_mps):
         """(forward speed allowed, blocked) from the remembered laser points; no limit
@@ -176,26 +183,32 @@ class DriveSquare(Controller):
 
     def plan(self, now_s):
         """Plan the square from here (once after reset()): turned to where it fits
-        (~fit_square), with a fresh scan; straight on without one."""
+        (~fit_square), from the scans of FIT_WAIT_S; straight on without a fresh scan.
+        Returns False while it is still looking (the robot stands)."""
         p = self.params
         pose = (self.pose.x, self.pose.y, self.pose.yaw)
         if not all(math.isfinite(v) for v in pose):
-            return                  # no plan from a pose that is no pose (the sequencer stops)
+            return False            # no plan from a pose that is no pose
         offset = 0.0
         if p.fit_square and self.scan is not None and self.scan_time_s is not None and \
                 now_s - self.scan_time_s <= p.stale_s:
-            offset = square_fit.fit_offset(self.points_now(now_s, self.memory), p.side_m,
-                                           p.sides, square.TURN_SIGN[p.turn],
+            points = self.points_now(now_s, self.fit_memory)
+            if self._fit_from_s is None:
+                self._fit_from_s = now_s
+            if now_s - self._fit_from_s < FIT_WAIT_S:
+                return False
+            offset = square_fit.fit_offset(points, p.side_m, p.sides, square.TURN_SIGN[p.turn],
                                            neato.ROBOT_RADIUS_M)
             if offset != 0.0:
                 rospy.loginfo('%s: something in the way of the square straight on; its first '
                               'side turned %.0f deg' % (self.NAME, math.degrees(offset)))
         self.sequencer.plan(pose, offset)
+        return True
 
     def step(self, now_s):
         self.judge_scan()
-        if self.sequencer.corners is None:
-            self.plan(now_s)
+        if self.sequencer.corners is None and not self.plan(now_s):
+            return 0.0, 0.0
         self.state, linear, angular = self.sequencer.step(self.pose)
         if self.sequencer.done:
             return DONE

@@ -39,6 +39,7 @@ WALL_BAND_FRACTION = 0.95
 PERSON_BAND_FRACTION = 0.90
 GOAL_M = 0.2
 SQUARE_DRIVEN_SHARE = 0.9       # fsm: a square's cycle counts when this much of it was driven
+SQUARE_CLOSED_M = 0.1           # ...and it ended this near where it began
 TRACK_M = 0.3                   # fast walkers: an estimate this near the person is on them
 TRACK_REACH_M = 2.0             # ...judged while they are this near the robot (the follower's
                                 # window is 2 m deep: a walker who outruns it is out of reach)
@@ -324,10 +325,16 @@ def _driven_m(path, t0, t1):
     return sum(math.hypot(b[0] - a[0], b[1] - a[1]) for a, b in zip(xy, xy[1:]))
 
 
+def _gap_m(path, t0, t1):
+    """How far apart the robot's true positions (rec.path) at t0 and t1 are."""
+    at = [min(path, key=lambda p: abs(p[0] - t)) for t in (t0, t1)]
+    return math.hypot(at[1][1] - at[0][1], at[1][2] - at[0][2])
+
+
 def _judge_fsm(scene, f, extra, runner, rec):
     """Every press while following starts a square that is driven (at least
-    SQUARE_DRIVEN_SHARE of its perimeter: a square given up, blocked, is not a cycle), and
-    following again after it."""
+    SQUARE_DRIVEN_SHARE of its perimeter, ending within SQUARE_CLOSED_M of where it began: a
+    square given up, blocked, is not a cycle), and following again after it."""
     states = [(t, m.data) for t, m in runner.io.published.get('fsm/state', [])]
     presses = [float(e['at_s']) for e in scene.events if e.get('press_bump')]
     perimeter_m = _square_param(scene, 'sides') * _square_param(scene, 'side_m')
@@ -348,6 +355,11 @@ def _judge_fsm(scene, f, extra, runner, rec):
         if driven < SQUARE_DRIVEN_SHARE * perimeter_m:
             why.append('press at %.1f s: the square was given up after %.2f m of %.2f m'
                        % (t, driven, perimeter_m))
+            continue
+        gap = _gap_m(rec.path, after[0][0], after[1][0])
+        if gap > SQUARE_CLOSED_M:
+            why.append('press at %.1f s: the square ended %.2f m from where it began'
+                       % (t, gap))
             continue
         cycles += 1
     extra.update(cycles=cycles, transitions=len(states))
