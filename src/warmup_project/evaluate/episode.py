@@ -40,6 +40,7 @@ PERSON_BAND_FRACTION = 0.90
 GOAL_M = 0.2
 SQUARE_DRIVEN_SHARE = 0.9       # fsm: a square's cycle counts when this much of it was driven
 SQUARE_CLOSED_M = 0.1           # ...and it ended this near where it began
+REFIND_S = 20.0                 # ...and the follower had the person again within this
 TRACK_M = 0.3                   # fast walkers: an estimate this near the person is on them
 TRACK_REACH_M = 2.0             # ...judged while they are this near the robot (the follower's
                                 # window is 2 m deep: a walker who outruns it is out of reach)
@@ -129,6 +130,7 @@ def run_scene(scene, method=None, seed=0):
         quiet = lambda *args: None      # noqa: E731  (smach's loggers, for hundreds of runs)
         smach.set_loggers(quiet, quiet, quiet, quiet)
         machine = fsm.WarmupMachine(read_params(fsm.PARAMS, runner.io.get_param), io=runner.io)
+        recorder.watch = machine.follow     # where its follower puts the person
         runner.run(machine.run)
     else:
         controller = CONTROLLERS[scene.behaviour](io=runner.io)
@@ -334,7 +336,9 @@ def _gap_m(path, t0, t1):
 def _judge_fsm(scene, f, extra, runner, rec):
     """Every press while following starts a square that is driven (at least
     SQUARE_DRIVEN_SHARE of its perimeter, ending within SQUARE_CLOSED_M of where it began: a
-    square given up, blocked, is not a cycle), and following again after it."""
+    square given up, blocked, is not a cycle), and following again after it: within REFIND_S
+    the follower's estimate is on the person (within TRACK_M; when the scene leaves it that
+    long)."""
     states = [(t, m.data) for t, m in runner.io.published.get('fsm/state', [])]
     presses = [float(e['at_s']) for e in scene.events if e.get('press_bump')]
     perimeter_m = _square_param(scene, 'sides') * _square_param(scene, 'side_m')
@@ -361,9 +365,30 @@ def _judge_fsm(scene, f, extra, runner, rec):
             why.append('press at %.1f s: the square ended %.2f m from where it began'
                        % (t, gap))
             continue
+        found = _found_again(scene, rec, after[1][0], presses)
+        if found is False:
+            why.append('press at %.1f s: the person was not found again within %.0f s of '
+                       'the square' % (t, REFIND_S))
+            continue
         cycles += 1
     extra.update(cycles=cycles, transitions=len(states))
     return why
+
+
+def _found_again(scene, rec, t_back, presses):
+    """After a square (following again from t_back): did the follower's estimate come within
+    TRACK_M of the person within REFIND_S? None when the scene gives it less time than that
+    (it ends, or the next press comes)."""
+    end = min([scene.duration_s] + [p for p in presses if p > t_back])
+    if end - t_back < REFIND_S:
+        return None
+    person = {p[0]: p for p in rec.person}
+    for e in rec.estimate:
+        q = person.get(e[0])
+        if q is not None and e[1] is not None and t_back <= e[0] <= t_back + REFIND_S and \
+                math.hypot(e[1] - q[1], e[2] - q[2]) <= TRACK_M:
+            return True
+    return False
 
 
 JUDGES = {'square': _judge_square, 'wall': _judge_wall, 'person': _judge_person,

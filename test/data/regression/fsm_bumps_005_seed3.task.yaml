@@ -1,7 +1,7 @@
 behaviour: fsm
 family: bumps
 duration_s: 120.0
-params: {}
+params: {follow/window_bearing_rad: 3.14, follow/window_range_m: 3.5}
 score: {}
 events:
 - {at_s: 7.218, press_bump: true}
