@@ -24,9 +24,11 @@ import math
 
 import numpy as np
 
+from warmup_project.control.clearance import DEFAULT_SWEEP_MARGIN_M
+from warmup_project.control.square import plan_polygon
 from warmup_project.geometry import finite_points
 
-MARGIN_M = 0.03             # the band: the body's radius plus this (DriveSquare's sweep margin)
+MARGIN_M = DEFAULT_SWEEP_MARGIN_M  # the band: the body's radius plus DriveSquare's sweep margin
 # the offsets tried, in turns of the configured direction: straight on, then a quarter turn
 # the other way (its square lies ahead, on the other side), a quarter turn this way (behind),
 # a half turn
@@ -35,13 +37,8 @@ OFFSET_ORDER = (0.0, -0.5 * math.pi, 0.5 * math.pi, math.pi)
 
 def polygon(side_m, sides, turn_sign, offset_rad):
     """The corners (sides + 1, the first and last at the origin) of the polygon whose first
-    side heads offset_rad, turning by turn_sign quarter turns at each corner."""
-    corners = [(0.0, 0.0)]
-    for k in range(sides):
-        heading = offset_rad + turn_sign * k * 0.5 * math.pi
-        x, y = corners[-1]
-        corners.append((x + side_m * math.cos(heading), y + side_m * math.sin(heading)))
-    return np.array(corners)
+    side heads offset_rad (control.square.plan_polygon from the origin), as an array."""
+    return np.array(plan_polygon((0.0, 0.0, offset_rad), side_m, sides, turn_sign)[0])
 
 
 def points_in_band(points_xy, corners, half_width_m):
