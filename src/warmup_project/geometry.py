@@ -1,7 +1,10 @@
 """The one place for plane geometry: angle wrapping, yaw <-> quaternion, 2-D poses.
 
-Quaternions go through tf.transformations (Debian's python3-tf), wrapped here so that a
-quaternion that is no rotation gives NaN rather than a made-up heading. The 2-D rotations
+Quaternions: the closed forms of tf.transformations' euler_from_quaternion and
+quaternion_from_euler for a rotation about z (the same arithmetic, so the same values to the
+last bit: a unit test holds them to tf's), without its 4x4 matrices (the simulator and every
+controller convert a few hundred quaternions a second); a quaternion that is no rotation
+gives NaN rather than a made-up heading. The 2-D rotations
 (rotate, and the frame changes built on it) are written here once, plain and vectorised.
 No rospy. Angles are radians everywhere.
 A pose is (x, y, yaw): metres, metres, radians, in some named frame.
@@ -10,9 +13,9 @@ import math
 from collections import namedtuple
 
 import numpy as np
-from tf import transformations
 
 MIN_QUATERNION_NORM = 1e-9      # below this a quaternion is no rotation at all
+GIMBAL_EPS = np.finfo(float).eps * 4.0  # tf.transformations' _EPS: pitch at +-90 deg, no yaw
 
 Pose2D = namedtuple('Pose2D', 'x y yaw')
 
@@ -38,16 +41,23 @@ def yaw_from_quaternion(x, y, z, w):
     Returns NaN if the quaternion is all zeros or not finite, so callers can
     refuse it instead of driving on a made-up heading.
     """
-    q = (x, y, z, w)
-    norm = math.sqrt(sum(v * v for v in q))
+    norm = math.sqrt(x * x + y * y + z * z + w * w)
     if not math.isfinite(norm) or norm < MIN_QUATERNION_NORM:
         return float('nan')
-    return float(transformations.euler_from_quaternion([v / norm for v in q])[2])
+    x, y, z, w = x / norm, y / norm, z / norm, w / norm
+    # tf's euler_from_quaternion(q, 'sxyz'): the rotation matrix of q scaled by sqrt(2 / |q|^2),
+    # yaw = atan2(M[1][0], M[0][0]), and 0 where the pitch is +-90 deg
+    k = math.sqrt(2.0 / (x * x + y * y + z * z + w * w))
+    x, y, z, w = x * k, y * k, z * k, w * k
+    m10, m00 = x * y + z * w, 1.0 - y * y - z * z
+    if math.sqrt(m00 * m00 + m10 * m10) <= GIMBAL_EPS:
+        return 0.0
+    return math.atan2(m10, m00)
 
 
 def quaternion_from_yaw(yaw_rad):
     """(x, y, z, w) of a rotation by yaw about z."""
-    return tuple(float(v) for v in transformations.quaternion_from_euler(0.0, 0.0, yaw_rad))
+    return (0.0, 0.0, math.sin(0.5 * yaw_rad), math.cos(0.5 * yaw_rad))
 
 
 def rotate(yaw_rad, vector):

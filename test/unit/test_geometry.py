@@ -34,6 +34,32 @@ def test_yaw_of_non_unit_and_bad_quaternions():
     assert math.isnan(g.yaw_from_quaternion(float('nan'), 0, 0, 1))
 
 
+quaternion_parts = st.floats(min_value=-2.0, max_value=2.0, allow_nan=False)
+
+
+@given(quaternion_parts, quaternion_parts, quaternion_parts, quaternion_parts)
+def test_yaw_is_tfs_to_the_last_bit(x, y, z, w):
+    """The closed form is tf.transformations' arithmetic: the same yaw, any quaternion."""
+    from tf import transformations
+    norm = math.sqrt(x * x + y * y + z * z + w * w)
+    if norm < g.MIN_QUATERNION_NORM:
+        return
+    expected = transformations.euler_from_quaternion([v / norm for v in (x, y, z, w)])[2]
+    assert g.yaw_from_quaternion(x, y, z, w) == expected
+
+
+@given(angles)
+def test_quaternion_is_tfs_to_the_last_bit(yaw):
+    from tf import transformations
+    expected = transformations.quaternion_from_euler(0.0, 0.0, yaw)
+    assert g.quaternion_from_yaw(yaw) == tuple(float(v) for v in expected)
+
+
+def test_yaw_at_pitch_ninety_is_zero_as_tf_says():
+    s = math.sqrt(0.5)
+    assert g.yaw_from_quaternion(0.0, s, 0.0, s) == 0.0
+
+
 def test_frames_compose_and_invert():
     a = g.Pose2D(1.0, 2.0, math.pi / 2)
     assert all(abs(u - v) < 1e-9 for u, v in zip(g.to_parent(a, (1.0, 0.0)), (1.0, 3.0)))

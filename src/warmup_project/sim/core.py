@@ -273,11 +273,14 @@ class SimCore(object):
         self.robot.step(self.tick_s, legs)
         self.ticks += 1
         out = []
-        stamp = self.stamp()
-        if self.ticks % self.odom_every == 0:
-            self.odometry_messages(stamp, out, wanted)
-        if self.ticks % self.scan_every == 0:
-            self.scan_messages(stamp, legs, out, wanted)
+        odom_due = self.ticks % self.odom_every == 0
+        scan_due = self.ticks % self.scan_every == 0
+        if odom_due or scan_due:
+            stamp = self.stamp()
+            if odom_due:
+                self.odometry_messages(stamp, out, wanted)
+            if scan_due:
+                self.scan_messages(stamp, legs, out, wanted)
         if self.faults.changed:
             self.faults.changed = False
             out.append(('sim/faults', String(data=self.faults.describe())))

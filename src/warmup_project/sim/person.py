@@ -36,6 +36,9 @@ class Person(object):
     def reset(self):
         """Back to the first waypoint, facing the second."""
         path = self.config.path
+        # the path and pauses as plain floats: _walk reads them every tick
+        self._path = [(float(x), float(y)) for x, y in path]
+        self._pauses = [float(p) for p in self.config.pauses_s]
         self.x, self.y = float(path[0][0]), float(path[0][1])
         self.target = 1 % len(path)
         self.heading_rad = self._heading_to(self.target) if len(path) > 1 else 0.0
@@ -56,14 +59,16 @@ class Person(object):
 
     def legs(self, x=None, y=None, heading_rad=None):
         """(2, 3) x, y, r of the left and right leg (of the current pose by default)."""
-        x = self.x if x is None else x
-        y = self.y if y is None else y
-        h = self.heading_rad if heading_rad is None else heading_rad
+        return np.array(self._leg_rows(self.x if x is None else x, self.y if y is None else y,
+                                       self.heading_rad if heading_rad is None else heading_rad))
+
+    def _leg_rows(self, x, y, heading_rad):
+        """legs() as two (x, y, r) tuples of floats."""
         half = 0.5 * self.config.leg_separation_m
         # left of the walking direction is heading + pi/2
-        ox, oy = -math.sin(h) * half, math.cos(h) * half
+        ox, oy = -math.sin(heading_rad) * half, math.cos(heading_rad) * half
         r = self.config.leg_radius_m
-        return np.array([[x + ox, y + oy, r], [x - ox, y - oy, r]])
+        return ((x + ox, y + oy, r), (x - ox, y - oy, r))
 
     def step(self, dt_s, robot_xy, robot_radius_m, discs=()):
         """Walk dt_s seconds, unless the robot (a disc at robot_xy) is in the way, or (with
@@ -106,7 +111,7 @@ class Person(object):
         Returns (x, y, heading_rad, target index, pause_left_s, finished); a waypoint
         with a pause stops the walk there.
         """
-        path, pauses = self.config.path, self.config.pauses_s
+        path, pauses = self._path, self._pauses
         x, y, heading, target = self.x, self.y, self.heading_rad, self.target
         left = distance_m
         while left > 0.0:
@@ -117,13 +122,13 @@ class Person(object):
             if gap > left:
                 return (x + (tx - x) * left / gap, y + (ty - y) * left / gap, heading, target,
                         0.0, False)
-            x, y, left = float(tx), float(ty), left - gap
+            x, y, left = tx, ty, left - gap
             arrived = target
             if target == len(path) - 1 and not self.config.loop:
-                return x, y, heading, target, float(pauses[arrived]), True
+                return x, y, heading, target, pauses[arrived], True
             target = (target + 1) % len(path)
             if pauses[arrived] > 0.0:
-                return x, y, heading, target, float(pauses[arrived]), False
+                return x, y, heading, target, pauses[arrived], False
         return x, y, heading, target, 0.0, False
 
     def _heading_to(self, index):
@@ -134,5 +139,5 @@ class Person(object):
         """Gap (m) between the legs at this pose and the nearest of discs, (x, y, r) each,
         less keep_m; negative: too near (overlap, for keep_m 0)."""
         return min(math.hypot(lx - dx, ly - dy) - lr - dr
-                   for lx, ly, lr in self.legs(x, y, heading)
+                   for lx, ly, lr in self._leg_rows(x, y, heading)
                    for dx, dy, dr in discs) - self.keep_m

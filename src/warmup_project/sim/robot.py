@@ -158,6 +158,8 @@ class Robot(object):
 
     def step(self, dt_s, legs=None):
         """Advance dt_s seconds. legs: optional (J, 3) x, y, r of moving circles."""
+        if isinstance(legs, np.ndarray):
+            legs = legs.tolist()    # rows of floats: the contact loops below walk them
         self.time_s += dt_s
         v_before = self.twist_mps_radps[0]
         self.drive_mps = tuple(_ramp(w, t, self.wheel_accel_mps2 * dt_s)
@@ -279,10 +281,11 @@ class Robot(object):
     def _update_accel(self, v_before, v, w, dt_s):
         ax = (v - v_before) / dt_s if dt_s > 0 else 0.0
         ay = v * w      # centripetal
-        accel = np.array([ax / GRAVITY_MPS2, ay / GRAVITY_MPS2, 1.0])
+        accel = (ax / GRAVITY_MPS2, ay / GRAVITY_MPS2, 1.0)
         if self.noise:
-            accel += self.rng.normal(0.0, ACCEL_NOISE_SIGMA_G, size=3)
-        self.accel_g = tuple(float(a) for a in accel)
+            noise = self.rng.normal(0.0, ACCEL_NOISE_SIGMA_G, size=3).tolist()
+            accel = tuple(a + n for a, n in zip(accel, noise))
+        self.accel_g = accel
 
     def _update_bump(self, legs):
         """Close the switches on the sides where the body touches something."""
