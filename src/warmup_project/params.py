@@ -44,7 +44,10 @@ class Param(object):
                 return value.lower() == 'true'
             raise ParamError('%s = %r: must be true or false' % (full, value))
         if isinstance(self.default, (int, float)):
-            if isinstance(value, bool) or not isinstance(value, (int, float)):
+            if isinstance(value, bool):     # float(True) is 1.0: `_rate_hz:=true` is a slip
+                raise ParamError('%s = %r: must be a number in %s, not true or false'
+                                 % (full, value, self.valid_range()))
+            if not isinstance(value, (int, float)):
                 try:
                     value = float(value)
                 except (TypeError, ValueError):

@@ -42,7 +42,7 @@ from collections import namedtuple
 import numpy as np
 
 from warmup_project.geometry import to_parent, yaw_from_quaternion
-from warmup_project.neato import ROBOT_RADIUS_M
+from warmup_project.neato import MAX_LINEAR_MPS, ROBOT_RADIUS_M
 from warmup_project.score_path import (MIN_CORNER_DEG, MIN_SIDE_M, MOVING_MPS, NEAR_ZERO,
                                        TURN_RATE_RADPS, heading_error_to_line,
                                        label_samples, line_intersection, nearest_surface,
@@ -60,6 +60,9 @@ ALONG_WALL_DEG = 30.0      # wall: a straight more than this off the wall's dire
 LOSS_S = 2.0               # person: out of 2 x band for longer than this is a loss
 LOSS_BAND_FACTOR = 2.0
 MAX_SAMPLE_GAP_S = 1.0     # time-weighting: a gap longer than this counts as this
+TELEPORT_M = 0.3           # a ground-truth pose this much further from the last one than the
+                           # robot can drive in between (twice its top speed) was a jump, not a
+                           # drive: the simulator was reset (sim/reset keeps its time going on)
 
 ScoreConfig = namedtuple('ScoreConfig', (
     'task side_m follow_m band_m distance_m wall_band_m goal_x goal_y goal_tolerance_m '
@@ -146,8 +149,10 @@ class Scorer(object):
 
         Non-finite samples are ignored; returns whether the sample was kept.
         """
+        # an unknown or non-finite twist is filled in from the poses
         v = float('nan') if linear_mps is None else float(linear_mps)
         w = float('nan') if angular_radps is None else float(angular_radps)
+        v, w = (a if math.isfinite(a) else float('nan') for a in (v, w))
         values = (float(t_s), float(x_m), float(y_m), float(yaw_rad))
         if not all(math.isfinite(a) for a in values):
             return False
@@ -155,18 +160,39 @@ class Scorer(object):
         return True
 
     def add_bump(self, t_s, pressed):
+        """A bump sample; one at a non-finite time is ignored (returns whether it was kept)."""
+        if not math.isfinite(t_s):
+            return False
         self._bump.append((float(t_s), bool(pressed)))
+        return True
 
     def add_person(self, t_s, x_m, y_m):
         if all(math.isfinite(a) for a in (t_s, x_m, y_m)):
             self._person.append((float(t_s), float(x_m), float(y_m)))
 
     def add_contact(self, t_s, touching):
-        """Whether the body touches anything (ground truth, e.g. the simulator's sim/contact)."""
+        """Whether the body touches anything (ground truth, e.g. the simulator's sim/contact);
+        one at a non-finite time is ignored."""
+        if not math.isfinite(t_s):
+            return False
         self._contact.append((float(t_s), bool(touching)))
+        return True
 
     def add_cmd(self, t_s, linear_mps, angular_radps):
+        """A command (counted); one at a non-finite time is ignored."""
+        if not math.isfinite(t_s):
+            return False
         self._cmd.append((float(t_s), float(linear_mps), float(angular_radps)))
+        return True
+
+    def jumped(self, t_s, x_m, y_m):
+        """True when a pose at (t_s, x_m, y_m) lies further from the last one kept than the
+        robot can drive in between, by TELEPORT_M: the robot was put back (a simulator reset)."""
+        if not self._pose:
+            return False
+        t0, x0, y0 = self._pose[-1][:3]
+        reach = 2.0 * MAX_LINEAR_MPS * max(0.0, t_s - t0) + TELEPORT_M
+        return math.hypot(x_m - x0, y_m - y0) > reach
 
     @property
     def pose_count(self):
@@ -210,7 +236,7 @@ class Scorer(object):
                'path_length_m': float(np.sum(np.hypot(np.diff(x), np.diff(y)))) if len(t) else 0.0,
                'cmd_count': len(self._cmd)}
         bumps, contact_s, presses = 0, 0.0, []
-        b = sorted(self._bump)
+        b = sorted(self._bump, key=lambda s: s[0])    # stable: samples of one time in order
         was = False
         for k, (tb, pressed) in enumerate(b):
             if pressed and not was:
@@ -227,7 +253,7 @@ class Scorer(object):
         out.update(bumps=bumps, contact_s=contact_s, max_speed_at_bump_mps=speed_at)
         out['touches'] = None
         if self._contact:
-            touching = [c for _, c in sorted(self._contact)]
+            touching = [c for _, c in sorted(self._contact, key=lambda s: s[0])]
             out['touches'] = int(sum(1 for k, c in enumerate(touching)
                                      if c and (k == 0 or not touching[k - 1])))
         out['min_clearance_m'] = None

@@ -130,6 +130,10 @@ class ScoreNode(object):
                 rospy.logwarn('score: time went back (%.2f -> %.2f s): a new run, figures '
                               'cleared' % (self.last_t, t))
                 self.scorer.clear()
+            elif self.scorer.jumped(t, sample[1], sample[2]):
+                rospy.logwarn('score: the robot jumped at %.2f s, further than it can drive '
+                              '(sim/reset): a new run, figures cleared' % t)
+                self.scorer.clear()
             self.last_t = t
             self.scorer.add_pose(t, *sample[1:])
 

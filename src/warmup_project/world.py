@@ -150,10 +150,12 @@ def load_world(name_or_path):
         raise WorldError('%s: no such world file (worlds shipped: %s)'
                          % (path, ', '.join(available_worlds()) or 'none'))
     try:
-        with open(path) as stream:
+        with open(path, encoding='utf-8') as stream:
             data = yaml.safe_load(stream)
     except yaml.YAMLError as err:
         raise WorldError('%s: not valid YAML: %s' % (path, err))
+    except (OSError, UnicodeDecodeError) as err:
+        raise WorldError('%s: cannot be read as a UTF-8 text file: %s' % (path, err))
     name = os.path.splitext(os.path.basename(path))[0]
     return world_from_dict(data, source=path, name=name)
 
@@ -279,7 +281,7 @@ def furniture_legs(x, y, yaw, width_m, depth_m, leg_radius_m):
 def _furniture(check, key, value):
     f = check.mapping(key, value, FURNITURE_KEYS, required=('type', 'x', 'y'))
     kind = f['type']
-    if kind not in FURNITURE_TYPES:
+    if not isinstance(kind, str) or kind not in FURNITURE_TYPES:
         check.fail(key + '.type', 'unknown furniture type %r (known: %s)'
                    % (kind, ', '.join(sorted(FURNITURE_TYPES))))
     default = FURNITURE_TYPES[kind]
@@ -339,7 +341,10 @@ class _Checker(object):
             self.fail(key, 'missing value')
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             self.fail(key, 'must be a number, got %r' % (value,))
-        value = float(value)
+        try:
+            value = float(value)
+        except OverflowError:       # an integer with hundreds of digits
+            value = math.inf
         if not math.isfinite(value) or abs(value) > MAX_COORDINATE_M:
             self.fail(key, 'must be finite and within +-%g, got %r' % (MAX_COORDINATE_M, value))
         return value

@@ -23,6 +23,8 @@ def test_defaults():
     ('turn', 'up', ['~turn', "'left'"]),
     ('noise', 3, ['~noise', 'true or false']),
     ('speed', 0.0, ['~speed', '(0.0, inf]']),
+    ('side_m', True, ['~side_m', 'not true or false']),     # float(True) would be 1.0
+    ('sides', False, ['~sides', 'not true or false']),
 ])
 def test_refusals_name_the_param_and_range(name, value, words):
     with pytest.raises(ParamError) as err:

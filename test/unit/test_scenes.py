@@ -146,11 +146,56 @@ def test_bad_arguments_are_refused_with_a_message(capsys, tmp_path):
     for argv in (['square', '--family', 'nope'], ['square', '--n', '0'],
                  ['wall', '--method', 'baseline'], ['nope'],
                  ['obstacles', '--method', 'field', '--method', 'field'],
-                 ['square', '--scenes', str(tmp_path)]):       # a folder with no scene in it
+                 ['square', '--scenes', str(tmp_path)],        # a folder with no scene in it
+                 ['square', '--out', str(_a_file(tmp_path))],  # a file, not a folder
+                 ['square', '--results', str(tmp_path)],       # a folder, not a file
+                 ['square', '--results', str(tmp_path / 'no' / 'results.md')]):
         with pytest.raises(SystemExit) as err:
             cli.parse_args(argv)
         assert err.value.code == 2
     assert 'error' in capsys.readouterr().err
+
+
+def _a_file(folder):
+    path = folder / 'a_file'
+    path.write_text('not a folder\n')
+    return path
+
+
+def test_a_scene_that_cannot_be_run_is_a_failure_listed_and_the_summary_is_written(tmp_path):
+    """A broken world (the robot inside an obstacle) and a task without its world: each is a
+    failure of its own, and the others' results and the summary are still written."""
+    scenes = tmp_path / 'scenes'
+    good = generate('square', 'open', 7, 1)[0]
+    good.write(str(scenes))
+    broken = generate('square', 'open', 7, 1)[0]
+    broken.name = 'broken'
+    robot = broken.world_data['robot']
+    broken.world_data = dict(broken.world_data,
+                             obstacles=[{'x': robot['x'], 'y': robot['y'], 'r': 0.1}])
+    broken.write(str(scenes))
+    orphan = generate('square', 'open', 7, 1)[0]
+    orphan.name = 'orphan'
+    os.remove(orphan.write(str(scenes)))        # its task file alone
+    out = tmp_path / 'out'
+    assert cli.main(['square', '--scenes', str(scenes), '--out', str(out), '--jobs', '1']) == 0
+    data = json.load(open(str(out / 'summary.json')))
+    by_name = {r['name']: r for r in data['results']}
+    assert by_name[good.name]['success']
+    for name in ('broken', 'orphan'):
+        assert not by_name[name]['success'] and 'crashed' in by_name[name]['why'][0]
+
+
+def test_scene_files_are_replaced_whole_never_seen_half_written(tmp_path):
+    """Each method's job writes its scene again while another job may be reading it: the file
+    is written beside and renamed over, so no reader meets a truncated one."""
+    scene = generate('person', 'walk', 7, 1)[0]
+    path = scene.write(str(tmp_path))
+    first = open(path).read()
+    scene.write(str(tmp_path))
+    assert open(path).read() == first
+    assert sorted(os.listdir(str(tmp_path))) == sorted(
+        [os.path.basename(path), scene.name + '.task.yaml'])      # no temporary file left
 
 
 def _fast_recorder(estimate_off_s=(), estimate_none_s=(), far_s=()):

@@ -194,6 +194,40 @@ def test_non_finite_poses_are_ignored():
     assert s.pose_count == 1
 
 
+def test_samples_of_one_time_keep_their_order():
+    """score_node stamps bumps on arrival: a burst of queued messages shares one time. A
+    release queued after a press at that time is a release, not a second press."""
+    s = Scorer()
+    for t, pressed in ((1.0, True), (1.05, True), (1.05, False), (1.5, False)):
+        s.add_bump(t, pressed)
+        s.add_contact(t, pressed)
+    fig = s.figures()
+    assert (fig['bumps'], fig['touches']) == (1, 1)
+    assert fig['contact_s'] == pytest.approx(0.05)
+
+
+def test_samples_at_no_time_and_an_infinite_twist_are_left_out():
+    s = Scorer()
+    assert not s.add_bump(float('nan'), True) and not s.add_contact(float('inf'), True)
+    assert not s.add_cmd(float('nan'), 0.1, 0.0)
+    for i in range(11):                 # 1 m at 1 m/s, the twist given as infinite
+        assert s.add_pose(0.1 * i, 0.1 * i, 0.0, 0.0, float('inf'), 0.0)
+    s.add_bump(1.0, True)
+    fig = s.figures()
+    assert fig['bumps'] == 1 and fig['cmd_count'] == 0 and math.isfinite(fig['contact_s'])
+    assert fig['max_speed_at_bump_mps'] == pytest.approx(1.0)    # from the poses
+    json.loads(s.to_json())             # valid JSON: no Infinity, no NaN
+
+
+def test_a_jump_further_than_the_robot_drives_is_a_reset():
+    s = Scorer()
+    assert not s.jumped(0.0, 5.0, 5.0)          # no sample yet
+    s.add_pose(0.0, 0.0, 0.0, 0.0)
+    assert not s.jumped(0.05, 0.02, 0.0)        # a drive
+    assert not s.jumped(10.0, 3.0, 0.0)         # 3 m in 10 s: a drive
+    assert s.jumped(0.05, 1.0, 0.0)             # 1 m in 50 ms: put back (sim/reset)
+
+
 # --- wall --------------------------------------------------------------------------------------
 
 CORRIDOR = np.array([[-1.0, 0.0, 4.0, 0.0],      # the wall on the right, along +x

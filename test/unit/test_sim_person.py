@@ -41,6 +41,14 @@ def test_loops_back_to_the_first_waypoint():
     assert (person.x, person.y) == pytest.approx((0.5, 0.0))
 
 
+def test_a_loop_shorter_than_a_millimetre_is_standing_still():
+    """Round a loop of a hundredth of a micrometre at 1 m/s a tick would be millions of laps."""
+    person = Person(config([[2.0, 0.0], [2.00000001, 0.0]], speed=1.0))
+    assert person.finished
+    walk(person, 0.05)
+    assert (person.x, person.y) == (2.0, 0.0) and person.speed_mps == 0.0
+
+
 def test_pauses_at_a_waypoint():
     person = Person(config([[0, 0], [1, 0], [2, 0]], speed=0.5, pauses=[0, 2.0, 0]))
     walk(person, 2.0)

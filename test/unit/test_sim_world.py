@@ -78,6 +78,17 @@ def test_bad_values_are_refused_naming_the_key(data, key):
     assert str(err.value).startswith('test.yaml: %s:' % key), str(err.value)
 
 
+def test_a_file_that_is_no_text_or_a_number_too_big_is_refused(tmp_path):
+    binary = tmp_path / 'binary.yaml'
+    binary.write_bytes(b'robot: {x: 0, y: 0, yaw: 0}\n# \xff\xfe\n')
+    with pytest.raises(WorldError) as err:
+        load_world(str(binary))
+    assert 'UTF-8' in str(err.value)
+    with pytest.raises(WorldError) as err:
+        world_from_dict({'robot': {'x': 10 ** 400, 'y': 0, 'yaw': 0}}, source='test.yaml')
+    assert str(err.value).startswith('test.yaml: robot.x:'), str(err.value)
+
+
 def test_missing_file_is_refused():
     with pytest.raises(WorldError) as err:
         load_world('no_such_world')
@@ -173,6 +184,7 @@ def test_worlds_without_furniture_are_unchanged():
 
 @pytest.mark.parametrize('furniture, key', [
     ([{'type': 'sofa', 'x': 1, 'y': 1}], 'furniture[0].type'),
+    ([{'type': ['table'], 'x': 1, 'y': 1}], 'furniture[0].type'),
     ([{'x': 1, 'y': 1}], 'furniture[0].type'),
     ([{'type': 'table', 'x': 1}], 'furniture[0].y'),
     ([{'type': 'table', 'x': 2, 'y': 2, 'colour': 'red'}], 'furniture[0].colour'),

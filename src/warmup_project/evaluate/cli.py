@@ -45,14 +45,22 @@ def _make_scene(job):
 
 def _run_job(job):
     scene_job, method, seed = job
-    scene = _make_scene(scene_job)
+    behaviour, family, _, index, _, path = scene_job
+    scene = None
     try:
+        scene = _make_scene(scene_job)
         return run_scene(scene, method=method, seed=seed)
     except Exception as err:    # a crash is a failure of that scene, reported, not the end
-        return {'name': scene.name, 'behaviour': scene.behaviour, 'family': scene.family,
+        if scene is not None:
+            name, family, world = scene.name, scene.family, scene.world_path
+        else:                   # a scene file that cannot be read: named by its path
+            name = os.path.basename(path)[:-len(WORLD_SUFFIX)] if path else \
+                '%s_%s_%03d' % (behaviour, family, index)
+            world = None
+        return {'name': name, 'behaviour': behaviour, 'family': family or '?',
                 'method': method or 'default', 'seed': seed, 'success': False,
                 'why': ['crashed: %r' % err], 'figures': {}, 'extra': {}, 'path': [],
-                'person': [], 'sim_s': 0.0, 'wall_s': 0.0, 'world': scene.world_path}
+                'person': [], 'sim_s': 0.0, 'wall_s': 0.0, 'world': world}
 
 
 def parse_args(argv):
@@ -90,6 +98,11 @@ def parse_args(argv):
                      % (args.scenes, TASK_SUFFIX, WORLD_SUFFIX))
     if args.out is None:
         args.out = os.path.join('artifacts', 'eval', args.behaviour)
+    if os.path.exists(args.out) and not os.path.isdir(args.out):
+        parser.error('--out %s: not a folder' % args.out)
+    if args.results is not None and (os.path.isdir(args.results) or not os.path.isdir(
+            os.path.dirname(os.path.abspath(args.results)))):
+        parser.error('--results %s: want a file in an existing folder' % args.results)
     return args
 
 
@@ -131,10 +144,15 @@ def main(argv=None):
     args = parse_args(sys.argv[1:] if argv is None else argv)
     results = evaluate(args)
     command = 'evaluate ' + ' '.join(sys.argv[1:] if argv is None else argv)
+    from warmup_project.world import WorldError, load_world
     for r in results:
         if not r['success'] and r['world']:
-            from warmup_project.world import load_world
-            report.draw_failure(args.out, r, load_world(r['world']))
+            try:
+                world = load_world(r['world'])
+            except (WorldError, OSError) as err:     # it crashed for this: listed, not drawn
+                sys.stderr.write('evaluate: %s not drawn: %s\n' % (r['name'], err))
+                continue
+            report.draw_failure(args.out, r, world)
     text = report.write_summary(args.out, args.behaviour, results, command)
     sys.stdout.write(text)
     if args.results:

@@ -99,9 +99,10 @@ def markdown(behaviour, rows, results, args_text):
     if not failures:
         lines.append('None.')
     for r in failures:
-        lines.append('- `%s` (%s, seed %d): %s; scene `%s`, picture `failures/%s.png`' % (
-            r['name'], r['method'], r['seed'], '; '.join(r['why']), r['world'],
-            _picture_name(r)))
+        # a scene whose world could not be loaded has no picture (draw_failure needs it)
+        picture = ', picture `failures/%s.png`' % _picture_name(r) if r['world'] else ''
+        lines.append('- `%s` (%s, seed %d): %s; scene `%s`%s' % (
+            r['name'], r['method'], r['seed'], '; '.join(r['why']), r['world'], picture))
     return '\n'.join(lines) + '\n'
 
 

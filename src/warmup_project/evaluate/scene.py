@@ -64,13 +64,22 @@ class Scene(object):
         header = ''.join('# %s\n' % line for line in self.comment.splitlines())
         header += ('# Scene %s (%s / %s), written by the evaluator; its task: %s%s\n'
                    % (self.name, self.behaviour, self.family, self.name, TASK_SUFFIX))
-        with open(path, 'w', newline='\n') as f:
-            f.write(header + yaml.safe_dump(self.world_data, default_flow_style=None,
-                                            sort_keys=False))
-        with open(os.path.join(folder, self.name + TASK_SUFFIX), 'w', newline='\n') as f:
-            f.write(yaml.safe_dump(self.task(), default_flow_style=None, sort_keys=False))
+        _write_atomically(path, header + yaml.safe_dump(self.world_data, default_flow_style=None,
+                                                        sort_keys=False))
+        _write_atomically(os.path.join(folder, self.name + TASK_SUFFIX),
+                          yaml.safe_dump(self.task(), default_flow_style=None, sort_keys=False))
         self.world_path = path
         return path
+
+
+def _write_atomically(path, text):
+    """Write text to path through a temporary file beside it and a rename: the evaluator's
+    workers write the same scene once per method while another may be reading it, and a
+    reader must see the whole file, never a truncated one."""
+    tmp = '%s.%d.tmp' % (path, os.getpid())
+    with open(tmp, 'w', newline='\n') as f:
+        f.write(text)
+    os.replace(tmp, path)
 
 
 def load_scene(world_path):

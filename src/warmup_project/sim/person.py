@@ -22,6 +22,8 @@ import numpy as np
 
 BISECTION_STEPS = 12
 ARRIVED_M = 1e-9        # nearer than this to a waypoint counts as being there
+MIN_WALK_M = 1e-3       # a walk (the loop closed) shorter than this is standing still: walking
+                        # round a loop of a micrometre would take millions of laps a tick
 
 
 class Person(object):
@@ -44,7 +46,7 @@ class Person(object):
         self.heading_rad = self._heading_to(self.target) if len(path) > 1 else 0.0
         self.pause_left_s = float(self.config.pauses_s[0])
         legs_m = np.hypot(*np.diff(np.vstack((path, path[:1])), axis=0).T)
-        self.finished = float(legs_m.sum()) <= ARRIVED_M    # nowhere to walk
+        self.finished = float(legs_m.sum()) <= MIN_WALK_M   # nowhere to walk
         self.blocked = False
         self.speed_mps = 0.0
 
