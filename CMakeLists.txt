@@ -7,7 +7,7 @@ catkin_python_setup()
 # at run time too (they are the exec_depends of package.xml that are catkin packages).
 catkin_package(
   CATKIN_DEPENDS genpy geometry_msgs nav_msgs rosbag rosgraph_msgs rospy
-    sensor_msgs std_msgs std_srvs tf tf2_ros visualization_msgs
+    sensor_msgs std_msgs std_srvs tf2_ros visualization_msgs
 )
 
 # Every node script, listed by name so that catkin_lint (and a reader) can see it installed.

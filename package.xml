@@ -20,7 +20,6 @@
   <depend>rospy</depend>
   <depend>rosbag</depend>
   <depend>genpy</depend>
-  <depend>tf</depend>
   <depend>tf2_ros</depend>
   <depend>geometry_msgs</depend>
   <depend>nav_msgs</depend>
@@ -44,6 +43,8 @@
   <test_depend>rosnode</test_depend>
   <test_depend>rospkg</test_depend>
   <test_depend>tf2_msgs</test_depend>
+  <!-- tf.transformations: geometry's closed-form quaternions are held to its values -->
+  <test_depend>tf</test_depend>
   <test_depend>rosbash</test_depend>
   <test_depend>python3-pytest</test_depend>
   <test_depend>python3-hypothesis</test_depend>
