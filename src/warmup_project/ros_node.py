@@ -75,7 +75,8 @@ CLOCK_STALL_WALL_S = 0.3        # ...unless sim time stood still this long (the 
 SHUTDOWN_POLL_WALL_S = 0.05
 SHUTDOWN_JOIN_WALL_S = 5.0      # how long a node's end waits for rospy's hooks to finish
 SPIN_POLL_WALL_S = 0.05
-STOP_SIGNALS = (signal.SIGINT, signal.SIGTERM)
+STOP_SIGNALS = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)   # Ctrl-C, kill, the terminal
+                                                                # closed (an ssh link dropped)
 _stop = threading.Event()       # a stop signal came
 _ending = threading.Event()     # rospy's shutdown has begun, however it was asked for
 _loop_done = threading.Event()  # the node's loop has returned

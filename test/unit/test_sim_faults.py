@@ -43,7 +43,8 @@ def test_parse_name_only_duration_arg_and_defaults():
                                   'laser_blind abc', 'laser_blind -1', 'laser_blind nan',
                                   'laser_blind 0', 'laser_nan 1 1.5', 'laser_short 1 1',
                                   'laser_short 1 361', 'laser_short 1 36.5', 'bump_stuck 1 4',
-                                  'bump_chatter 1 0', 'clock_back - -3', 'laser_blind 1 7',
+                                  'bump_chatter 1 0', 'bump_chatter 3 1e-320',
+                                  'clock_back - -3', 'laser_blind 1 7',
                                   'odom_spike - inf', 'clear now'])
 def test_bad_commands_are_refused_with_fault_error(text):
     with pytest.raises(F.FaultError):
@@ -238,6 +239,12 @@ def test_a_late_and_lossy_link_delays_keeps_order_and_loses_in_bursts():
     assert np.mean(gaps[gaps > 1] - 1) > 1.5                # lost in bursts, not one by one
     with pytest.raises(LinkError):
         Link(np.random.default_rng(), loss=1.0)
+    # bursts of 3 lose 3 of every 4 at most: more was once taken and silently capped at 0.75
+    with pytest.raises(LinkError):
+        Link(np.random.default_rng(), loss=0.9)
+    heavy = Link(np.random.default_rng(4), loss=0.75)
+    sent = [k for k in range(20000) if heavy.send(0.0, k)]
+    assert 0.72 <= 1.0 - len(sent) / 20000.0 <= 0.78
 
 
 def test_the_link_bad_fault_delays_what_the_controllers_see():

@@ -54,7 +54,8 @@ def test_good_values_are_read_as_before():
     ('odom_start', [1.0, 2.0, math.inf], 'is not usable'),
     ('stale_repeat', 1.5, '[0.0, 1.0]'),
     ('link_delay_s', 6.0, '[0.0, 5.0]'),
-    ('link_loss', 1.0, '[0.0, 0.95]'),
+    ('link_loss', 1.0, '[0.0, 0.75]'),
+    ('link_loss', 0.9, '[0.0, 0.75]'),     # bursts of 3 lose at most 3 of every 4
     ('pace_lag_s', -0.1, '[0.0, inf]'),
     ('pace_wait_s', 0.0, '(0.0, 10.0]'),
     ('faults', [{'at_s': 1.0, 'fault': 'no_such_fault'}], 'fault in '),

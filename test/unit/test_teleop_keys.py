@@ -36,3 +36,52 @@ def test_quit_stops_and_unknown_keys_are_ignored():
     assert keys.command() == (0.2, 0)
     keys.apply('\x03')
     assert keys.quit and keys.command() == (0, 0)
+
+
+def _teleop_on_a_pty():
+    import os
+    import pty
+    from warmup_project.controllers.teleop import Teleop
+    from warmup_project.evaluate.lockstep import Lockstep, quiet_ros_logging
+    from warmup_project.world import load_world
+    quiet_ros_logging()
+    import tty
+    master, slave = pty.openpty()
+    tty.setraw(slave)               # as run() sets it: keys come one by one, not by the line
+    stream = os.fdopen(slave, 'rb', buffering=0)
+    return Teleop(io=Lockstep(load_world('empty'), {'seed': 1}).io, stream=stream), master, stream
+
+
+def test_an_arrow_key_is_no_key_and_a_lone_esc_quits():
+    """An arrow sends Esc [ A at once: it once quit teleop (and teleop.launch with it)."""
+    import os
+    import time
+    teleop, master, stream = _teleop_on_a_pty()
+    try:
+        os.write(master, b'\x1b[A')
+        time.sleep(0.05)
+        assert teleop.read_key() == ''
+        assert teleop.read_key() is None
+        os.write(master, b'i')
+        time.sleep(0.05)
+        assert teleop.read_key() == 'i'
+        os.write(master, b'\x1b')
+        time.sleep(0.05)
+        assert teleop.read_key() == '\x1b'
+    finally:
+        os.close(master)
+        stream.close()
+
+
+def test_a_terminal_that_closes_reads_as_quit():
+    import os
+    import time
+    teleop, master, stream = _teleop_on_a_pty()
+    try:
+        os.close(master)
+        time.sleep(0.05)
+        key = teleop.read_key()
+        assert teleop.keys.apply(key) and teleop.keys.quit
+        assert teleop.keys.command() == (0.0, 0.0)
+    finally:
+        stream.close()

@@ -8,11 +8,12 @@ the robot's own motion does not move the person:
   method 'baseline'  the original's: the centre of mass of the points in the front window.
 control.person_law turns the estimate into (v, w): proportional on distance and bearing, the
 person's forward speed fed forward (tracker only), reversing limited and never with something
-close behind. No estimate (never locked, or lost): the robot stops and waits. Whatever the
-estimate, the tracker's robot does not drive into what the laser sees ahead: its forward
-speed is limited by the body's sweep through the last memory_s of scans (control.clearance,
-ahead only: stop_ahead_m from the centre, slowing before), so a wrong estimate (a chair
-behind the person, a passer-by) never takes it through a leg, a box or a waiting walker.
+close behind (in the latest scan or the memory below). No estimate (never locked, or lost):
+the robot stops and waits. Whatever the estimate, the tracker's robot does not drive into
+what the laser sees ahead: its forward speed is limited by the body's sweep through the last
+memory_s of scans (control.clearance, ahead only: stop_ahead_m from the centre, slowing
+before), so a wrong estimate (a chair behind the person, a passer-by) never takes it through
+a leg, a box or a waiting walker.
 The points within PERSON_CLEAR_M of each scan's estimate are left out of that memory: the
 followed person's steps of a second ago lie between the robot and them, and would hold it
 back (the law keeps the distance to the person). The baseline drives as the original did.
@@ -35,6 +36,7 @@ Params (besides the base's rate_hz, stale_s, max_linear_mps, max_angular_radps):
 """
 import math
 
+import numpy as np
 import rospy
 
 from warmup_project import markers, neato
@@ -57,6 +59,12 @@ MAX_WINDOW_RANGE_M = neato.SCAN_RANGE_MAX_M
 WINDOW_ARC_STEPS = 16               # segments of the window's arc in its marker
 PERSON_MARKER_M = 0.25
 PERSON_CLEAR_M = PERSON_RADIUS_M    # the followed person's points: not in the way ahead
+REAR_MEMORY_S = 5.0                 # what was seen behind is remembered this long (~rear_memory_s):
+                                    # the Neato misses the same beams scan after scan (seconds of
+                                    # a post behind unseen), and a thing near the back is nearer
+                                    # the laser than it sees: only a memory keeps it
+REAR_KEEP_M = 0.6                   # ...the points this near the body's back and sides
+REAR_MEMORY_SCANS = 40              # ...of at most this many scans
 HELD_BACKOFF_M = 0.10               # a front switch held at the start: back off this far at
                                     # most (a touch opens within millimetres)
 NS_PERSON, NS_WINDOW = 'person', 'window'
@@ -95,6 +103,9 @@ class PersonFollow(Controller):
               low=0.0, high=2.0),
         Param('memory_s', MEMORY_S, "the laser's points are remembered this long for "
               'stop_ahead_m (at most %d scans), s' % MEMORY_SCANS, low=0.0, high=2.0),
+        Param('rear_memory_s', REAR_MEMORY_S, 'the points behind the body are remembered this '
+              'long for rear_margin_m (at most %d scans), s' % REAR_MEMORY_SCANS,
+              low=0.0, high=8.0),
     )
 
     def __init__(self, param_ns='~', overrides=None, **kwargs):
@@ -113,6 +124,7 @@ class PersonFollow(Controller):
         self.clearance = ClearanceLimit(neato.ROBOT_RADIUS_M, stop_ahead_m=p.stop_ahead_m,
                                         side_margin_m=None)
         self.memory = ScanMemory(window_s=p.memory_s)
+        self.rear_memory = ScanMemory(window_s=p.rear_memory_s, max_scans=REAR_MEMORY_SCANS)
         self.person = None          # the latest PersonEstimate (base_link) or None
         self._scan_used = None      # the scan object last given to the estimator
         self._bump_latched = False
@@ -139,6 +151,7 @@ class PersonFollow(Controller):
         super(PersonFollow, self).reset()
         self.estimator.reset()
         self.memory.reset()
+        self.rear_memory.reset()
         self.person = None
         self._scan_used = None
         self._bump_latched = False
@@ -173,8 +186,17 @@ class PersonFollow(Controller):
             self._held_from = self.pose
         backed = math.hypot(self.pose.x - self._held_from.x, self.pose.y - self._held_from.y)
         margin = max(BACKOFF_REAR_MARGIN_M, self.params.rear_margin_m)
-        return backed < HELD_BACKOFF_M and \
-            rear_clearance(self.scan.xy, neato.ROBOT_RADIUS_M) > margin
+        return backed < HELD_BACKOFF_M and self.behind_m(self.io.now_s()) > margin
+
+    def behind_m(self, now_s):
+        """Free space behind the body (clearance.rear_clearance) in the latest scan and the
+        points seen behind in the last rear_memory_s: the laser misses the same beams for
+        seconds, and a thing close behind the back is nearer the laser than it can see, so
+        the latest scan alone often held nothing behind, and a back-off drove into a post."""
+        points = self.rear_memory.points(now_s, self.pose)
+        if self.scan is not None:
+            points = np.vstack((points.reshape(-1, 2), self.scan.xy))
+        return rear_clearance(points, neato.ROBOT_RADIUS_M)
 
     def follow(self, now_s):
         """(linear, angular) to follow the person, from the latest scan and pose."""
@@ -200,8 +222,7 @@ class PersonFollow(Controller):
                 self.NAME, 'person lost' if self._ever_locked else 'no person in the window'))
             return 0.0, 0.0
         linear, angular = self.law.compute(self.person.range_m, self.person.bearing_rad,
-                                           self.person.vx_mps,
-                                           rear_clearance(self.scan.xy, neato.ROBOT_RADIUS_M))
+                                           self.person.vx_mps, self.behind_m(now_s))
         if linear > 0.0 and self.params.stop_ahead_m > 0.0 and self.params.method == TRACKER:
             limit, blocked = self.clearance.compute(self.memory.points(now_s, self.pose), linear)
             if blocked:
@@ -214,6 +235,9 @@ class PersonFollow(Controller):
         """Add the latest scan to the memory of what may be in the way, without the points
         near seen (the person estimate in the scan's base_link, or None)."""
         xy = self.scan.xy
+        behind = xy[(xy[:, 0] < 0.0) & (xy[:, 0] > -(neato.ROBOT_RADIUS_M + REAR_KEEP_M)) &
+                    (np.abs(xy[:, 1]) <= neato.ROBOT_RADIUS_M + REAR_KEEP_M)]
+        self.rear_memory.add(self.scan_time_s, self.seen_from(), behind)
         if seen is not None and len(xy):
             xy = xy[(xy[:, 0] - seen.x_m) ** 2 + (xy[:, 1] - seen.y_m) ** 2 > PERSON_CLEAR_M ** 2]
         self.memory.add(self.scan_time_s, self.seen_from(), xy)

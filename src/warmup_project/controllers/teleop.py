@@ -5,7 +5,8 @@ Params (read once):
   ~angular_radps (default 1.0)   turn rate at start
   ~key_timeout_s (default 0)     stop when no key came for this long; 0 = keep the last motion
 plus the common ones of controllers/base.py. The terminal is put in raw mode while
-it runs and restored on exit; a zero Twist is sent on exit, however it ends.
+it runs and restored on exit; a zero Twist is sent on exit, however it ends (Ctrl-C, Esc, the
+terminal closed, a kill). Arrow and Alt+key presses are ignored (they begin with Esc).
 """
 import os
 import select
@@ -16,9 +17,14 @@ import tty
 import rospy
 
 from warmup_project import neato
-from warmup_project.control.teleop_keys import HELP, TeleopKeys
+from warmup_project.control.teleop_keys import HELP, QUIT_KEYS, TeleopKeys
 from warmup_project.controllers.base import ABORTED, Controller, DONE, run_node
 from warmup_project.params import Param
+
+
+ESC = b'\x1b'
+ESCAPE_WAIT_S = 0.03    # the rest of an escape sequence (an arrow key) comes within this
+ESCAPE_MAX_BYTES = 16   # and is this long at most (read and dropped)
 
 
 class Teleop(Controller):
@@ -40,12 +46,25 @@ class Teleop(Controller):
         self.last_key_s = None
 
     def read_key(self):
-        """One key if one is waiting, else None (never blocks)."""
-        ready, _, _ = select.select([self.stream], [], [], 0.0)
-        if not ready:
-            return None
-        key = os.read(self.stream.fileno(), 1).decode('utf-8', 'replace')
-        return key or None
+        """One key if one is waiting, else None (never blocks long). A key that is no key
+        (the rest of an arrow's or Alt+key's escape sequence) is ''; a terminal that closed
+        reads as a quit key."""
+        try:
+            ready, _, _ = select.select([self.stream], [], [], 0.0)
+            if not ready:
+                return None
+            data = os.read(self.stream.fileno(), 1)
+            if data == ESC:
+                # a lone Esc quits; an arrow or Alt+key sends Esc and more at once
+                more, _, _ = select.select([self.stream], [], [], ESCAPE_WAIT_S)
+                if more:
+                    os.read(self.stream.fileno(), ESCAPE_MAX_BYTES)
+                    return ''
+        except (OSError, ValueError):   # the terminal is gone (or its descriptor closed)
+            data = b''
+        if not data:
+            return QUIT_KEYS[0]
+        return data.decode('utf-8', 'replace')
 
     def step(self, now_s):
         key = self.read_key()

@@ -4,7 +4,8 @@ Faults come from two places, both fed into one FaultSchedule:
   - the topic `sim/fault` (std_msgs/String), one command per message:
         NAME [DURATION_S] [ARG]        e.g. "laser_blind 3.0", "laser_nan 2 0.8",
                                             "odom_jump - 0.5", "bump_stuck 10 2"
-        clear                          ends every active fault at once
+        clear                          ends every fault at once: the active ones and those
+                                       of ~faults not started yet
     '-' (or an omitted field) takes the fault's default; a fault starts when it arrives;
   - the `~faults` param: a list of {at_s, fault, duration_s, arg} (the last two optional),
     each started at sim time at_s.
@@ -75,6 +76,7 @@ FAULTS = {
     'link_bad': Spec(10.0, 0.15, _LINK, False),
 }
 LINK_FAULT_LOSS = 0.1
+MIN_CHATTER_PERIOD_S = 0.01     # bump_chatter toggles no faster than the simulator ticks
 MAX_LINK_DELAY_S = 5.0
 CLEAR = 'clear'
 DEFAULT = '-'
@@ -156,8 +158,9 @@ def _check_arg(name, arg):
             raise FaultError('link_bad: delay %r s out of range [0, %g]' % (arg, MAX_LINK_DELAY_S))
         return value
     if name == 'bump_chatter':
-        if not value > 0.0:
-            raise FaultError('bump_chatter: period %r s must be > 0' % (arg,))
+        if not value >= MIN_CHATTER_PERIOD_S:
+            raise FaultError('bump_chatter: period %r s must be at least %g s (a tick)'
+                             % (arg, MIN_CHATTER_PERIOD_S))
         return value
     raise FaultError('%s: unexpected argument %r' % (name, arg))     # pragma: no cover
 

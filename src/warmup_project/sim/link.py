@@ -14,7 +14,15 @@ Pure: no rospy.
 import collections
 
 DEFAULT_BURST = 3.0         # messages a bad spell lasts on average
-MAX_LOSS = 0.95             # beyond this nothing would get through the bursts' good spells
+
+
+def max_loss(burst=DEFAULT_BURST):
+    """The largest long-run loss bursts of this length can give: even a link that goes bad
+    after every good message loses burst of each burst + 1."""
+    return burst / (burst + 1.0)
+
+
+MAX_LOSS = max_loss()       # 0.75 with the default bursts
 
 
 class LinkError(ValueError):
@@ -31,10 +39,11 @@ class Link(object):
     def set(self, delay_s=0.0, loss=0.0, burst=DEFAULT_BURST):
         if not 0.0 <= delay_s < float('inf'):
             raise LinkError('link delay %r s: want a finite value >= 0' % (delay_s,))
-        if not 0.0 <= loss <= MAX_LOSS:
-            raise LinkError('link loss %r: want a share in [0, %g]' % (loss, MAX_LOSS))
         if not burst >= 1.0:
             raise LinkError('link burst %r: want at least 1 message' % (burst,))
+        if not 0.0 <= loss <= max_loss(burst):
+            raise LinkError('link loss %r: want a share in [0, %g] (bursts of %g messages)'
+                            % (loss, max_loss(burst), burst))
         self.delay_s, self.loss, self.burst = float(delay_s), float(loss), float(burst)
         self.p_recover = 1.0 / self.burst
         # stationary share of the bad state = loss

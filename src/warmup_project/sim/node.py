@@ -35,8 +35,8 @@ with every valid range: sim/node_params.py):
                            the 2017 driver did (0.66 in the recordings); 0 = the Noetic driver
   ~link_delay_s   0.0      the Wi-Fi link: scans, odometry, TF, bump, accel, encoders and the
                            commands arrive this late (sim s)
-  ~link_loss      0.0      and this share of them is lost, in bursts of 3 on average
-                           (sim/link.py); ground truth is never delayed or lost
+  ~link_loss      0.0      and this share of them is lost, in bursts of 3 on average (so 0.75
+                           at most; sim/link.py); ground truth is never delayed or lost
   ~pace_lag_s     0.0      hold the clock for a late driver: once commands are coming, when the
                            latest is older than this (sim s), wait up to ~pace_wait_s wall s
                            for the next one (after such a timeout, run free until a command
