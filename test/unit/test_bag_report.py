@@ -61,7 +61,8 @@ def laser_transform(x_m, yaw_rad, t):
     return TFMessage(transforms=[tf])
 
 
-def write_bag(path, scans=15, bump_at=(5, 6), bump_type='int8', tf_static=None):
+def write_bag(path, scans=15, bump_at=(5, 6), bump_type='int8', tf_static=None,
+              scan_topic='/scan'):
     with rosbag.Bag(path, 'w') as bag:
         for k in range(scans):
             t = rospy.Time.from_sec(100.0 + 0.2 * k)
@@ -79,7 +80,7 @@ def write_bag(path, scans=15, bump_at=(5, 6), bump_type='int8', tf_static=None):
             odom.pose.pose.orientation.w = 1.0
             bag.write('/odom', odom, t)
             bag.write('/bump', bump, t)
-            bag.write('/scan', scan, t)
+            bag.write(scan_topic, scan, t)
 
 
 @pytest.fixture
@@ -161,6 +162,19 @@ def test_laser_mounting_is_read_from_tf_static(tmp_path):
     assert [r['wall_side'] for r in analysis.rows] == ['left'] * 15
     default, _ = bag_report.analyse_bag(write_default(tmp_path))
     assert [r['wall_side'] for r in default.rows] == ['right'] * 15
+
+
+def test_a_scan_on_another_topic_is_found_or_named(tmp_path, capsys):
+    """A recording whose scans are on /neato/scan: its only LaserScan topic is read, and
+    --scan-topic takes any name; a topic that holds no LaserScan is one line, exit 2."""
+    bag = str(tmp_path / 'renamed.bag')
+    write_bag(bag, scan_topic='/neato/scan')
+    assert bag_report.main([bag, '--out', str(tmp_path / 'a')]) == 0
+    assert bag_report.main([bag, '--out', str(tmp_path / 'b'), '--scan-topic', '/neato/scan']) == 0
+    capsys.readouterr()
+    assert bag_report.main([bag, '--out', str(tmp_path / 'c'), '--scan-topic', '/odom']) == 2
+    err = capsys.readouterr().err.splitlines()
+    assert len(err) == 1 and 'nav_msgs/Odometry, not sensor_msgs/LaserScan' in err[0], err
 
 
 def write_default(tmp_path):

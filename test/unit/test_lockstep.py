@@ -122,3 +122,21 @@ def test_a_blind_laser_stops_a_controller_in_lockstep_too():
     assert late and max(late) < 1e-6
     assert any(abs(v) > 0.05 for t, v in speeds if t < 3.0)
     assert neato.LASER_FRAME          # the static transform the lockstep io answers
+
+
+def test_a_stuck_side_switch_does_not_back_the_wall_follower_off_for_good():
+    """A real Neato's switch once read pressed for 10 s. Each bump message restarted the wall
+    follower's back-off, so it reversed for as long as the switch stuck; now the switch is
+    taken as stuck after BUMP_STUCK_S and the robot follows its wall again."""
+    from warmup_project.control.bump_reaction import BUMP_STUCK_S
+    from warmup_project.controllers.wall_follow import WallFollow
+    from warmup_project.sim import faults
+    stuck_at, stuck_for = 4.0, 20.0
+    runner = Lockstep(load_world('room'), {'seed': 1, 'faults': [
+        faults.make_fault('bump_stuck', stuck_at, stuck_for, 3)]}, duration_s=stuck_at + 12.0)
+    speeds = []
+    runner.probes.append(lambda r: speeds.append((r.core.now_s, r.core.robot.twist_mps_radps[0])))
+    runner.run(WallFollow(io=runner.io).run)
+    later = [v for t, v in speeds if t >= stuck_at + BUMP_STUCK_S + 2.0]
+    assert later and max(later) > 0.1, 'never drove on: %.3f m/s at most' % max(later)
+    assert sum(1 for v in later if v < -0.01) == 0      # no more backing off

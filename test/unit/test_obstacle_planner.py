@@ -259,3 +259,13 @@ def test_the_arc_guard_keeps_what_it_saw_near_the_body_after_the_laser_stops_see
     assert not any(np.allclose(p, far) for p in later)
     gone = scan_at(3.5, wall)           # past ~near_memory_s
     assert not any(np.allclose(p, near) for p in gone)
+
+
+@pytest.mark.parametrize('tolerance_m', [0.02, 0.03])
+def test_a_goal_tolerance_tighter_than_the_pursuits_is_still_reached(tolerance_m):
+    """The pursuits stopped 5 cm short of the path's end whatever ~goal_tolerance_m said: with
+    2 cm the robot stood there until it gave the goal up as unreachable."""
+    world = world_from_dict({'robot': {'x': 0.0, 'y': 0.0, 'yaw': 0.0}, 'walls': [ROOM]})
+    outcome, ended_s, runner, controller = run(world, (1.0, 0.0), duration_s=40.0,
+                                               goal_tolerance_m=tolerance_m)
+    assert outcome == DONE and ended_s < 20.0, (outcome, ended_s)

@@ -300,6 +300,37 @@ def test_machine_inside_corner():
     assert max(abs(wrap_angle(p.yaw + math.pi / 2)) for p in after) < 2.0 * DEG
 
 
+def test_machine_started_deep_in_a_corner_does_not_spin_there_for_good():
+    """Started 0.22 m from the left wall and 0.22 m from the wall ahead (a 4 m room's corner):
+    the wall beside was nearer than the band, so no fit ever ended the inside corner, and the
+    robot turned on the spot for as long as it ran (37 rad in 60 s). A wall beside nearer
+    than the band ends the corner too; the law takes the robot out to its distance."""
+    room = [((-2.0, -2.0), (2.0, -2.0)), ((2.0, -2.0), (2.0, 2.0)), ((2.0, 2.0), (-2.0, 2.0)),
+            ((-2.0, 2.0), (-2.0, -2.0))]
+    m, path = drive(room, (1.78, 1.78, 0.0), 1, 40.0)
+    left_s = next(k for k, (p, _) in enumerate(path)
+                  if math.hypot(p.x - 1.78, p.y - 1.78) > 0.5) * 0.1
+    assert left_s < 10.0, 'still in the corner after %.0f s' % left_s
+    later = [nearest_distance(room, (p.x, p.y)) for p, s in path[200:] if s == law.FOLLOW]
+    assert later and np.median(later) == pytest.approx(0.5, abs=0.05)
+    assert m.spins == 0
+
+
+def test_an_inside_corner_that_never_ends_is_left_after_a_full_turn():
+    """The backstop: a machine kept in its inside corner (no fit ends it) follows what is
+    beside once it has turned a full turn, and counts it in spins (the node warns)."""
+    m = law.WallFollowMachine(1, law.WallLaw(distance_m=0.5))
+    m._go(law.INSIDE)
+    yaw = 0.0
+    for _ in range(200):
+        m.step(Pose2D(0.0, 0.0, wrap_angle(yaw)), None, 0.1)   # blocked ahead, no wall beside
+        if m.state != law.INSIDE:
+            break
+        yaw -= 0.1
+    assert m.spins == 1 and m.state == law.SEARCH
+    assert abs(yaw) >= 2.0 * math.pi - 0.11
+
+
 def test_corner_arc_ends_parallel_at_the_distance():
     m = law.WallFollowMachine(1, law.WallLaw(distance_m=0.5))
     v, w = m._corner_arc(0.15, math.pi / 2)          # wall across 0.65 m ahead

@@ -71,6 +71,9 @@ CORNER_AGREE_RAD = math.radians(12.0)   # a fit within this angle of the wall th
 CORNER_SAME_M = 0.15                    # ...(and this offset, for a new fit of it) is that wall
 MIN_INSIDE_TURN_RAD = math.radians(45.0)  # ...at an inside corner only after this much turn (so
                                           # the wall followed into the corner never qualifies)
+MAX_INSIDE_TURN_RAD = 2.0 * math.pi     # an inside corner that has turned this much in all
+                                        # has no end it can see (the side wall nearer than the
+                                        # band: a start in a corner): follow what is beside
 SWITCH_MAX_ANGLE_RAD = math.radians(35.0)   # ...and only if it runs roughly along the heading
                                             # (a wall across the way is a corner, not a switch)
 
@@ -166,6 +169,9 @@ class WallFollowMachine(object):
         self._clear_count = 0
         self._other_count = 0
         self._entry_yaw = None
+        self._last_yaw = None
+        self._inside_turn_rad = 0.0
+        self.spins = 0              # inside corners left after MAX_INSIDE_TURN_RAD of turning
 
     def _go(self, state):
         if state != self.state:
@@ -178,16 +184,19 @@ class WallFollowMachine(object):
         if state != OUTSIDE:
             self.corner_xy = None
         self._clear_count = self._other_count = 0
-        self._entry_yaw = None
+        self._entry_yaw = self._last_yaw = None
+        self._inside_turn_rad = 0.0
         self._corner_line = None
 
-    def _aligned(self, wall, turn_sign, need_ahead, allow_overshoot=True):
+    def _aligned(self, wall, turn_sign, need_ahead, allow_overshoot=True, allow_near=False):
         """A corner's end: the wall on the side runs parallel (or just past it, the way the
         turn of sign turn_sign carries it), about distance_m away (within max_dist_error_m:
-        not the far side of a room, seen slanted through the corner) and, if need_ahead,
-        runs on ahead of the robot."""
-        if wall is None or abs(wall.distance_m - self.law.distance_m) > \
-                self.law.max_dist_error_m:
+        not the far side of a room, seen slanted through the corner; with allow_near, any
+        nearer too: the law takes the robot out to distance_m) and, if need_ahead, runs on
+        ahead of the robot."""
+        off = wall.distance_m - self.law.distance_m if wall is not None else math.inf
+        if off > self.law.max_dist_error_m or (not allow_near and
+                                               off < -self.law.max_dist_error_m):
             return False
         past = -turn_sign * wall.angle_rad       # > 0: the turn has gone past parallel
         if abs(wall.angle_rad) > self.exit_angle_rad and not (
@@ -292,15 +301,26 @@ class WallFollowMachine(object):
             if self._entry_yaw is None:
                 self._entry_yaw = pose.yaw
             turned = abs(angle_diff(pose.yaw, self._entry_yaw))
+            if self._last_yaw is not None:
+                self._inside_turn_rad += abs(angle_diff(pose.yaw, self._last_yaw))
+            self._last_yaw = pose.yaw
+            if self._inside_turn_rad >= MAX_INSIDE_TURN_RAD:
+                self.spins += 1
+                if wall is not None:
+                    return self._follow(pose, wall)     # the law takes it out to distance_m
+                self._go(SEARCH)
+                return self.law.linear_mps, 0.0
             clear = ahead_m > self.look_ahead_m + self.clear_margin_m
             self._clear_count = self._clear_count + 1 if clear else 0
             if front_wall is not None:      # the wall across the way, kept in odom
                 line = (to_parent(pose, front_wall.start_xy), to_parent(pose, front_wall.end_xy))
                 if self._corner_line is None or self._same_line(pose, line):
                     self._corner_line = line
+            # a wall beside nearer than the band ends the corner too (a start deep in a
+            # corner: turning on the spot there never brings it out to distance_m)
             if self._clear_count >= self.clear_steps and self._aligned(
-                    wall, -s, need_ahead=False, allow_overshoot=turned >= MIN_INSIDE_TURN_RAD) \
-                    and self._agrees_with_corner(pose, wall):
+                    wall, -s, need_ahead=False, allow_overshoot=turned >= MIN_INSIDE_TURN_RAD,
+                    allow_near=True) and self._agrees_with_corner(pose, wall):
                 return self._follow(pose, wall)
             if self._corner_line is not None:
                 front_m, angle = line_seen_from(pose, *self._corner_line)

@@ -63,6 +63,7 @@ from warmup_project.control.field_law import (
     FieldLaw)
 from warmup_project.control.local_planner import (
     MARGIN_M, SAFE_MARGIN_M, GiveUpWatch, LocalPlanner)
+from warmup_project.control import pursuit
 from warmup_project.control.pursuit import PurePursuit
 from warmup_project.controllers.base import (
     ABORTED, DONE, UNREACHABLE, WARN_PERIOD_S, Controller)
@@ -228,12 +229,17 @@ class ObstacleAvoid(Controller):
         if self.planner:
             self.local = LocalPlanner(p.planner_margin_m, p.planner_safe_margin_m)
             self.matcher = ScanMatcher() if p.scan_match else None
+            # the pursuits stop at the path's end well within goal_tolerance_m (theirs is 5 cm:
+            # a tolerance below that once stopped the robot short and gave the goal up)
+            arrive_m = min(pursuit.GOAL_TOLERANCE_M, 0.5 * p.goal_tolerance_m)
             self.pursuit = PurePursuit(lookahead_m=p.lookahead_m, max_linear_mps=p.cruise_mps,
-                                       max_angular_radps=p.max_turn_radps)
+                                       max_angular_radps=p.max_turn_radps,
+                                       goal_tolerance_m=arrive_m)
             self.tight_pursuit = PurePursuit(
                 lookahead_m=min(TIGHT_LOOKAHEAD_M, p.lookahead_m),
                 max_linear_mps=TIGHT_SPEED_FRACTION * p.cruise_mps,
-                max_angular_radps=p.max_turn_radps, turn_in_place_rad=TIGHT_TURN_IN_PLACE_RAD)
+                max_angular_radps=p.max_turn_radps, turn_in_place_rad=TIGHT_TURN_IN_PLACE_RAD,
+                goal_tolerance_m=arrive_m)
             self.pursuing = self.pursuit            # the one that drove the last step
             self.arc_guard = arc_clearance.ArcClearance(
                 neato.ROBOT_RADIUS_M, want_m=p.arc_clearance_m,

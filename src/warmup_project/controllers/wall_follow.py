@@ -40,7 +40,9 @@ Params (private, with defaults; the Controller base adds rate_hz, stale_s and th
                               scan only; the corners method was tuned at 0.5)
   strip_margin_m (0.05)       (corners) the strip ahead: robot radius plus this each side, m
   front_half_angle_rad (0.6)  (corners) where a wall across the heading is sought, rad
-  backoff_s (0.5)             on a bump, back off this long, s
+  backoff_s (0.5)             on a bump, back off this long, s (a switch still pressed
+                              control.bump_reaction.BUMP_STUCK_S after its first press is
+                              taken as stuck, with a warning, and ignored until it releases)
   backoff_mps (0.1)           ...at this speed, m/s
 
 Markers on wall_follow/markers: contour: the nearest surface point, the point pursued and
@@ -52,10 +54,10 @@ import math
 import rospy
 
 from warmup_project import markers, neato
-from warmup_project.control.bump_reaction import BumpReaction
+from warmup_project.control.bump_reaction import BUMP_STUCK_S, BumpReaction
 from warmup_project.control.clearance import BACKOFF_REAR_MARGIN_M, rear_clearance
 from warmup_project.control import wall_contour, wall_law
-from warmup_project.controllers.base import Controller, run_node
+from warmup_project.controllers.base import WARN_PERIOD_S, Controller, run_node
 from warmup_project.params import Param
 from warmup_project.perception import wall as wallp
 from warmup_project.perception.scan_memory import ScanMemory
@@ -143,7 +145,7 @@ class WallFollow(Controller):
         self.ahead_m = float('inf')
         # the shared reflex, backing off only (the wall law turns away from the wall itself)
         self.reflex = BumpReaction(p.backoff_s, p.backoff_mps, turn_s=0.0, turn_radps=0.0,
-                                   stuck_s=0.0)
+                                   stuck_s=BUMP_STUCK_S)
         self.reset()
 
     def reset(self):
@@ -187,6 +189,16 @@ class WallFollow(Controller):
 
     def step(self, now_s):
         xy = self.points_now(now_s, self.memory)
+        if not neato.any_pressed(self.bump):
+            self.reflex.release()
+        elif self.reflex.stuck(now_s):
+            # a switch that stays pressed through the back-offs is stuck: backing off on and
+            # on would take the robot away from its wall for good; it follows by the laser
+            rospy.logwarn_throttle(WARN_PERIOD_S, '%s: the bump switches %s have read pressed '
+                                   'for %.1f s, through backing off: taken as stuck and ignored '
+                                   'until they release' % (
+                                       self.NAME, neato.pressed_names(self.bump),
+                                       now_s - self.reflex.pressed_since_s))
         backing = self.reflex.command(now_s)
         if backing is not None:
             # back off only into free space: a stuck switch would otherwise back the
@@ -209,8 +221,12 @@ class WallFollow(Controller):
         view = wallp.look(self.finder, xy, self.side, self.half_width_m,
                           self.params.front_half_angle_rad)
         self.wall, self.ahead_m, self.front_wall = view.side_wall, view.ahead_m, view.front_wall
-        before = self.machine.state
+        before, spins = self.machine.state, self.machine.spins
         cmd = self.machine.step(self.pose, self.wall, self.ahead_m, view.across)
+        if self.machine.spins != spins:
+            rospy.logwarn('%s: turned a full turn in an inside corner without seeing its end '
+                          '(the wall beside nearer than distance_m?); following what is beside'
+                          % self.NAME)
         if self.machine.state != before:
             rospy.loginfo('%s: %s -> %s at (%.2f, %.2f, %.0f deg) odom' % (
                 self.NAME, before, self.machine.state, self.pose.x, self.pose.y,

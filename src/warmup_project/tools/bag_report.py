@@ -1,7 +1,7 @@
 """bag_report: run the project's own perception on every scan of a recording.
 
     rosbag-free of a master: rosrun warmup_project bag_report BAG [--out DIR]
-                                                  [--scan-topic /scan|/stable_scan]
+                                                  [--scan-topic TOPIC]
 
 Writes DIR/report.csv (one row per scan, columns COLUMNS), DIR/report.png (bag_report_plot:
 the occupancy map of the recording as obstacle_avoid's planner builds it, with the scans'
@@ -41,6 +41,7 @@ from warmup_project.tools.bag_report_plot import PLOT_EVERY_N_SCANS, PLOT_RANGE_
 COLUMNS = ('t', 'valid_beams', 'wall_side', 'wall_distance_m', 'wall_angle_rad',
            'person_x_m', 'person_y_m', 'obstacle_force_x', 'obstacle_force_y', 'bump')
 SCAN_TOPICS = ('/scan', '/stable_scan')
+LASER_SCAN_TYPE = 'sensor_msgs/LaserScan'
 BUMP_TOPIC, ODOM_TOPIC, TF_TOPIC, TF_STATIC_TOPIC = '/bump', '/odom', '/tf', '/tf_static'
 REPORT_FILES = ('report.csv', 'report.png')
 MAP_SIZE_M = 20.0               # the recording's occupancy map: this square, 0.05 m cells
@@ -188,15 +189,24 @@ class Analysis(object):
 
 
 def choose_scan_topic(topics, wanted=None):
+    """The scan topic to read: wanted (any name, if it holds LaserScans), else /scan or
+    /stable_scan, else the bag's only LaserScan topic. topics: name -> message type."""
     if wanted:
         if wanted not in topics:
             raise ReportError('the bag has no %s topic (it has: %s)'
                               % (wanted, ', '.join(sorted(topics)) or 'none'))
+        if topics[wanted] != LASER_SCAN_TYPE:
+            raise ReportError('%s holds %s, not %s' % (wanted, topics[wanted], LASER_SCAN_TYPE))
         return wanted
     for name in SCAN_TOPICS:
-        if topics.get(name) == 'sensor_msgs/LaserScan':
+        if topics.get(name) == LASER_SCAN_TYPE:
             return name
-    raise ReportError('the bag has no LaserScan topic %s' % ' or '.join(SCAN_TOPICS))
+    scans = sorted(name for name, kind in topics.items() if kind == LASER_SCAN_TYPE)
+    if len(scans) == 1:
+        return scans[0]
+    raise ReportError('the bag has no LaserScan topic %s%s' % (
+        ' or '.join(SCAN_TOPICS), ' (it has %s: choose one with --scan-topic)'
+        % ', '.join(scans) if scans else ''))
 
 
 def analyse_bag(path, scan_topic=None):
@@ -372,8 +382,9 @@ def main(argv=None):
     parser.add_argument('bag')
     parser.add_argument('--out', default='.', help='folder for report.csv and report.png '
                         '(created if missing; its parent must exist)')
-    parser.add_argument('--scan-topic', choices=SCAN_TOPICS, default=None,
-                        help='default: /scan if the bag has it, else /stable_scan')
+    parser.add_argument('--scan-topic', default=None,
+                        help='a LaserScan topic; default: /scan if the bag has it, else '
+                             '/stable_scan, else its only LaserScan topic')
     parser.add_argument('--reference', default=None, metavar='CSV',
                         help="a person reference (../shared/bags/labels/*.person.csv): print "
                              "how often the tracker's person is right and wrong against it")
