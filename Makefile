@@ -43,6 +43,7 @@ bench: build
 	@$(SOURCE) && $(PY) tools/bench.py --results $(RESULTS)
 
 eval: build
+	@mkdir -p artifacts
 	@$(SOURCE) && for b in square wall person obstacles fsm; do \
 	  m=""; case $$b in person) m="--method baseline";; wall) m="--method corners";; \
 	    obstacles) m="--method field --method field2017";; esac; \

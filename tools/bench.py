@@ -428,10 +428,14 @@ def main():
         report.append(part)
         print(part, flush=True)
     if a.results:
-        from warmup_project.tools.results_doc import write_section
-        write_section(a.results, 'bench' + ('-' + a.only if a.only else ''),
-                      '## Benchmark%s\n\n%s' % (' (%s)' % a.only if a.only else '',
-                                                 '\n'.join(report)))
+        from warmup_project.tools.results_doc import ResultsDocError, write_section
+        try:
+            write_section(a.results, 'bench' + ('-' + a.only if a.only else ''),
+                          '## Benchmark%s\n\n%s' % (' (%s)' % a.only if a.only else '',
+                                                     '\n'.join(report)))
+        except (ResultsDocError, OSError) as err:   # the figures are printed above
+            sys.stderr.write('bench: %s not updated: %s\n' % (a.results, err))
+            return 2
 
 
 if __name__ == '__main__':

@@ -89,6 +89,8 @@ def run_unit(log_path=None):
     cmd = [sys.executable, '-m', 'pytest', '-q', '-p', 'no:cacheprovider',
            '--junitxml=' + xml, os.path.join(ROOT, 'test', 'unit')]
     print('== unit tests: ' + ' '.join(cmd), flush=True)
+    if os.path.exists(xml):
+        os.remove(xml)          # a pytest that dies before writing it must not count the last
     start = time.time()
     if log_path is None:
         rc = subprocess.call(cmd, cwd=ROOT)
@@ -99,10 +101,15 @@ def run_unit(log_path=None):
             print(log.read(), end='', flush=True)
     if not os.path.exists(xml):
         return 0, 1, 0, ['unit tests did not run (pytest exit %d)' % rc]
-    out = count_junit(xml)
-    print('== unit tests: %d passed, %d failed in %.0f s' % (out[0], out[1], time.time() - start),
+    passed, failed, skipped, names = count_junit(xml)
+    # pytest's exit status: 0 all passed, 1 some failed; anything else (an internal error,
+    # no test collected, interrupted) is a failure of the tier, whatever the XML holds
+    if rc not in (0, 1) or (rc == 1 and failed == 0) or (rc == 0 and failed):
+        failed += 1
+        names.append('unit tests: pytest exit %d' % rc)
+    print('== unit tests: %d passed, %d failed in %.0f s' % (passed, failed, time.time() - start),
           flush=True)
-    return out
+    return passed, failed, skipped, names
 
 
 def run_rostests(pattern, seeds=None, repeat=1, launch_args=(), jobs=DEFAULT_JOBS, unit=False):

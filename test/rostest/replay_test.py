@@ -68,6 +68,9 @@ from warmup_project.geometry import all_finite, yaw_from_quaternion
 from warmup_project.perception import wall as wallp
 from warmup_project.tools.bag_report import analyse_bag
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import simtest  # noqa: E402  (beside this file)
+
 PKG = 'warmup_project'
 HERE = os.path.dirname(os.path.realpath(__file__))
 REPO_ROOT = os.path.dirname(os.path.dirname(HERE))
@@ -237,12 +240,11 @@ class ReplayTest(unittest.TestCase):
 
     def setUp(self):
         if not os.path.isfile(self.bag):
-            why = ('SKIPPED: recording %s not found (set WARMUP_BAGS to the folder of the .bag '
-                   'files)' % os.path.abspath(self.bag))
-            # rosunit's XML shows a skip as a pass: say it where a reader of the log sees it
-            rospy.logwarn(why)
-            sys.stderr.write(why + '\n')
-            self.skipTest(why)
+            why = ('recording %s not found (set WARMUP_BAGS to the folder of the .bag files)'
+                   % os.path.abspath(self.bag))
+            rospy.logwarn('SKIPPED: ' + why)
+            sys.stderr.write('SKIPPED: ' + why + '\n')
+            simtest.skip(self, why)     # counted as skipped: rosunit's XML shows a pass
 
     # --- running the recording ------------------------------------------------------------
 

@@ -215,7 +215,16 @@ def wall_seconds_for(sim_seconds):
 def known_failure(test, what, why):
     """Report a failure whose cause is known and documented: it is printed and counted as
     skipped, never as passed, by tools/run_tests.py. Use only with an issue that says why."""
-    line = 'known failure: %s: %s: %s' % (test.id(), what, why)
+    _skip(test, 'known failure: %s: %s: %s' % (test.id(), what, why))
+
+
+def skip(test, why):
+    """Skip a test that cannot run here (a recording not found): counted as skipped, not
+    as passed (rosunit's XML shows a skip as a pass), by tools/run_tests.py."""
+    _skip(test, 'skipped: %s: %s' % (test.id(), why))
+
+
+def _skip(test, line):
     os.makedirs(os.path.dirname(KNOWN_FAILURES_PATH), exist_ok=True)
     with open(KNOWN_FAILURES_PATH, 'a') as f:
         f.write(line.replace('\n', ' ') + '\n')

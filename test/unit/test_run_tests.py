@@ -50,3 +50,32 @@ def test_a_run_that_raises_is_counted_failed_and_the_others_still_run(monkeypatc
     passed, failed, skipped, names = run_tests.run_rostests('compat_square', jobs=2)
     assert (passed, failed, skipped) == (3, 1, 0)
     assert len(names) == 1 and 'compat_square_gazebo.test' in names[0]
+
+
+UNIT_XML = '''<?xml version="1.0"?><testsuites><testsuite name="pytest">
+<testcase classname="a" name="t1"/><testcase classname="a" name="t2"/></testsuite></testsuites>
+'''
+
+
+def test_a_unit_tier_that_dies_is_a_failure_not_the_last_runs_results(monkeypatch, tmp_path):
+    """pytest that dies before its XML (a broken conftest) once counted the last run's XML,
+    and a green line; an exit status other than 0 or 1 fails the tier whatever the XML says."""
+    monkeypatch.setattr(run_tests, 'ARTIFACTS', str(tmp_path))
+    xml = tmp_path / 'unit.xml'
+    xml.write_text(UNIT_XML)                       # the last run's
+    monkeypatch.setattr(run_tests.subprocess, 'call', lambda *a, **k: 4)
+    passed, failed, _, names = run_tests.run_unit()
+    assert (passed, failed) == (0, 1) and 'did not run' in names[0]
+
+    def writes_then_fails(*args, **kwargs):
+        xml.write_text(UNIT_XML)
+        return 3                                    # pytest's internal error
+    monkeypatch.setattr(run_tests.subprocess, 'call', writes_then_fails)
+    passed, failed, _, names = run_tests.run_unit()
+    assert (passed, failed) == (2, 1) and 'exit 3' in names[0]
+
+    def writes_and_passes(*args, **kwargs):
+        xml.write_text(UNIT_XML)
+        return 0
+    monkeypatch.setattr(run_tests.subprocess, 'call', writes_and_passes)
+    assert run_tests.run_unit()[:2] == (2, 0)

@@ -290,3 +290,50 @@ def test_the_distractor_scenes_cross_the_robots_view_of_the_person():
                           (person[1] - start.y) * (p[0] - start.x))
         assert side(a) * side(b) < 0.0
         assert math.hypot(a[0] - start.x, a[1] - start.y) >= 1.0
+
+
+def test_two_moments_off_at_the_edge_of_reach_are_no_loss_of_the_time_between():
+    from warmup_project.evaluate.episode import _track_figures
+    rec = _fast_recorder(estimate_off_s=[(4.0, 4.2), (15.8, 16.0)], far_s=[(4.2, 15.8)])
+    assert _track_figures(None, rec)['track_losses'] == 0
+
+
+def _figures(**kw):
+    f = {'touches': 0, 'closure_error_m': 0.0, 'path_length_m': 0.0, 'duration_s': 60.0,
+         'wall_within_band_fraction': 1.0}
+    f.update(kw)
+    return f
+
+
+def test_a_square_never_driven_and_a_wall_follower_that_stops_are_failures():
+    """Both once passed: a robot standing still closes its square perfectly, and a follower
+    that stops after a metre is in band on every straight it drove."""
+    from warmup_project.evaluate.episode import _judge_square, _judge_wall
+    square = generate('square', 'open', 7, 1)[0]
+    assert _judge_square(square, _figures(path_length_m=4.1), {}, None, None) == []
+    assert _judge_square(square, _figures(path_length_m=0.0), {}, None, None)
+    wall = generate('wall', 'rooms', 7, 1)[0]
+    assert _judge_wall(wall, _figures(path_length_m=9.0), {}, None, None) == []
+    why = _judge_wall(wall, _figures(path_length_m=0.8), {}, None, None)
+    assert why and 'drove 0.80 m' in why[0]
+
+
+class _Msg(object):
+    def __init__(self, data):
+        self.data = data
+
+
+class _Runner(object):
+    def __init__(self, states):
+        self.io = type('IO', (), {})()
+        self.io.published = {'fsm/state': [(t, _Msg(s)) for t, s in states]}
+
+
+def test_a_press_after_the_machine_aborted_is_a_failure_not_ignored():
+    from warmup_project.evaluate.episode import _judge_fsm
+    scene = generate('fsm', 'bumps', 7, 1)[0]
+    presses = [float(e['at_s']) for e in scene.events if e.get('press_bump')]
+    runner = _Runner([(0.0, 'PERSON_FOLLOW'), (presses[0] - 1.0, 'ABORTED')])
+    rec = type('Rec', (), {'path': [], 'estimate': [], 'person': []})()
+    why = _judge_fsm(scene, {}, {}, runner, rec)
+    assert why and 'ABORTED' in why[0]

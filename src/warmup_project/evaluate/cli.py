@@ -156,13 +156,18 @@ def main(argv=None):
     text = report.write_summary(args.out, args.behaviour, results, command)
     sys.stdout.write(text)
     if args.results:
-        from warmup_project.tools.results_doc import write_section
+        from warmup_project.tools.results_doc import ResultsDocError, write_section
         table = text.split('\n## Failures')[0].split('\n', 1)[1]
         failures = sum(1 for r in results if not r['success'])
-        write_section(args.results, 'eval-' + args.behaviour,
-                      '## %s\n%s\n%d failures; each is listed with its scene file in `%s`.\n'
-                      % (args.behaviour, table, failures,
-                         os.path.join(args.out, 'summary.md')))
+        try:
+            write_section(args.results, 'eval-' + args.behaviour,
+                          '## %s\n%s\n%d failures; each is listed with its scene file in `%s`.\n'
+                          % (args.behaviour, table, failures,
+                             os.path.join(args.out, 'summary.md')))
+        except (ResultsDocError, OSError) as err:   # the summary is written: say so, not crash
+            sys.stderr.write('evaluate: %s not updated: %s (the summary is in %s)\n'
+                             % (args.results, err, args.out))
+            return 2
     return 0
 
 

@@ -40,6 +40,7 @@ PERSON_BAND_FRACTION = 0.90
 GOAL_M = 0.2
 SQUARE_DRIVEN_SHARE = 0.9       # fsm: a square's cycle counts when this much of it was driven
 SQUARE_CLOSED_M = 0.1           # ...and it ended this near where it began
+WALL_DRIVEN_SHARE = 0.5         # wall: the robot drives on at least this share of its cruise
 REFIND_S = 20.0                 # ...and the follower had the person again within this
 TRACK_M = 0.3                   # fast walkers: an estimate this near the person is on them
 TRACK_REACH_M = 2.0             # ...judged while they are this near the robot (the follower's
@@ -159,17 +160,29 @@ def _touch(figures):
 
 
 def _judge_square(scene, f, extra, runner, rec):
+    """Closed within SQUARE_CLOSURE_M, and driven (SQUARE_DRIVEN_SHARE of its perimeter: a
+    robot that never moved, or gave its square up at the start, closes it perfectly)."""
+    why = _touch(f)
     c = f['closure_error_m']
     if c is None or c > SQUARE_CLOSURE_M:
-        return ['closure %s m > %g m' % (c, SQUARE_CLOSURE_M)]
-    return []
+        why.append('closure %s m > %g m' % (c, SQUARE_CLOSURE_M))
+    perimeter_m = _param(scene, DriveSquare, 'sides') * _param(scene, DriveSquare, 'side_m')
+    if f['path_length_m'] < SQUARE_DRIVEN_SHARE * perimeter_m:
+        why.append('drove %.2f m of the %.2f m square' % (f['path_length_m'], perimeter_m))
+    return why
 
 
 def _judge_wall(scene, f, extra, runner, rec):
+    """In band on the judged straights, no touch, and driven on: at least WALL_DRIVEN_SHARE
+    of the way the cruising speed covers in the run (a follower that stops, or turns on the
+    spot in a corner, has few judged samples, all of them in band)."""
     why = _touch(f)
     band = f['wall_within_band_fraction']
     if band is None or band < WALL_BAND_FRACTION:
         why.append('in band %s < %g' % (band, WALL_BAND_FRACTION))
+    want_m = WALL_DRIVEN_SHARE * _param(scene, WallFollow, 'linear_mps') * f['duration_s']
+    if f['path_length_m'] < want_m:
+        why.append('drove %.2f m, less than %.2f m' % (f['path_length_m'], want_m))
     return why
 
 
@@ -222,11 +235,15 @@ def _track_figures(scene, rec):
     the share of the in-reach samples it was, from then."""
     robot = {p[0]: p for p in rec.path}
     person = {p[0]: p for p in rec.person}
-    t, off = [], []
+    t, off, spell = [], [], []      # spell: which stretch in reach each sample belongs to
+    gone = True
     for e in rec.estimate:
         r, q = robot.get(e[0]), person.get(e[0])
         if r is None or q is None or math.hypot(q[1] - r[1], q[2] - r[2]) > TRACK_REACH_M:
+            gone = True             # out of reach: what comes after is another stretch
             continue
+        spell.append((spell[-1] + 1 if gone else spell[-1]) if spell else 0)
+        gone = False
         t.append(e[0])
         off.append(e[1] is None or math.hypot(e[1] - q[1], e[2] - q[2]) > TRACK_M)
     if not t:
@@ -237,9 +254,15 @@ def _track_figures(scene, rec):
     wait_s = _first_wait_s(scene)
     start = next((i for i, o in enumerate(off) if not o or t[i] - t[0] >= wait_s), None)
     if start:
-        t, off = t[start:], off[start:]
-    return {'track_losses': score.count_excursions(t, off, score.LOSS_S),
-            'track_share': round(1.0 - sum(off) / float(len(off)), 4)}
+        t, off, spell = t[start:], off[start:], spell[start:]
+    # a loss is counted within a stretch in reach: two moments off at the edge of reach, the
+    # person out of it in between, are no loss of the time between
+    losses = 0
+    for k in sorted(set(spell)):
+        idx = [i for i, sp in enumerate(spell) if sp == k]
+        losses += score.count_excursions([t[i] for i in idx], [off[i] for i in idx],
+                                         score.LOSS_S)
+    return {'track_losses': losses, 'track_share': round(1.0 - sum(off) / float(len(off)), 4)}
 
 
 def _first_wait_s(scene):
@@ -315,9 +338,15 @@ def widest_clearance_m(scene, world):
 
 
 def _square_param(scene, name):
-    value = scene.params.get('square/' + name)
+    """The state machine's square's param (its 'square/' namespace)."""
+    return _param(scene, DriveSquare, name, prefix='square/')
+
+
+def _param(scene, controller, name, prefix=''):
+    """A controller's param as the scene runs it: the scene's, else the default."""
+    value = scene.params.get(prefix + name)
     if value is None:
-        value = next(p.default for p in DriveSquare.PARAMS if p.name == name)
+        value = next(p.default for p in controller.PARAMS if p.name == name)
     return float(value)
 
 
@@ -348,8 +377,11 @@ def _judge_fsm(scene, f, extra, runner, rec):
         for ts, name in states:
             if ts <= t:
                 state_at = name
-        if state_at != 'PERSON_FOLLOW':
+        if state_at == 'DRIVE_SQUARE':
             continue                      # pressed during a square: ignored by design
+        if state_at != 'PERSON_FOLLOW':   # the machine ended (aborted), or never began
+            why.append('press at %.1f s: the machine was %s' % (t, state_at or 'not running'))
+            continue
         after = [(ts, name) for ts, name in states if ts > t]
         if [name for _, name in after[:2]] != ['DRIVE_SQUARE', 'PERSON_FOLLOW']:
             why.append('press at %.1f s: then %s' % (
