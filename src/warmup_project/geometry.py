@@ -1,8 +1,9 @@
 """The one place for plane geometry: angle wrapping, yaw <-> quaternion, 2-D poses.
 
 Quaternions: the closed forms of tf.transformations' euler_from_quaternion and
-quaternion_from_euler for a rotation about z (the same arithmetic, so the same values to the
-last bit: a unit test holds them to tf's), without its 4x4 matrices (the simulator and every
+quaternion_from_euler for a rotation about z (the same arithmetic, so the same values: to the
+last bit for rotations about z, which is what the robot and the simulator send; a unit test
+holds them to tf's), without its 4x4 matrices (the simulator and every
 controller convert a few hundred quaternions a second); a quaternion that is no rotation
 gives NaN rather than a made-up heading. The 2-D rotations
 (rotate, and the frame changes built on it) are written here once, plain and vectorised.

@@ -143,6 +143,8 @@ def _take_signals():
     thread.start()
     _shutdown_thread.append(thread)
     for signum in STOP_SIGNALS:
+        if signum == signal.SIGHUP and signal.getsignal(signum) is signal.SIG_IGN:
+            continue            # nohup's: a node started so outlives its terminal
         signal.signal(signum, _on_signal)
 
 

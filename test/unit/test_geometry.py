@@ -38,14 +38,25 @@ quaternion_parts = st.floats(min_value=-2.0, max_value=2.0, allow_nan=False)
 
 
 @given(quaternion_parts, quaternion_parts, quaternion_parts, quaternion_parts)
-def test_yaw_is_tfs_to_the_last_bit(x, y, z, w):
-    """The closed form is tf.transformations' arithmetic: the same yaw, any quaternion."""
+def test_yaw_is_tfs(x, y, z, w):
+    """The closed form is tf.transformations' arithmetic: the same yaw, any quaternion (tf
+    sums the squares with numpy.dot, whose order a BLAS may change: the last bit may differ)."""
     from tf import transformations
     norm = math.sqrt(x * x + y * y + z * z + w * w)
     if norm < g.MIN_QUATERNION_NORM:
         return
     expected = transformations.euler_from_quaternion([v / norm for v in (x, y, z, w)])[2]
-    assert g.yaw_from_quaternion(x, y, z, w) == expected
+    assert g.yaw_from_quaternion(x, y, z, w) == pytest.approx(expected, rel=1e-14, abs=1e-14)
+
+
+@given(angles, st.floats(min_value=0.1, max_value=10.0))
+def test_yaw_of_a_rotation_about_z_is_tfs_to_the_last_bit(yaw, scale):
+    """What the robot and the simulator send: x = y = 0, where no sum's order matters."""
+    from tf import transformations
+    q = [0.0, 0.0, scale * math.sin(0.5 * yaw), scale * math.cos(0.5 * yaw)]
+    norm = math.sqrt(sum(v * v for v in q))
+    expected = transformations.euler_from_quaternion([v / norm for v in q])[2]
+    assert g.yaw_from_quaternion(*q) == expected
 
 
 @given(angles)

@@ -296,6 +296,10 @@ def test_two_moments_off_at_the_edge_of_reach_are_no_loss_of_the_time_between():
     from warmup_project.evaluate.episode import _track_figures
     rec = _fast_recorder(estimate_off_s=[(4.0, 4.2), (15.8, 16.0)], far_s=[(4.2, 15.8)])
     assert _track_figures(None, rec)['track_losses'] == 0
+    # but a loss the person steps in and out of reach through is one loss
+    flicker = [(4.0 + 2.0 * k + 1.5, 4.0 + 2.0 * k + 2.0) for k in range(5)]
+    rec = _fast_recorder(estimate_off_s=[(4.0, 14.0)], far_s=flicker)
+    assert _track_figures(None, rec)['track_losses'] == 1
 
 
 def _figures(**kw):

@@ -62,6 +62,12 @@ def test_an_arrow_key_is_no_key_and_a_lone_esc_quits():
         time.sleep(0.05)
         assert teleop.read_key() == ''
         assert teleop.read_key() is None
+        os.write(master, b'\x1b[1;5Ck')          # Ctrl+right, then a stop key: the key is kept
+        time.sleep(0.05)
+        assert teleop.read_key() == '' and teleop.read_key() == 'k'
+        os.write(master, b'\x1bxi')              # Alt+x, then i
+        time.sleep(0.05)
+        assert teleop.read_key() == '' and teleop.read_key() == 'i'
         os.write(master, b'i')
         time.sleep(0.05)
         assert teleop.read_key() == 'i'

@@ -316,19 +316,18 @@ def test_machine_started_deep_in_a_corner_does_not_spin_there_for_good():
     assert m.spins == 0
 
 
-def test_an_inside_corner_that_never_ends_is_left_after_a_full_turn():
-    """The backstop: a machine kept in its inside corner (no fit ends it) follows what is
-    beside once it has turned a full turn, and counts it in spins (the node warns)."""
+def test_an_inside_corner_that_never_ends_is_reported_each_full_turn_and_never_drives_on():
+    """The backstop: a machine kept in its inside corner (blocked ahead, no wall beside)
+    counts each full turn in spins (the node warns) and never drives forward into the way."""
     m = law.WallFollowMachine(1, law.WallLaw(distance_m=0.5))
     m._go(law.INSIDE)
-    yaw = 0.0
-    for _ in range(200):
-        m.step(Pose2D(0.0, 0.0, wrap_angle(yaw)), None, 0.1)   # blocked ahead, no wall beside
-        if m.state != law.INSIDE:
-            break
-        yaw -= 0.1
-    assert m.spins == 1 and m.state == law.SEARCH
-    assert abs(yaw) >= 2.0 * math.pi - 0.11
+    yaw, forward = 0.0, []
+    for _ in range(400):
+        v, w = m.step(Pose2D(0.0, 0.0, wrap_angle(yaw)), None, 0.1)
+        forward.append(v)
+        yaw += w * 0.1
+    assert m.state == law.INSIDE and max(forward) <= 0.0
+    assert m.spins == int(abs(yaw) // (2.0 * math.pi))
 
 
 def test_corner_arc_ends_parallel_at_the_distance():

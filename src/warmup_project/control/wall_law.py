@@ -72,8 +72,8 @@ CORNER_SAME_M = 0.15                    # ...(and this offset, for a new fit of 
 MIN_INSIDE_TURN_RAD = math.radians(45.0)  # ...at an inside corner only after this much turn (so
                                           # the wall followed into the corner never qualifies)
 MAX_INSIDE_TURN_RAD = 2.0 * math.pi     # an inside corner that has turned this much in all
-                                        # has no end it can see (the side wall nearer than the
-                                        # band: a start in a corner): follow what is beside
+                                        # has no end it can see: counted in spins (the node
+                                        # warns), once a full turn
 SWITCH_MAX_ANGLE_RAD = math.radians(35.0)   # ...and only if it runs roughly along the heading
                                             # (a wall across the way is a corner, not a switch)
 
@@ -171,7 +171,7 @@ class WallFollowMachine(object):
         self._entry_yaw = None
         self._last_yaw = None
         self._inside_turn_rad = 0.0
-        self.spins = 0              # inside corners left after MAX_INSIDE_TURN_RAD of turning
+        self.spins = 0              # full turns made in inside corners that did not end
 
     def _go(self, state):
         if state != self.state:
@@ -306,10 +306,7 @@ class WallFollowMachine(object):
             self._last_yaw = pose.yaw
             if self._inside_turn_rad >= MAX_INSIDE_TURN_RAD:
                 self.spins += 1
-                if wall is not None:
-                    return self._follow(pose, wall)     # the law takes it out to distance_m
-                self._go(SEARCH)
-                return self.law.linear_mps, 0.0
+                self._inside_turn_rad = 0.0
             clear = ahead_m > self.look_ahead_m + self.clear_margin_m
             self._clear_count = self._clear_count + 1 if clear else 0
             if front_wall is not None:      # the wall across the way, kept in odom

@@ -22,10 +22,7 @@ Params (~ private, or under the namespace given to the constructor):
                                slow down for what the laser sees)
   blocked_timeout_s (4.0)      give the square up (run() returns 'done', with a warning)
                                after a pause this long: the way counts as clear again only
-                               after 1 s with nothing ahead, so missing beams do not restart it;
-                               and after this long told to move while the odometry stands (or
-                               pushing on against a closed front switch): pinned against what
-                               the laser does not show (control/stall.py)
+                               after 1 s with nothing ahead, so missing beams do not restart it
   memory_s (1.0)               the laser's points are remembered this long (in odom)
   fit_square (true)            plan the square where the laser sees room for it: of the four
                                squares with a corner at the start and the same turns, the
@@ -57,7 +54,6 @@ import rospy
 from warmup_project import markers, neato
 from warmup_project.control import square, square_fit
 from warmup_project.control.clearance import DEFAULT_STOP_AHEAD_M, ClearanceLimit
-from warmup_project.control.stall import StallWatch
 from warmup_project.controllers.base import Controller, DONE, WARN_PERIOD_S, run_node
 from warmup_project.geometry import to_local, to_parent, to_parent_array, wrap_angle
 from warmup_project.params import Param
@@ -108,8 +104,7 @@ class DriveSquare(Controller):
               low=0.0, high=neato.MAX_ANGULAR_RADPS),
         Param('stop_ahead_m', DEFAULT_STOP_AHEAD_M, 'pause while something is this near ahead, '
               'm (0 = never)', low=0.0, high=3.0),
-        Param('blocked_timeout_s', 4.0, 'give the square up after a pause this long, or after '
-              'this long told to move and not moving (control/stall.py), s',
+        Param('blocked_timeout_s', 4.0, 'give the square up after a pause this long, s',
               low=0.1, high=600.0),
         Param('memory_s', 1.0, "the laser's points are remembered this long, s",
               low=0.0, high=10.0),
@@ -131,7 +126,6 @@ class DriveSquare(Controller):
         self._judged_scan = None    # the scan last judged against the background
         self._judged_yaw = None     # the yaw it was seen from
         self.unsettled = ScanMemory(window_s=p.memory_s)   # the points that are not background
-        self.stall = StallWatch(p.blocked_timeout_s)
         self.blocked_since_s = None
         self.clear_since_s = None
         self._fit_from_s = None     # when the first step after reset() looked for room
@@ -148,7 +142,6 @@ class DriveSquare(Controller):
         self.blocked_since_s = None
         self.clear_since_s = None
         self._fit_from_s = None
-        self.stall.reset()
 
     def speed_limit(self, now_s, linear_mps):
         """(forward speed allowed, blocked) from the remembered laser points; no limit
@@ -213,18 +206,6 @@ class DriveSquare(Controller):
         return True
 
     def step(self, now_s):
-        cmd = self.drive(now_s)
-        if cmd is DONE:
-            return DONE
-        if self.stall.update(now_s, self.pose, cmd[0], cmd[1], neato.front_pressed(self.bump)):
-            rospy.logwarn('%s: told to move for %.0f s and not moving (pinned against something '
-                          'the laser does not show?); square given up'
-                          % (self.NAME, self.params.blocked_timeout_s))
-            return DONE
-        return cmd
-
-    def drive(self, now_s):
-        """The square's command now, or DONE (step() then watches that the robot moves)."""
         self.judge_scan()
         if self.sequencer.corners is None and not self.plan(now_s):
             return 0.0, 0.0

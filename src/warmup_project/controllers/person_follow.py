@@ -22,11 +22,13 @@ step() returns 'bumped' as soon as a bump switch is pressed (also a press shorte
 control period); a switch already closed when run() starts (stuck, or still held from the press
 that ended the last run) is ignored until it opens. While a front switch is so held the robot
 backs off at BACKOFF_MPS (or max_reverse_mps if slower), at most HELD_BACKOFF_M from where the
-run began and only with rear_margin_m (at least BACKOFF_REAR_MARGIN_M) free behind in the
-latest scan, and follows as usual otherwise (cmd_guard refuses it forward): a person whose leg
-touched the front of the robot as the square ended waited for it to move, neither moved, and
-the next press went unseen. A switch stuck closed costs one such short back-off, no more.
-reset() forgets the track and the press, so that a new run() follows again.
+run began and only with rear_margin_m (at least BACKOFF_REAR_MARGIN_M) free behind (the
+latest scan and the points seen behind in the last rear_memory_s), and follows as usual
+otherwise (cmd_guard refuses it forward): a person whose leg touched the front of the robot
+as the square ended waited for it to move, neither moved, and the next press went unseen. A
+switch stuck closed costs one such short back-off, no more.
+reset() forgets the track and the press, so that a new run() follows again; what was seen
+behind is kept (in odom, for rear_memory_s: a state machine's square just drove past it).
 The state machine builds it as PersonFollow(param_ns='~follow/').
 
 Markers on person_follow/markers (base_link): the person estimate (sphere: green when seen in
@@ -151,7 +153,6 @@ class PersonFollow(Controller):
         super(PersonFollow, self).reset()
         self.estimator.reset()
         self.memory.reset()
-        self.rear_memory.reset()
         self.person = None
         self._scan_used = None
         self._bump_latched = False

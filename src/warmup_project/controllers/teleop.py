@@ -24,7 +24,7 @@ from warmup_project.params import Param
 
 ESC = b'\x1b'
 ESCAPE_WAIT_S = 0.03    # the rest of an escape sequence (an arrow key) comes within this
-ESCAPE_MAX_BYTES = 16   # and is this long at most (read and dropped)
+ESCAPE_MAX_BYTES = 16   # and is this long at most (read and dropped, and nothing after it)
 
 
 class Teleop(Controller):
@@ -54,17 +54,31 @@ class Teleop(Controller):
             if not ready:
                 return None
             data = os.read(self.stream.fileno(), 1)
-            if data == ESC:
-                # a lone Esc quits; an arrow or Alt+key sends Esc and more at once
-                more, _, _ = select.select([self.stream], [], [], ESCAPE_WAIT_S)
-                if more:
-                    os.read(self.stream.fileno(), ESCAPE_MAX_BYTES)
-                    return ''
+            if data == ESC and self._escape_sequence():
+                return ''
         except (OSError, ValueError):   # the terminal is gone (or its descriptor closed)
             data = b''
         if not data:
             return QUIT_KEYS[0]
         return data.decode('utf-8', 'replace')
+
+    def _next_byte(self):
+        """The next byte if one comes within ESCAPE_WAIT_S, else b''."""
+        more, _, _ = select.select([self.stream], [], [], ESCAPE_WAIT_S)
+        return os.read(self.stream.fileno(), 1) if more else b''
+
+    def _escape_sequence(self):
+        """After an Esc: read the rest of an escape sequence (an arrow's ESC [ A, a function
+        key's ESC O P, an Alt+key's ESC x) and nothing after it; False for a lone Esc."""
+        first = self._next_byte()
+        if not first:
+            return False
+        if first in (b'[', b'O'):       # CSI / SS3: parameters, then one final byte @..~
+            for _ in range(ESCAPE_MAX_BYTES):
+                byte = self._next_byte()
+                if not byte or (first == b'O' or 0x40 <= byte[0] <= 0x7e):
+                    break
+        return True
 
     def step(self, now_s):
         key = self.read_key()

@@ -225,7 +225,7 @@ class WallFollow(Controller):
         cmd = self.machine.step(self.pose, self.wall, self.ahead_m, view.across)
         if self.machine.spins != spins:
             rospy.logwarn('%s: turned a full turn in an inside corner without seeing its end '
-                          '(the wall beside nearer than distance_m?); following what is beside'
+                          '(no wall beside about distance_m, and no way ahead); turning on'
                           % self.NAME)
         if self.machine.state != before:
             rospy.loginfo('%s: %s -> %s at (%.2f, %.2f, %.0f deg) odom' % (

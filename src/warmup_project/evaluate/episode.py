@@ -236,14 +236,12 @@ def _track_figures(scene, rec):
     robot = {p[0]: p for p in rec.path}
     person = {p[0]: p for p in rec.person}
     t, off, spell = [], [], []      # spell: which stretch in reach each sample belongs to
-    gone = True
     for e in rec.estimate:
         r, q = robot.get(e[0]), person.get(e[0])
         if r is None or q is None or math.hypot(q[1] - r[1], q[2] - r[2]) > TRACK_REACH_M:
-            gone = True             # out of reach: what comes after is another stretch
             continue
-        spell.append((spell[-1] + 1 if gone else spell[-1]) if spell else 0)
-        gone = False
+        # out of reach longer than a loss lasts: what comes after is another stretch
+        spell.append(0 if not t else spell[-1] + (1 if e[0] - t[-1] > score.LOSS_S else 0))
         t.append(e[0])
         off.append(e[1] is None or math.hypot(e[1] - q[1], e[2] - q[2]) > TRACK_M)
     if not t:
@@ -256,7 +254,8 @@ def _track_figures(scene, rec):
     if start:
         t, off, spell = t[start:], off[start:], spell[start:]
     # a loss is counted within a stretch in reach: two moments off at the edge of reach, the
-    # person out of it in between, are no loss of the time between
+    # person out of it for longer than LOSS_S in between, are no loss of the time between
+    # (out of reach for moments, a loss runs on)
     losses = 0
     for k in sorted(set(spell)):
         idx = [i for i, sp in enumerate(spell) if sp == k]
