@@ -174,6 +174,19 @@ class Controller(object):
     def on_bump_pressed(self):
         """Called from the bump callback while any switch is pressed; override to react."""
 
+    def watch_stuck_switches(self, now_s, reflex):
+        """Tell reflex (a control.bump_reaction.BumpReaction) when the switches have opened,
+        and warn (throttled) while it takes them as stuck: pressed through its back-offs
+        since their first press, ignored until they release."""
+        if not neato.any_pressed(self.bump):
+            reflex.release()
+        elif reflex.stuck(now_s):
+            rospy.logwarn_throttle(WARN_PERIOD_S, '%s: the bump switches %s have read pressed '
+                                   'for %.1f s, through the bump reflex: taken as stuck and '
+                                   'ignored until they release' % (
+                                       self.NAME, neato.pressed_names(self.bump),
+                                       now_s - reflex.pressed_since_s))
+
     def _laser_pose(self, frame_id):
         if frame_id in self._laser_poses:
             return self._laser_poses[frame_id]

@@ -66,7 +66,7 @@ from warmup_project.control.local_planner import (
 from warmup_project.control import pursuit
 from warmup_project.control.pursuit import PurePursuit
 from warmup_project.controllers.base import (
-    ABORTED, DONE, UNREACHABLE, WARN_PERIOD_S, Controller)
+    ABORTED, DONE, UNREACHABLE, Controller)
 from warmup_project.geometry import (
     compose, distance, inverse, quaternion_from_yaw, to_local, to_parent, to_parent_array)
 from warmup_project.params import Param
@@ -372,14 +372,7 @@ class ObstacleAvoid(Controller):
             bump = self.bump
         if bump is not None:
             self.reflex.trigger(now_s, bump, field.free_side(points, (1.0, 0.0)))
-        if not neato.any_pressed(self.bump):
-            self.reflex.release()
-        elif self.reflex.stuck(now_s):
-            rospy.logwarn_throttle(WARN_PERIOD_S, '%s: the bump switches %s have read pressed '
-                                   'for %.1f s, through backing off and turning: taken as '
-                                   'stuck and ignored until they release' % (
-                                       self.NAME, neato.pressed_names(self.bump),
-                                       now_s - self.reflex.pressed_since_s))
+        self.watch_stuck_switches(now_s, self.reflex)
         cmd = self.reflex.command(now_s)
         if cmd is not None and cmd[0] < 0.0 and \
                 rear_clearance(points, neato.ROBOT_RADIUS_M) < REAR_MARGIN_M:

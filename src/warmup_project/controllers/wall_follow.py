@@ -57,7 +57,7 @@ from warmup_project import markers, neato
 from warmup_project.control.bump_reaction import BUMP_STUCK_S, BumpReaction
 from warmup_project.control.clearance import BACKOFF_REAR_MARGIN_M, rear_clearance
 from warmup_project.control import wall_contour, wall_law
-from warmup_project.controllers.base import WARN_PERIOD_S, Controller, run_node
+from warmup_project.controllers.base import Controller, run_node
 from warmup_project.params import Param
 from warmup_project.perception import wall as wallp
 from warmup_project.perception.scan_memory import ScanMemory
@@ -189,16 +189,9 @@ class WallFollow(Controller):
 
     def step(self, now_s):
         xy = self.points_now(now_s, self.memory)
-        if not neato.any_pressed(self.bump):
-            self.reflex.release()
-        elif self.reflex.stuck(now_s):
-            # a switch that stays pressed through the back-offs is stuck: backing off on and
-            # on would take the robot away from its wall for good; it follows by the laser
-            rospy.logwarn_throttle(WARN_PERIOD_S, '%s: the bump switches %s have read pressed '
-                                   'for %.1f s, through backing off: taken as stuck and ignored '
-                                   'until they release' % (
-                                       self.NAME, neato.pressed_names(self.bump),
-                                       now_s - self.reflex.pressed_since_s))
+        # a switch that stays pressed through the back-offs is stuck: backing off on and on
+        # would take the robot away from its wall for good; it follows by the laser
+        self.watch_stuck_switches(now_s, self.reflex)
         backing = self.reflex.command(now_s)
         if backing is not None:
             # back off only into free space: a stuck switch would otherwise back the
