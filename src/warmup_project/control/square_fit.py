@@ -15,7 +15,8 @@ Each candidate's sides are swept by the body's disc plus margin_m; the points (a
 so of scans, perception.scan_memory) in that band count against it, but those within the
 band's half-width of the start: they are in every band (what the bump touched: the person,
 a wall), and tell none apart. What touched the front counts against the squares whose first
-side (or last) runs into it, so the square leads away from it. The first candidate, in the order of OFFSET_ORDER (straight on, the quarter turn whose
+side (or last) runs into it, so the square leads away from it. The first candidate, in the
+order of OFFSET_ORDER (straight on, the quarter turn whose
 square still lies ahead, the other quarter, the half turn), with no point in its band is
 chosen; with none free, the one with the fewest points (the first of equals): the square is
 driven where it is least in the way, and still pauses for what it meets (DriveSquare).

@@ -63,8 +63,7 @@ from warmup_project.control.field_law import (
     FieldLaw)
 from warmup_project.control.local_planner import (
     MARGIN_M, SAFE_MARGIN_M, GiveUpWatch, LocalPlanner)
-from warmup_project.control import pursuit
-from warmup_project.control.pursuit import PurePursuit
+from warmup_project.control.pursuit import GOAL_TOLERANCE_M as PURSUIT_ARRIVE_M, PurePursuit
 from warmup_project.controllers.base import (
     ABORTED, DONE, UNREACHABLE, Controller)
 from warmup_project.geometry import (
@@ -231,7 +230,7 @@ class ObstacleAvoid(Controller):
             self.matcher = ScanMatcher() if p.scan_match else None
             # the pursuits stop at the path's end well within goal_tolerance_m (theirs is 5 cm:
             # a tolerance below that once stopped the robot short and gave the goal up)
-            arrive_m = min(pursuit.GOAL_TOLERANCE_M, 0.5 * p.goal_tolerance_m)
+            arrive_m = min(PURSUIT_ARRIVE_M, 0.5 * p.goal_tolerance_m)
             self.pursuit = PurePursuit(lookahead_m=p.lookahead_m, max_linear_mps=p.cruise_mps,
                                        max_angular_radps=p.max_turn_radps,
                                        goal_tolerance_m=arrive_m)

@@ -235,13 +235,11 @@ def _track_figures(scene, rec):
     the share of the in-reach samples it was, from then."""
     robot = {p[0]: p for p in rec.path}
     person = {p[0]: p for p in rec.person}
-    t, off, spell = [], [], []      # spell: which stretch in reach each sample belongs to
+    t, off = [], []
     for e in rec.estimate:
         r, q = robot.get(e[0]), person.get(e[0])
         if r is None or q is None or math.hypot(q[1] - r[1], q[2] - r[2]) > TRACK_REACH_M:
             continue
-        # out of reach longer than a loss lasts: what comes after is another stretch
-        spell.append(0 if not t else spell[-1] + (1 if e[0] - t[-1] > score.LOSS_S else 0))
         t.append(e[0])
         off.append(e[1] is None or math.hypot(e[1] - q[1], e[2] - q[2]) > TRACK_M)
     if not t:
@@ -252,15 +250,13 @@ def _track_figures(scene, rec):
     wait_s = _first_wait_s(scene)
     start = next((i for i, o in enumerate(off) if not o or t[i] - t[0] >= wait_s), None)
     if start:
-        t, off, spell = t[start:], off[start:], spell[start:]
+        t, off = t[start:], off[start:]
     # a loss is counted within a stretch in reach: two moments off at the edge of reach, the
     # person out of it for longer than LOSS_S in between, are no loss of the time between
     # (out of reach for moments, a loss runs on)
-    losses = 0
-    for k in sorted(set(spell)):
-        idx = [i for i, sp in enumerate(spell) if sp == k]
-        losses += score.count_excursions([t[i] for i in idx], [off[i] for i in idx],
-                                         score.LOSS_S)
+    cuts = [0] + [i for i in range(1, len(t)) if t[i] - t[i - 1] > score.LOSS_S] + [len(t)]
+    losses = sum(score.count_excursions(t[a:b], off[a:b], score.LOSS_S)
+                 for a, b in zip(cuts, cuts[1:]))
     return {'track_losses': losses, 'track_share': round(1.0 - sum(off) / float(len(off)), 4)}
 
 
