@@ -341,3 +341,19 @@ def test_a_press_after_the_machine_aborted_is_a_failure_not_ignored():
     rec = type('Rec', (), {'path': [], 'estimate': [], 'person': []})()
     why = _judge_fsm(scene, {}, {}, runner, rec)
     assert why and 'ABORTED' in why[0]
+
+
+def test_the_person_and_the_passer_by_never_walk_into_each_other():
+    # in the simulator, with the robot standing at its start, the two walk their paths and
+    # stay MEET_M apart (centre to centre), as people passing each other do: two people in
+    # one place are one cluster that no tracker can part
+    from warmup_project.evaluate.families.person import MEET_M
+    from warmup_project.sim.core import SimCore
+    for scene in generate('person', 'distractor', 1, 10):
+        core = SimCore({'seed': 1}, scene.world())
+        closest = math.inf
+        while core.now_s < scene.duration_s:
+            core.step(wanted=())
+            other = core.others[0]
+            closest = min(closest, math.hypot(other.x - core.person.x, other.y - core.person.y))
+        assert closest >= MEET_M, scene.name

@@ -90,9 +90,9 @@ def test_person_following_keeps_the_band():
     assert share(results) >= PERSON_SHARE, report(results)
 
 
-DISTRACTOR_FLOOR = 0.75     # distractor scenes that pass today: 3 of 4 of this seed (target
-                            # 0.95; a passer-by taken for the person where the two pass
-                            # within half a metre: see doc/results.md)
+DISTRACTOR_FLOOR = 0.75     # distractor scenes that pass today: 4 of 4 of this seed, 85 of
+                            # 100 on fresh seeds (target 0.95; a passer-by taken for the
+                            # person while the person goes unseen: see doc/results.md)
 
 
 def test_person_following_with_a_passer_by_does_no_worse_than_today():

@@ -11,7 +11,12 @@ Families:
   distractor a walk as in walk, and a second walker (0.2 to 0.45 m/s, after a wait of 0 to
              8 s) who crosses the line from the robot's start through the person's first
              place, between the two or up to 1.5 m beyond the person, then walks on about
-             the room: the follower must never take them for the person
+             the room: the follower must never take them for the person. The two never
+             meet: rehearsed without the robot (the simulator's own walkers, at
+             REHEARSAL_TICK_S), their centres stay MEET_M apart, as people passing each
+             other do (the simulator's passer-by yields to the person, but the person walks
+             their path: into a passer-by waiting on it, two people in one place, one
+             cluster no tracker can part)
 Every waypoint and every leg of the walk keeps WALL_MARGIN_M from the walls and
 PATH_CLEAR_M from furniture, so the person can walk it and the robot can follow.
 """
@@ -20,6 +25,9 @@ import math
 from warmup_project.evaluate.families.common import (
     ROBOT_R, box, clearance, obstacle_dicts, path_clearance, redraw, robot_pose, segments_of)
 from warmup_project.evaluate.scene import Scene
+from warmup_project.sim.core import OTHER_KEEP_M
+from warmup_project.sim.person import Person
+from warmup_project.world import world_from_dict
 
 ROOM_M = 8.0
 WALL_MARGIN_M = 0.8
@@ -46,6 +54,9 @@ OTHER_CROSS_AT = (0.4, 2.5)    # where it crosses, in robot-to-person distances 
 OTHER_CROSS_M = (1.5, 2.5)     # it starts and ends this far either side of the line
 OTHER_CROSS_DEG = 30.0         # crossing at 90 degrees to the line, give or take this
 OTHER_ON_M = (1, 3)            # then as many more waypoints
+MEET_M = 0.6                   # the person and the passer-by stay this far apart, centre to
+                               # centre (shoulder to shoulder, passing in a corridor)
+REHEARSAL_TICK_S = 0.05        # the rehearsal's step: 1.4 cm of a walk at 0.28 m/s
 
 
 def _walk(rng, family):
@@ -103,6 +114,8 @@ def _walk(rng, family):
             if other is None:
                 return None
             world['others'] = [other]
+            if _closest_m(world) < MEET_M:
+                return None
         return world, speed
 
     return redraw(draw, 'person walk')
@@ -130,6 +143,22 @@ def _crossing(rng, robot_xy, person_xy, inside):
     if not all(inside(p) for p in path) or math.hypot(start[0] - rx, start[1] - ry) < 1.0:
         return None
     return {'path': path, 'speed': rng.uniform(*OTHER_SPEED_MPS), 'loop': False}
+
+
+def _closest_m(world):
+    """How near (centre to centre, m) the person and the other walkers come in
+    DURATION_S, walked as the simulator walks them, without the robot."""
+    w = world_from_dict(world)
+    person = Person(w.person)
+    others = [Person(config, OTHER_KEEP_M) for config in w.others]
+    away = (math.inf, math.inf)         # no robot in anyone's way
+    closest = math.inf
+    for _ in range(int(round(DURATION_S / REHEARSAL_TICK_S))):
+        person.step(REHEARSAL_TICK_S, away, ROBOT_R)
+        for other in others:
+            other.step(REHEARSAL_TICK_S, away, ROBOT_R, [(person.x, person.y, person.reach_m)])
+            closest = min(closest, math.hypot(other.x - person.x, other.y - person.y))
+    return closest
 
 
 def _scene(rng, index, family):
