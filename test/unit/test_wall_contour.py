@@ -146,3 +146,23 @@ def test_round_a_room_without_touching_and_in_the_band(vertices, start, side, di
     straight[:100] = False                                          # settled after 10 s
     assert straight.sum() > 100
     assert np.mean(np.abs(dist[straight] - distance_m) <= 0.05) >= 0.95
+
+
+
+def test_in_a_channel_the_surface_followed_wins_over_one_as_near_across():
+    # following on the right in the channel between a post (on the right) and the wall it
+    # came along (across, behind on the left), both about as near: the post is the surface
+    # (taking the wall across turned the robot to and fro on the spot: wall_rooms_100)
+    b_wall, b_post = math.radians(107.0), math.radians(-77.0)
+    t = np.linspace(-0.5, 0.5, 51)
+    wall = np.column_stack((0.376 * math.cos(b_wall) - t * math.sin(b_wall),
+                            0.376 * math.sin(b_wall) + t * math.cos(b_wall)))
+    centre = (0.40 + 0.117) * np.array([math.cos(b_post), math.sin(b_post)])
+    a = b_post + math.pi + np.linspace(-1.2, 1.2, 25)
+    post = centre + 0.117 * np.column_stack((np.cos(a), np.sin(a)))
+    pts = np.vstack((wall, post))
+    foot, _ = surface_foot(pts, np.zeros(2), side_sign=RIGHT, tie_m=0.03)
+    assert math.hypot(*(foot - centre)) == pytest.approx(0.117, abs=0.01)
+    # with nothing on the side followed as near, the surface across is the nearest
+    foot, _ = surface_foot(wall, np.zeros(2), side_sign=RIGHT, tie_m=0.03)
+    assert math.hypot(*foot) == pytest.approx(0.376, abs=0.01)

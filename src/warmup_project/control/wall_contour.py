@@ -52,6 +52,12 @@ DEFAULT_MAX_TURN_RADPS = 1.0
 SPIN_RAD = math.radians(30.0)    # a carrot farther round than this: turn on the spot first
 TIE_M = 0.03                     # returns this near the nearest distance tie (see surface_foot)
 TIE_MIN_TURN_RAD = math.radians(30.0)   # ...if they lie this far round from the nearest
+TIE_FAR_SIDE_RAD = math.radians(60.0)   # ...and no further round the other side than this
+CHANNEL_M = 0.05                 # a return on the side followed this near the nearest wins
+                                 # over a nearer one more than TIE_FAR_SIDE_RAD round the
+                                 # other side: in a channel (between an obstacle and a wall,
+                                 # both about as near) or a pocket, taking the surface across
+                                 # turns the robot to and fro, or round and round, for good
 CORNER_SPEED_FRACTION = 0.5      # nearing an inside corner, no slower than this share of
                                  # linear_mps (slower would creep the last centimetres)
 PROJECTIONS = 4                  # projections of the carrot onto the level set, at most
@@ -77,20 +83,30 @@ def surface_foot(pts, p, fit_radius_m=DEFAULT_FIT_RADIUS_M, fit_rms_m=DEFAULT_FI
     returns within tie_m of the nearest distance, the one farthest round ahead of the
     robot following the surface on that side (p is the robot, at the origin): at an inside
     corner the wall ahead wins as soon as it is as near as the wall beside, and the foot
-    does not flip back while the robot turns."""
+    does not flip back while the robot turns. A return more than TIE_FAR_SIDE_RAD round
+    the other side (its bearing from the robot's heading) is not 'ahead', and is the
+    nearest only when nothing on the side followed lies within CHANNEL_M of it."""
     q, r = _nearest(pts, p)
     if side_sign is not None and tie_m > 0.0:
         rel = pts - np.asarray(p, dtype=float)
-        tied = pts[np.hypot(rel[:, 0], rel[:, 1]) <= r + tie_m]
-        phi = wrap_angle(np.arctan2(tied[:, 1] - p[1], tied[:, 0] - p[0])
-                         - side_sign * math.pi / 2.0)
-        ahead = tied[int(np.argmin(side_sign * phi))]
-        # only another surface: along one wall the tied returns lie within 25 degrees of
-        # the nearest (acos(r / (r + tie_m)) at r >= 0.3 m), and the line fit finds the foot
-        turn = angle_diff(math.atan2(ahead[1] - p[1], ahead[0] - p[0]),
-                          math.atan2(q[1] - p[1], q[0] - p[0]))
-        if abs(turn) > TIE_MIN_TURN_RAD:
-            q = ahead
+        bearing = np.arctan2(rel[:, 1], rel[:, 0])
+        dist = np.hypot(rel[:, 0], rel[:, 1])
+        near_side = -side_sign * bearing <= TIE_FAR_SIDE_RAD
+        if np.any(near_side):
+            i = int(np.argmin(np.where(near_side, dist, np.inf)))
+            if dist[i] <= r + CHANNEL_M:
+                q, r = pts[i], float(dist[i])
+        tied = (dist <= r + tie_m) & near_side
+        if np.any(tied):
+            phi = wrap_angle(bearing[tied] - side_sign * math.pi / 2.0)
+            ahead = pts[tied][int(np.argmin(side_sign * phi))]
+            # only another surface: along one wall the tied returns lie within 25 degrees
+            # of the nearest (acos(r / (r + tie_m)) at r >= 0.3 m), and the line fit finds
+            # the foot
+            turn = angle_diff(math.atan2(ahead[1] - p[1], ahead[0] - p[0]),
+                              math.atan2(q[1] - p[1], q[0] - p[0]))
+            if abs(turn) > TIE_MIN_TURN_RAD:
+                q = ahead
     near = pts[(pts[:, 0] - q[0]) ** 2 + (pts[:, 1] - q[1]) ** 2 <= fit_radius_m ** 2]
     if len(near) < min_fit_points:
         return q, False
