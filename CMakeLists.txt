@@ -41,7 +41,7 @@ endforeach()
 #catkin_lint: ignore uninstalled_script
 
 if(CATKIN_ENABLE_TESTING)
-  # Tier 1, the unit tests of the pure code: pytest, no master (test/unit/conftest.py puts
+  # Tier 1, the unit tests of the pure code: pytest, no master (test/conftest.py puts
   # src/ on the path). catkin_run_tests_target is what catkin_add_nosetests itself calls:
   # the run is part of `catkin_make run_tests` and its JUnit file of catkin_test_results.
   # The real path of test/unit: in a workspace made of links to a checkout (the Makefile's),

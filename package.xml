@@ -35,13 +35,14 @@
   <exec_depend>python3-matplotlib</exec_depend>
   <!-- started by the launch files -->
   <exec_depend>roslaunch</exec_depend>
+  <!-- world.py finds the package's worlds/ through it when installed -->
+  <exec_depend>rospkg</exec_depend>
   <exec_depend>rviz</exec_depend>
 
   <!-- the test tiers: rostest, and the unit tier's pytest -->
   <test_depend>rostest</test_depend>
   <test_depend>rosgraph</test_depend>
   <test_depend>rosnode</test_depend>
-  <test_depend>rospkg</test_depend>
   <test_depend>tf2_msgs</test_depend>
   <!-- tf.transformations: geometry's closed-form quaternions are held to its values -->
   <test_depend>tf</test_depend>

@@ -18,6 +18,36 @@ TOOLS=(
   xvfb xauth imagemagick tmux               # rviz's test under a virtual display, teleop's terminal
 )
 
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then
+  SUDO=sudo
+fi
+
+# apt_install PACKAGE...: Debian's packages, through sudo where this is not root (the
+# environment variable passed through sudo, whose env_reset would drop it)
+apt_install() {
+  if ! command -v apt-get >/dev/null 2>&1; then
+    echo "install_deps: apt-get not found; this script targets Debian 12. Missing: $*" >&2
+    exit 1
+  fi
+  if [ -n "$SUDO" ] && ! command -v sudo >/dev/null 2>&1; then
+    echo "install_deps: need root or sudo to install: $*" >&2
+    exit 1
+  fi
+  $SUDO env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "$@"
+}
+
+# A bare image (a debian:12 container) has no python3 to read package.xml with: that first
+if [ ! -x "$PY" ]; then
+  if [ "${1:-}" = "--list" ]; then
+    echo "install_deps: --list reads package.xml with $PY, which is not installed" >&2
+    exit 1
+  fi
+  echo "install_deps: installing python3 (to read package.xml)"
+  $SUDO apt-get update -qq
+  apt_install python3
+fi
+
 # Every dependency key of package.xml (build, exec, test...), one a line.
 package_keys() {
   "$PY" - "$HERE/package.xml" <<'PYEOF'
@@ -44,10 +74,14 @@ debian_name() {
 }
 
 APT_PACKAGES=("${TOOLS[@]}")
+# read whole first: a failure inside `< <(...)` would not stop the script (set -e), and
+# half the list would be installed without a word
+keys="$(package_keys | sort -u)"
+[ -n "$keys" ] || { echo "install_deps: no dependency keys read from $HERE/package.xml" >&2; exit 1; }
 while read -r key; do
   deb="$(debian_name "$key")"
-  [ -n "$deb" ] && APT_PACKAGES+=("$deb")
-done < <(package_keys | sort -u)
+  if [ -n "$deb" ]; then APT_PACKAGES+=("$deb"); fi
+done <<< "$keys"
 
 if [ "${1:-}" = "--list" ]; then
   printf '%s\n' "${APT_PACKAGES[@]}" | sort -u
@@ -66,14 +100,9 @@ for p in "${APT_PACKAGES[@]}"; do
 done
 
 if [ ${#missing[@]} -gt 0 ]; then
-  if ! command -v apt-get >/dev/null 2>&1; then
-    echo "install_deps: apt-get not found; this script targets Debian 12. Missing: ${missing[*]}" >&2
+  if [ -n "$SUDO" ] && ! command -v sudo >/dev/null 2>&1; then
+    echo "install_deps: need root or sudo to install: ${missing[*]}" >&2
     exit 1
-  fi
-  SUDO=""
-  if [ "$(id -u)" -ne 0 ]; then
-    command -v sudo >/dev/null 2>&1 || { echo "install_deps: need root or sudo to install: ${missing[*]}" >&2; exit 1; }
-    SUDO=sudo
   fi
   $SUDO apt-get update -qq
   unknown=()
@@ -86,13 +115,15 @@ if [ ${#missing[@]} -gt 0 ]; then
     exit 1
   fi
   echo "install_deps: installing ${#missing[@]} Debian packages: ${missing[*]}"
-  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+  apt_install "${missing[@]}"
 fi
 
 if ! "$PY" -c "import smach" >/dev/null 2>&1; then
   echo "install_deps: installing standalone-smach for $PY"
-  SUDO=""
-  [ "$(id -u)" -ne 0 ] && SUDO=sudo
+  if [ -n "$SUDO" ] && ! command -v sudo >/dev/null 2>&1; then
+    echo "install_deps: need root or sudo to pip-install standalone-smach for $PY" >&2
+    exit 1
+  fi
   $SUDO "$PY" -m pip install --quiet --break-system-packages --no-warn-script-location standalone-smach==0.0.9
 fi
 

@@ -132,6 +132,10 @@ def run_rostests(pattern, seeds=None, repeat=1, launch_args=(), jobs=DEFAULT_JOB
                 if repeat > 1:
                     label += ' run=%d' % (run + 1)
                 runs.append((name, seed, label))
+    if pattern and not runs:
+        # a mistyped -k must not read as a green run of nothing
+        print('no rostest matches -k %r (test/rostest/*.test)' % pattern)
+        return 0, 1, 0, ['-k %s: no rostest matches' % pattern]
     runs.sort(key=lambda r: _rank(r[0]))
     if unit:
         runs.insert(0, (UNIT, None, UNIT))

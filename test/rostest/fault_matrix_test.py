@@ -655,7 +655,7 @@ class FaultMatrix(unittest.TestCase):
             self.fail(r.ready_error)
         cell = r.results.get(column)
         if cell is None:
-            self.skipTest('%s not in ~faults' % column)
+            simtest.skip(self, '%s not in ~faults' % column)
         failed = ['%s failed (%s)' % (check, cell.get(check + '_detail', ''))
                   for check in CHECKS if check in cell and not cell[check]]
         if failed and (r.name, column) in KNOWN_FAILURES:
