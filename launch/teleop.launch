@@ -29,6 +29,8 @@
     <arg name="pace_lag_s" value="$(arg pace_lag_s)"/>
     <arg name="rviz" value="$(arg rviz)"/>
   </include>
+  <node if="$(eval not sim and rviz)" pkg="rviz" type="rviz" name="rviz"
+        args="-d $(find warmup_project)/rviz/warmup.rviz"/>
   <!-- teleop sends its command at ~rate_hz whether or not a key comes, so the guard's
        timeout only fires if teleop dies -->
   <remap if="$(arg bump_2017)" from="bump" to="bump_std"/>

@@ -61,9 +61,9 @@ class ControllerState(smach.State):
         self.io = controller.io
 
     def execute(self, userdata):
-        self.on_enter(self.name)
-        self.controller.reset()
         try:
+            self.on_enter(self.name)
+            self.controller.reset()
             result = self.controller.run(preempt=self.preempt_requested)
         except Exception as err:   # a controller's bug ends the machine, not the process
             rospy.logerr('fsm: %s failed: %r' % (self.name, err))
@@ -91,6 +91,7 @@ class WarmupMachine(object):
         self.follow = PersonFollow(param_ns='~follow/', io=self.io)
         self.square = DriveSquare(param_ns='~square/', io=self.io)
         self.state = None
+        self.finished = False       # run() has said the end state
         self.state_pub = self.io.publisher('fsm/state', String, latch=True)
         self.marker_pub = self.io.publisher('fsm/markers', MarkerArray, latch=True)
         self.machine = smach.StateMachine(outcomes=[PREEMPTED, ABORTED])
@@ -138,7 +139,8 @@ class WarmupMachine(object):
         self.machine.request_preempt()
         self.follow.stop()
         self.square.stop()
-        self.publish_state(PREEMPTED.upper())
+        if not self.finished:       # the end state said already (ABORTED stays the last word)
+            self.publish_state(PREEMPTED.upper())
 
     def run(self):
         """Execute the machine until it ends; returns its outcome."""
@@ -151,6 +153,7 @@ class WarmupMachine(object):
         self.follow.stop()
         self.square.stop()
         self.state = outcome.upper()
+        self.finished = True
         self.publish_state(self.state)
         rospy.loginfo('fsm: machine finished with outcome %s' % outcome)
         return outcome

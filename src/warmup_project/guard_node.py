@@ -16,6 +16,7 @@ from geometry_msgs.msg import Twist
 from std_msgs.msg import Int8MultiArray
 
 from warmup_project import neato, ros_node
+from warmup_project.controllers.io import TopicTypeCheck
 from warmup_project.guard import CommandGuard, STOP
 from warmup_project.params import Param, read_params
 
@@ -37,9 +38,16 @@ class GuardNode(object):
         self.guard = CommandGuard(params.timeout_s, params.max_linear_mps,
                                   params.max_angular_radps)
         self.pub = rospy.Publisher('cmd_vel', Twist, queue_size=1)
-        self._send_lock = threading.RLock()     # commands (callbacks) against the hook's stop
-        rospy.Subscriber('cmd_vel_in', Twist, self.on_command, queue_size=1)
-        rospy.Subscriber('bump', Int8MultiArray, self.on_bump, queue_size=BUMP_QUEUE_SIZE)
+        # the guard's decision and its send are one step, taken by one thread at a time (the
+        # command and bump callbacks, the timeout loop, the shutdown hook): a command decided
+        # with the bumper open must not go out after the bump's stop, nor a late command
+        # after the timeout's stop while the guard believes itself timed out
+        self._send_lock = threading.RLock()
+        self.types = TopicTypeCheck()       # a bump of another type is an error, said
+        self.types.watch(rospy.Subscriber('cmd_vel_in', Twist, self.on_command, queue_size=1),
+                         Twist)
+        self.types.watch(rospy.Subscriber('bump', Int8MultiArray, self.on_bump,
+                                          queue_size=BUMP_QUEUE_SIZE), Int8MultiArray)
         rospy.on_shutdown(lambda: self.send(STOP))
 
     def send(self, command):
@@ -56,10 +64,11 @@ class GuardNode(object):
                 pass
 
     def on_command(self, msg):
-        command, why = self.guard.on_command(rospy.get_time(), msg.linear.x, msg.angular.z)
+        with self._send_lock:
+            command, why = self.guard.on_command(rospy.get_time(), msg.linear.x, msg.angular.z)
+            self.send(command)
         if why:
             rospy.logwarn_throttle(WARN_PERIOD_S, 'cmd_guard: ' + why)
-        self.send(command)
 
     def on_bump(self, msg):
         try:
@@ -67,19 +76,24 @@ class GuardNode(object):
         except (AttributeError, TypeError, ValueError) as err:   # malformed: never fatal
             rospy.logwarn_throttle(WARN_PERIOD_S, 'cmd_guard: bump refused: %s' % err)
             return
-        command = self.guard.on_bump(bump)
+        with self._send_lock:
+            command = self.guard.on_bump(bump)
+            if command is not None:
+                self.send(command)
         if command is not None:
             rospy.logwarn_throttle(WARN_PERIOD_S, 'cmd_guard: front bumper pressed: '
                                    'forward motion stopped')
-            self.send(command)
 
     def spin(self):
         rate = rospy.Rate(self.params.rate_hz)
         while not ros_node.is_shutdown():
-            if self.guard.on_tick(rospy.get_time()) is not None:
+            with self._send_lock:
+                stopped = self.guard.on_tick(rospy.get_time()) is not None
+                if stopped:
+                    self.send(STOP)
+            if stopped:
                 rospy.logwarn('cmd_guard: no command for %.2f s: robot stopped'
                               % self.params.timeout_s)
-                self.send(STOP)
             try:
                 rate.sleep()
             except rospy.ROSTimeMovedBackwardsException:

@@ -22,7 +22,8 @@ odometry resets absorbed (perception/odometry.py), so `self.pose` is continuous.
 the state machine builds several controllers inside one node.
 
 Common params (each read once at construction, under `param_ns`, default '~'):
-  rate_hz (default 10)        control loop rate
+  rate_hz (default 10)        control loop rate, at least MIN_RATE_HZ (4): cmd_guard's
+                              timeout stops the robot 0.5 s after the last command
   stale_s (default 1.0)       an input older than this stops the robot
   max_linear_mps (0.3)        speed limit forward/back
   max_angular_radps (2.0)     turn rate limit
@@ -47,8 +48,10 @@ from warmup_project.perception.odometry import (ODOM_CHILD_FRAMES, ODOM_PARENT_F
                                                 OdomContinuity, PoseHistory)
 from warmup_project.perception.scan_memory import reframe_points
 
+MIN_RATE_HZ = 4.0           # commands at least this often: cmd_guard's ~timeout_s (0.5 s) stops
+                            # the robot between two of them otherwise (stop and go)
 COMMON_PARAMS = (
-    Param('rate_hz', 10.0, 'control loop rate, Hz', low=1.0, high=100.0),
+    Param('rate_hz', 10.0, 'control loop rate, Hz', low=MIN_RATE_HZ, high=100.0),
     Param('stale_s', 1.0, 'an input older than this stops the robot, s', low=0.05, high=30.0),
     Param('max_linear_mps', neato.MAX_LINEAR_MPS, 'forward/back speed limit, m/s',
           low=0.0, high=neato.MAX_LINEAR_MPS, low_open=True),

@@ -160,10 +160,10 @@ class PersonFollow(Controller):
 
     def status(self):
         """One line for the state machine's status: where the person is."""
-        if self.person is None:
+        person = self.person        # read once: the run loop may clear it meanwhile
+        if person is None:
             return 'no person'
-        return 'person at %.2f m, %.0f deg' % (self.person.range_m,
-                                                math.degrees(self.person.bearing_rad))
+        return 'person at %.2f m, %.0f deg' % (person.range_m, math.degrees(person.bearing_rad))
 
     # --- the behaviour --------------------------------------------------------------------
 
