@@ -154,3 +154,25 @@ def test_the_regression_scenes_succeed():
     results = run_all([(load_scene(os.path.join(REGRESSION, n)), regression_seed(n))
                        for n in names])
     assert share(results) == 1.0, report(results)
+
+
+ODOM_START = (3.7, -2.2, 2.4)   # a robot that has driven about before (NEATO.md: the pose
+                                # does not start at (0, 0))
+
+
+def _away(job):
+    scene, seed = job
+    return run_scene(scene, seed=seed, sim_params={'odom_start': ODOM_START})
+
+
+def test_no_behaviour_assumes_odometry_starts_at_zero():
+    # the same scenes with odometry starting elsewhere: every behaviour judged by ground
+    # truth still succeeds, and the square closes as well as from zero
+    scenes = [generate(b, f, TEST_SEED, 1)[0] for b, f in (
+        ('square', 'open'), ('wall', 'rooms'), ('person', 'walk'), ('fsm', 'bumps'))]
+    with multiprocessing.get_context('fork').Pool(JOBS) as pool:
+        away = pool.map(_away, [(s, TEST_SEED) for s in scenes])
+    assert share(away) == 1.0, report(away)
+    home = run_all([(scenes[0], TEST_SEED)])[0]
+    assert away[0]['figures']['closure_error_m'] == pytest.approx(
+        home['figures']['closure_error_m'], abs=0.01)

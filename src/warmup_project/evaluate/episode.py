@@ -1,6 +1,6 @@
 """One scene, one run: build the behaviour in lockstep, run it, judge it.
 
-run_scene(scene, method=None, seed=0) returns a plain dict (JSON-ready):
+run_scene(scene, method=None, seed=0, sim_params=None) returns a plain dict (JSON-ready):
   name, behaviour, family, method, seed, success (bool), why (the failed criteria),
   figures (the scorer's), extra (the family's own figures), path ([t, x, y] of the robot,
   world frame, 5 Hz), person ([t, x, y]), others ([t, [[x, y] of each other walker]]),
@@ -111,7 +111,8 @@ def _events(scene):
     return out
 
 
-def run_scene(scene, method=None, seed=0):
+def run_scene(scene, method=None, seed=0, sim_params=None):
+    """sim_params: more of SimCore's params (odom_start, faults...), beside the seed."""
     quiet_ros_logging()
     world = scene.world()
     params = dict(scene.params)
@@ -121,7 +122,8 @@ def run_scene(scene, method=None, seed=0):
         params['method'] = method
     recorder = _Recorder()
     outcome = ended_s = None
-    runner = Lockstep(world, sim_params={'seed': seed}, duration_s=scene.duration_s,
+    runner = Lockstep(world, sim_params=dict(sim_params or {}, seed=seed),
+                      duration_s=scene.duration_s,
                       score_config=score_config(scene, world), events=_events(scene),
                       probes=[recorder], params={'~' + k: v for k, v in params.items()})
     start = time.perf_counter()
