@@ -21,6 +21,7 @@ Commands: cmd_vel(v, w) and raw_vel(left, right) take any finite command and tur
 wheel speeds as the driver does (scaled down together past the wheels' limit); non-finite
 ones are refused. Each returns None or why it refused, for the caller to log.
 """
+import copy
 import math
 from collections import namedtuple
 
@@ -56,7 +57,8 @@ WALL_HEIGHT_M = 0.4
 NOSE_WIDTH_M = 0.03
 
 Defaults = namedtuple('Defaults', 'seed noise no_return cmd_timeout_s tick_s faults dropouts '
-                                   'profile odom_start stale_repeat link_delay_s link_loss')
+                                   'profile odom_start stale_repeat link_delay_s link_loss '
+                                   'scan_latency_s')
 # profile: 'neato' (the real robot) or 'gazebo' (the course's Gazebo Neato), sim/profiles.py.
 # no_return and dropouts None: the profile's. dropouts 'per_scan': missing beams drawn afresh
 # each scan in runs like the recordings'; 'surface' (sim/laser.py): they belong to stretches
@@ -66,14 +68,19 @@ Defaults = namedtuple('Defaults', 'seed noise no_return cmd_timeout_s tick_s fau
 # before the node starts. stale_repeat: the share of a still robot's readings the 2017
 # driver repeated (0: the Noetic driver). link_delay_s, link_loss: the Wi-Fi link between the
 # robot and the controllers (sim/link.py): what goes over it both ways (LINK_TOPICS, and the
-# commands) arrives this late, and this share of it is lost, in bursts.
+# commands) arrives this late, and this share of it is lost, in bursts. scan_latency_s: how
+# long after its sweep a scan comes out of the driver (the recordings: 0.2 s in 2017, 0.3 to
+# 0.4 s in 2018; 0, the default: at once): both topics go out that late, `scan` stamped on
+# its way out as the driver stamps it, `stable_scan` (and its projection) with the sweep's
+# time, the odometry's at the sweep, as the Noetic driver stamps it.
 DEFAULTS = Defaults(seed=0, noise=True, no_return=None, cmd_timeout_s=0.0, tick_s=0.01,
                     faults=(), dropouts=None, profile=profiles.DEFAULT_PROFILE,
                     odom_start=(0.0, 0.0, 0.0), stale_repeat=0.0, link_delay_s=0.0,
-                    link_loss=0.0)
+                    link_loss=0.0, scan_latency_s=0.0)
 LINK_TOPICS = frozenset(('odom', 'tf', 'scan', 'stable_scan', 'projected_stable_scan', 'bump',
                          'accel', 'encoders'))
 NEATO_DROPOUTS = 'per_scan'
+SCAN_TOPICS = ('scan', 'stable_scan', 'projected_stable_scan')
 
 
 def every(period_s, tick_s):
@@ -120,6 +127,8 @@ class SimCore(object):
         self.ticks = 0
         self.odom_every = every(ODOM_PERIOD_S, self.tick_s)
         self.scan_every = every(SCAN_PERIOD_S, self.tick_s)
+        self.scan_latency_ticks = int(round(p['scan_latency_s'] / self.tick_s))
+        self.late_scans = []            # [(tick due, topic, message)] on their way out
         self.wheels_cmd = (0.0, 0.0)
         self.last_cmd_s = 0.0
         self.world_to_odom = world.robot_start
@@ -200,6 +209,7 @@ class SimCore(object):
 
     def reset(self):
         self.robot.reset()
+        self.late_scans = []
         self.wheels_cmd = (0.0, 0.0)
         for walker in ([self.person] if self.person is not None else []) + self.others:
             walker.reset()
@@ -281,6 +291,8 @@ class SimCore(object):
                 self.odometry_messages(stamp, out, wanted)
             if scan_due:
                 self.scan_messages(stamp, legs, out, wanted)
+        if self.scan_latency_ticks > 0:
+            out = self.delay_scans(out)
         if self.faults.changed:
             self.faults.changed = False
             out.append(('sim/faults', String(data=self.faults.describe())))
@@ -290,6 +302,21 @@ class SimCore(object):
                     self.uplink.send(self.now_s, item)
             out = [item for item in out if item[0] not in LINK_TOPICS] + \
                 self.uplink.due(self.now_s)
+        return out
+
+    def delay_scans(self, out):
+        """out with its scans held back scan_latency_ticks, and the scans now due added:
+        `scan` restamped with the time it goes out, the others keeping the sweep's."""
+        due = self.ticks + self.scan_latency_ticks
+        self.late_scans += [(due, topic, msg) for topic, msg in out if topic in SCAN_TOPICS]
+        out = [item for item in out if item[0] not in SCAN_TOPICS]
+        while self.late_scans and self.late_scans[0][0] <= self.ticks:
+            _, topic, msg = self.late_scans.pop(0)
+            if topic == 'scan':
+                msg = copy.copy(msg)            # the sweep's message is stable_scan's too
+                msg.header = copy.copy(msg.header)
+                msg.header.stamp = self.stamp()
+            out.append((topic, msg))
         return out
 
     def apply_fault_events(self, started):

@@ -37,6 +37,9 @@ with every valid range: sim/node_params.py):
                            commands arrive this late (sim s)
   ~link_loss      0.0      and this share of them is lost, in bursts of 3 on average (so 0.75
                            at most; sim/link.py); ground truth is never delayed or lost
+  ~scan_latency_s 0.0      a scan goes out this long after its sweep (sim s; the recordings:
+                           0.2 to 0.4): scan stamped as it goes out, as the driver does,
+                           stable_scan with the sweep's time (the odometry's at the sweep)
   ~pace_lag_s     0.0      hold the clock for a late driver: once commands are coming, when the
                            latest is older than this (sim s), wait up to ~pace_wait_s wall s
                            for the next one (after such a timeout, run free until a command

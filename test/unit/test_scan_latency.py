@@ -1,0 +1,31 @@
+"""The simulator's scan latency (~scan_latency_s): a scan goes out that long after its sweep,
+`scan` stamped as it goes out (as the driver stamps it), `stable_scan` with the sweep's time,
+as the recordings show (NEATO.md; 0.2 s in 2017, 0.3 to 0.4 s in 2018)."""
+from warmup_project.sim.core import SimCore
+from warmup_project.world import load_world
+
+
+def scans(latency_s, ticks=200):
+    core = SimCore({'seed': 1, 'scan_latency_s': latency_s}, load_world('room'))
+    out = []
+    for _ in range(ticks):
+        for topic, msg in core.step():
+            if topic in ('scan', 'stable_scan'):
+                out.append((round(core.published_s(), 3), topic,
+                            round(msg.header.stamp.to_sec(), 3), tuple(msg.ranges)))
+    return out
+
+
+def test_without_latency_both_go_out_at_the_sweep_with_its_stamp():
+    got = scans(0.0)
+    assert all(sent == stamp for sent, _, stamp, _ in got)
+    assert [g[0] for g in got[:4]] == [0.2, 0.2, 0.4, 0.4]
+
+
+def test_a_late_scan_keeps_its_sweep_stamp_on_stable_scan_only():
+    now, late = scans(0.0), scans(0.3)
+    first = {topic: (sent, stamp, ranges) for sent, topic, stamp, ranges in late[:2]}
+    assert first['scan'][:2] == (0.5, 0.5)              # out 0.3 s late, stamped then
+    assert first['stable_scan'][:2] == (0.5, 0.2)       # out then, stamped at the sweep
+    # the same sweep the robot made at 0.2 s (the same random draws)
+    assert first['scan'][2] == first['stable_scan'][2] == now[0][3]
