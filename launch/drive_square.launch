@@ -5,6 +5,7 @@
 <launch>
   <arg name="sim" default="false" doc="start neato_sim; false: a real robot's driver is running"/>
   <arg name="bump_2017" default="false" doc="the robot runs the 2017-2018 driver (neato_node/Bump on /bump): relay it for the nodes (launch/bump_2017.launch)"/>
+  <arg name="scan" default="scan" doc="the scan topic the behaviours read: scan, or stable_scan on a Noetic Neato (stamped at the sweep; its scan comes 0.2 to 0.4 s after it, stamped on the way out)"/>
   <arg name="world" default="empty" doc="world name in worlds/ or a YAML path (empty or room fit)"/>
   <arg name="rviz" default="false" doc="start rviz with rviz/warmup.rviz"/>
   <arg name="speed" default="1" doc="simulator real-time factor"/>
@@ -44,6 +45,7 @@
 
   <!-- When the square is done the node ends; on a robot (sim:=false) the whole launch ends with it (the watchdog
        sends a last zero Twist); in the simulator, the simulator stays up to be looked at -->
+  <remap from="scan" to="$(arg scan)"/>
   <remap if="$(arg bump_2017)" from="bump" to="bump_std"/>
   <include if="$(arg bump_2017)" file="$(find warmup_project)/launch/bump_2017.launch"/>
   <include if="$(arg guard)" file="$(find warmup_project)/launch/guard.launch"/>

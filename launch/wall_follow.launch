@@ -6,6 +6,7 @@
 <launch>
   <arg name="sim" default="false" doc="start neato_sim; false: a real robot's driver is running"/>
   <arg name="bump_2017" default="false" doc="the robot runs the 2017-2018 driver (neato_node/Bump on /bump): relay it for the nodes (launch/bump_2017.launch)"/>
+  <arg name="scan" default="scan" doc="the scan topic the behaviours read: scan, or stable_scan on a Noetic Neato (stamped at the sweep; its scan comes 0.2 to 0.4 s after it, stamped on the way out)"/>
   <arg name="world" default="corridor" doc="world name in worlds/ or a YAML path"/>
   <arg name="rviz" default="false" doc="start rviz with rviz/warmup.rviz"/>
   <arg name="speed" default="1" doc="simulator real-time factor"/>
@@ -44,6 +45,7 @@
   <node if="$(eval not sim and rviz)" pkg="rviz" type="rviz" name="rviz"
         args="-d $(find warmup_project)/rviz/warmup.rviz"/>
 
+  <remap from="scan" to="$(arg scan)"/>
   <remap if="$(arg bump_2017)" from="bump" to="bump_std"/>
   <include if="$(arg bump_2017)" file="$(find warmup_project)/launch/bump_2017.launch"/>
   <include if="$(arg guard)" file="$(find warmup_project)/launch/guard.launch"/>
