@@ -13,6 +13,7 @@
   <arg name="clock_every" default="1" doc="publish /clock every this many ticks (5: fast runs go faster)"/>
   <arg name="pace_lag_s" default="0.0" doc="hold the clock when the latest command is older than this, sim s; 0 = never, like a real robot"/>
   <arg name="scan_latency_s" default="0.0" doc="how long after its sweep a scan goes out, sim s"/>
+  <arg name="sensor_period_s" default="0.05" doc="odom, tf, bump, accel and encoders every this long, sim s"/>
   <arg name="rviz" default="false" doc="start rviz with rviz/warmup.rviz"/>
 
   <param name="/use_sim_time" value="true"/>
@@ -30,6 +31,7 @@
     <param name="clock_every" value="$(arg clock_every)"/>
     <param name="pace_lag_s" value="$(arg pace_lag_s)"/>
     <param name="scan_latency_s" value="$(arg scan_latency_s)"/>
+    <param name="sensor_period_s" value="$(arg sensor_period_s)"/>
   </node>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"

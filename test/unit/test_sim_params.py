@@ -12,7 +12,8 @@ from warmup_project.sim import node_params
 DEFAULTS = dict(world='room', speed=1.0, seed=0, noise=True, profile='neato', no_return=None,
                 cmd_timeout_s=0.0, tick_s=0.01, clock_every=1, dropouts=None,
                 odom_start=(0.0, 0.0, 0.0), stale_repeat=0.0, link_delay_s=0.0, link_loss=0.0,
-                pace_lag_s=0.0, pace_wait_s=0.5, faults=[], scan_latency_s=0.0)
+                pace_lag_s=0.0, pace_wait_s=0.5, faults=[], scan_latency_s=0.0,
+                sensor_period_s=0.05)
 
 
 def read(**values):

@@ -46,7 +46,7 @@ WORLD_FRAME = 'world'
 NS_PER_S = 1000000000
 OTHER_KEEP_M = 0.4              # the world's other walkers stop this short of the robot and
                                 # of the person (sim/person.py; the marker shows the person)
-ODOM_PERIOD_S = 0.05            # odom, tf, bump, accel, encoders, ground truth: 20 Hz
+ODOM_PERIOD_S = 0.05            # ground truth, and by default odom, tf, bump, accel, encoders: 20 Hz
 SCAN_PERIOD_S = neato.SCAN_TIME_S
 PRESS_BUMP_S = 0.2
 CLICK_REACH_M = 0.15            # a click this near the body counts as on it
@@ -58,7 +58,7 @@ NOSE_WIDTH_M = 0.03
 
 Defaults = namedtuple('Defaults', 'seed noise no_return cmd_timeout_s tick_s faults dropouts '
                                    'profile odom_start stale_repeat link_delay_s link_loss '
-                                   'scan_latency_s')
+                                   'scan_latency_s sensor_period_s')
 # profile: 'neato' (the real robot) or 'gazebo' (the course's Gazebo Neato), sim/profiles.py.
 # no_return and dropouts None: the profile's. dropouts 'per_scan': missing beams drawn afresh
 # each scan in runs like the recordings'; 'surface' (sim/laser.py): they belong to stretches
@@ -72,15 +72,18 @@ Defaults = namedtuple('Defaults', 'seed noise no_return cmd_timeout_s tick_s fau
 # long after its sweep a scan comes out of the driver (the recordings: 0.2 s in 2017, 0.3 to
 # 0.4 s in 2018; 0, the default: at once): both topics go out that late, `scan` stamped on
 # its way out as the driver stamps it, `stable_scan` (and its projection) with the sweep's
-# time, the odometry's at the sweep, as the Noetic driver stamps it.
+# time, the odometry's at the sweep, as the Noetic driver stamps it. sensor_period_s: how often
+# odom, tf, bump, accel and encoders go out (ODOM_PERIOD_S, 20 Hz, the 2017 driver's; the 2018
+# recordings and the Noetic driver: about 0.15 to 0.2 s); ground truth stays at ODOM_PERIOD_S.
 DEFAULTS = Defaults(seed=0, noise=True, no_return=None, cmd_timeout_s=0.0, tick_s=0.01,
                     faults=(), dropouts=None, profile=profiles.DEFAULT_PROFILE,
                     odom_start=(0.0, 0.0, 0.0), stale_repeat=0.0, link_delay_s=0.0,
-                    link_loss=0.0, scan_latency_s=0.0)
+                    link_loss=0.0, scan_latency_s=0.0, sensor_period_s=ODOM_PERIOD_S)
 LINK_TOPICS = frozenset(('odom', 'tf', 'scan', 'stable_scan', 'projected_stable_scan', 'bump',
                          'accel', 'encoders'))
 NEATO_DROPOUTS = 'per_scan'
 SCAN_TOPICS = ('scan', 'stable_scan', 'projected_stable_scan')
+SENSOR_TOPICS = frozenset(('odom', 'tf', 'bump', 'accel', 'encoders'))   # at sensor_period_s
 
 
 def every(period_s, tick_s):
@@ -126,6 +129,7 @@ class SimCore(object):
         self.others = [Person(config, OTHER_KEEP_M) for config in world.others]
         self.ticks = 0
         self.odom_every = every(ODOM_PERIOD_S, self.tick_s)
+        self.sensor_every = every(p['sensor_period_s'], self.tick_s)
         self.scan_every = every(SCAN_PERIOD_S, self.tick_s)
         self.scan_latency_ticks = int(round(p['scan_latency_s'] / self.tick_s))
         self.late_scans = []            # [(tick due, topic, message)] on their way out
@@ -284,11 +288,12 @@ class SimCore(object):
         self.ticks += 1
         out = []
         odom_due = self.ticks % self.odom_every == 0
+        sensors_due = self.ticks % self.sensor_every == 0
         scan_due = self.ticks % self.scan_every == 0
-        if odom_due or scan_due:
+        if odom_due or sensors_due or scan_due:
             stamp = self.stamp()
-            if odom_due:
-                self.odometry_messages(stamp, out, wanted)
+            if odom_due or sensors_due:
+                self.odometry_messages(stamp, out, wanted, truth=odom_due, sensors=sensors_due)
             if scan_due:
                 self.scan_messages(stamp, legs, out, wanted)
         if self.scan_latency_ticks > 0:
@@ -335,9 +340,12 @@ class SimCore(object):
 
     # --- outgoing messages: the one place where sensor data leaves the simulator ------------
 
-    def odometry_messages(self, stamp, out, wanted=None):
+    def odometry_messages(self, stamp, out, wanted=None, truth=True, sensors=True):
+        """The robot's sensor topics (odom, tf, bump, accel, encoders; with sensors) and the
+        simulator's own for the scorer (ground truth, contact, person; with truth)."""
         def want(topic):
-            return wanted is None or topic in wanted
+            due = sensors if topic in SENSOR_TOPICS else truth
+            return due and (wanted is None or topic in wanted)
         r = self.robot
         (x, y, q), _ = sim_faults.odom_message_fields(self.faults, self.now_s, r.odom_pose)
         if want('odom'):

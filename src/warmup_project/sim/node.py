@@ -40,6 +40,8 @@ with every valid range: sim/node_params.py):
   ~scan_latency_s 0.0      a scan goes out this long after its sweep (sim s; the recordings:
                            0.2 to 0.4): scan stamped as it goes out, as the driver does,
                            stable_scan with the sweep's time (the odometry's at the sweep)
+  ~sensor_period_s 0.05    odom, tf, bump, accel and encoders go out this often (sim s; the
+                           2017 driver's 20 Hz; 2018 and the Noetic driver: 0.15 to 0.2)
   ~pace_lag_s     0.0      hold the clock for a late driver: once commands are coming, when the
                            latest is older than this (sim s), wait up to ~pace_wait_s wall s
                            for the next one (after such a timeout, run free until a command

@@ -22,6 +22,7 @@ MAX_PACE_WAIT_S = 10.0          # a late driver is waited for at most this long,
 THE_PROFILES = ''               # no_return, dropouts: take the profile's
 ODOM_START = (0.0, 0.0, 0.0)    # ~odom_start's default: x, y, yaw
 MAX_SCAN_LATENCY_S = 1.0        # ~scan_latency_s: the recordings' is 0.2 to 0.4 s
+MAX_SENSOR_PERIOD_S = 1.0       # ~sensor_period_s: the recordings' is 0.05 to 0.15 s
 
 
 class ValueParam(Param):
@@ -94,6 +95,8 @@ PARAMS = (
     Param('link_loss', 0.0, 'the share of messages the link loses', low=0.0, high=link.MAX_LOSS),
     Param('scan_latency_s', 0.0, 'how long after its sweep a scan goes out, sim s',
           low=0.0, high=MAX_SCAN_LATENCY_S),
+    Param('sensor_period_s', 0.05, 'odom, tf, bump, accel and encoders every this long, sim s',
+          low=0.0, high=MAX_SENSOR_PERIOD_S, low_open=True),
     Param('pace_lag_s', 0.0, 'hold the clock when the latest command is older than '
           'this, sim s; 0 = never, like a real robot',
           low=0.0),

@@ -1,6 +1,7 @@
-"""The simulator's scan latency (~scan_latency_s): a scan goes out that long after its sweep,
-`scan` stamped as it goes out (as the driver stamps it), `stable_scan` with the sweep's time,
-as the recordings show (NEATO.md; 0.2 s in 2017, 0.3 to 0.4 s in 2018)."""
+"""The simulator's timing against the recordings (NEATO.md): the scan latency
+(~scan_latency_s: a scan goes out that long after its sweep, `scan` stamped as it goes out, as
+the driver stamps it, `stable_scan` with the sweep's time; 0.2 s in 2017, 0.3 to 0.4 s in
+2018) and the sensor rate (~sensor_period_s: 20 Hz in 2017, about 5 to 7 Hz since)."""
 from warmup_project.sim.core import SimCore
 from warmup_project.world import load_world
 
@@ -29,3 +30,14 @@ def test_a_late_scan_keeps_its_sweep_stamp_on_stable_scan_only():
     assert first['stable_scan'][:2] == (0.5, 0.2)       # out then, stamped at the sweep
     # the same sweep the robot made at 0.2 s (the same random draws)
     assert first['scan'][2] == first['stable_scan'][2] == now[0][3]
+
+
+def test_the_sensors_go_out_at_their_period_and_ground_truth_at_20_hz():
+    core = SimCore({'seed': 1, 'sensor_period_s': 0.2}, load_world('room'))
+    counts = {}
+    for _ in range(200):                     # 2 s
+        for topic, _msg in core.step():
+            counts[topic] = counts.get(topic, 0) + 1
+    for topic in ('odom', 'tf', 'bump', 'accel', 'encoders'):
+        assert counts[topic] == 10, topic
+    assert counts['sim/ground_truth'] == 40 and counts['scan'] == 10
