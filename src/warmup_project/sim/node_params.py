@@ -116,8 +116,9 @@ def sim_params(getter):
         raise ParamError('~world = %r: must be a world name or a YAML path' % p['world'])
     for name in ('no_return', 'dropouts'):
         p[name] = p[name] or None
-    odom_every = every(ODOM_PERIOD_S, p['tick_s'])
-    if odom_every % p['clock_every']:
-        raise ParamError('~clock_every = %d: must divide the %d ticks between odometry messages'
-                         % (p['clock_every'], odom_every))
+    for period_s in (ODOM_PERIOD_S, p['sensor_period_s']):
+        ticks = every(period_s, p['tick_s'])
+        if ticks % p['clock_every']:
+            raise ParamError('~clock_every = %d: must divide the %d ticks between odometry '
+                             'messages' % (p['clock_every'], ticks))
     return p
