@@ -132,13 +132,15 @@ def run_rostests(pattern, seeds=None, repeat=1, launch_args=(), jobs=DEFAULT_JOB
                 if repeat > 1:
                     label += ' run=%d' % (run + 1)
                 runs.append((name, seed, label))
-    if pattern and not runs:
-        # a mistyped -k must not read as a green run of nothing
+    # a mistyped -k must not read as a green run of nothing (the unit tier still runs)
+    unmatched = bool(pattern) and not runs
+    if unmatched:
         print('no rostest matches -k %r (test/rostest/*.test)' % pattern)
-        return 0, 1, 0, ['-k %s: no rostest matches' % pattern]
     runs.sort(key=lambda r: _rank(r[0]))
     if unit:
         runs.insert(0, (UNIT, None, UNIT))
+    if not runs:
+        return 0, int(unmatched), 0, ['-k %s: no rostest matches' % pattern] if unmatched else []
     queue = _Queue(runs)
     jobs = max(1, min(jobs, len(runs)))
 
@@ -178,6 +180,8 @@ def run_rostests(pattern, seeds=None, repeat=1, launch_args=(), jobs=DEFAULT_JOB
         raise
     finally:
         pool.shutdown(wait=True)
+    if unmatched:
+        failed, names = failed + 1, names + ['-k %s: no rostest matches' % pattern]
     return passed, failed, skipped, names
 
 

@@ -20,6 +20,7 @@ Params (read once):
   ~square/...  DriveSquare's params (see controllers/drive_square.py), e.g. ~square/side_m
 """
 import sys
+import threading
 
 import rospy
 import smach
@@ -91,7 +92,8 @@ class WarmupMachine(object):
         self.follow = PersonFollow(param_ns='~follow/', io=self.io)
         self.square = DriveSquare(param_ns='~square/', io=self.io)
         self.state = None
-        self.finished = False       # run() has said the end state
+        self.finished = False       # run() has said the end state...
+        self._end_lock = threading.Lock()   # ...against the shutdown hook saying PREEMPTED
         self.state_pub = self.io.publisher('fsm/state', String, latch=True)
         self.marker_pub = self.io.publisher('fsm/markers', MarkerArray, latch=True)
         self.machine = smach.StateMachine(outcomes=[PREEMPTED, ABORTED])
@@ -139,8 +141,9 @@ class WarmupMachine(object):
         self.machine.request_preempt()
         self.follow.stop()
         self.square.stop()
-        if not self.finished:       # the end state said already (ABORTED stays the last word)
-            self.publish_state(PREEMPTED.upper())
+        with self._end_lock:        # the end state said already: ABORTED stays the last word
+            if not self.finished:
+                self.publish_state(PREEMPTED.upper())
 
     def run(self):
         """Execute the machine until it ends; returns its outcome."""
@@ -152,9 +155,10 @@ class WarmupMachine(object):
         outcome = self.machine.execute() or PREEMPTED
         self.follow.stop()
         self.square.stop()
-        self.state = outcome.upper()
-        self.finished = True
-        self.publish_state(self.state)
+        with self._end_lock:
+            self.state = outcome.upper()
+            self.finished = True
+            self.publish_state(self.state)
         rospy.loginfo('fsm: machine finished with outcome %s' % outcome)
         return outcome
 

@@ -41,3 +41,19 @@ def test_the_sensors_go_out_at_their_period_and_ground_truth_at_20_hz():
     for topic in ('odom', 'tf', 'bump', 'accel', 'encoders'):
         assert counts[topic] == 10, topic
     assert counts['sim/ground_truth'] == 40 and counts['scan'] == 10
+
+
+def test_a_press_shows_on_a_bump_message_at_any_sensor_period():
+    # a press is held past one sensor period: at 0.2 s and slower, a 0.2 s press could fall
+    # between two bump messages
+    for period_s in (0.05, 0.2, 0.3, 0.5):
+        for start in range(0, int(round(period_s / 0.01)) + 1):
+            core = SimCore({'seed': 1, 'sensor_period_s': period_s}, load_world('room'))
+            for _ in range(start):
+                core.step()
+            core.press_bump()
+            seen = False
+            for _ in range(int(round(period_s / 0.01)) + 25):
+                for topic, msg in core.step():
+                    seen = seen or (topic == 'bump' and msg.data[0] == 1 and msg.data[2] == 1)
+            assert seen, (period_s, start)

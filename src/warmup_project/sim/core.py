@@ -221,8 +221,11 @@ class SimCore(object):
         self.set_odom(self.odom_start)
 
     def press_bump(self):
-        self.robot.press_front(PRESS_BUMP_S)
-        return 'front switches closed for %.1f s' % PRESS_BUMP_S
+        # held past one sensor period at least, so that a bump message shows it (at a
+        # sensor_period_s of 0.2 s or more, a 0.2 s press could fall between two)
+        held_s = max(PRESS_BUMP_S, (self.sensor_every + 1) * self.tick_s)
+        self.robot.press_front(held_s)
+        return 'front switches closed for %.2f s' % held_s
 
     def press_bump_at(self, frame_id, x, y):
         """A point clicked in rviz (its Publish Point tool): on the robot's body (within

@@ -121,4 +121,9 @@ def sim_params(getter):
         if ticks % p['clock_every']:
             raise ParamError('~clock_every = %d: must divide the %d ticks between odometry '
                              'messages' % (p['clock_every'], ticks))
+    late_ticks = int(round(p['scan_latency_s'] / p['tick_s']))
+    if late_ticks % p['clock_every']:
+        # a late scan goes out between two /clock messages: stamped in every node's future
+        raise ParamError('~clock_every = %d: must divide the %d ticks of ~scan_latency_s'
+                         % (p['clock_every'], late_ticks))
     return p
