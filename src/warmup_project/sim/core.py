@@ -82,13 +82,18 @@ DEFAULTS = Defaults(seed=0, noise=True, no_return=None, cmd_timeout_s=0.0, tick_
 LINK_TOPICS = frozenset(('odom', 'tf', 'scan', 'stable_scan', 'projected_stable_scan', 'bump',
                          'accel', 'encoders'))
 NEATO_DROPOUTS = 'per_scan'
-SCAN_TOPICS = ('scan', 'stable_scan', 'projected_stable_scan')
+SCAN_TOPICS = frozenset(('scan', 'stable_scan', 'projected_stable_scan'))
 SENSOR_TOPICS = frozenset(('odom', 'tf', 'bump', 'accel', 'encoders'))   # at sensor_period_s
 
 
 def every(period_s, tick_s):
     """Ticks between two messages of period_s (at least 1)."""
     return max(1, int(period_s / tick_s + 1e-9))
+
+
+def latency_ticks(latency_s, tick_s):
+    """Ticks a message of latency_s waits (0: none)."""
+    return int(round(latency_s / tick_s))
 
 
 class SimCore(object):
@@ -131,7 +136,7 @@ class SimCore(object):
         self.odom_every = every(ODOM_PERIOD_S, self.tick_s)
         self.sensor_every = every(p['sensor_period_s'], self.tick_s)
         self.scan_every = every(SCAN_PERIOD_S, self.tick_s)
-        self.scan_latency_ticks = int(round(p['scan_latency_s'] / self.tick_s))
+        self.scan_latency_ticks = latency_ticks(p['scan_latency_s'], self.tick_s)
         self.late_scans = []            # [(tick due, topic, message)] on their way out
         self.wheels_cmd = (0.0, 0.0)
         self.last_cmd_s = 0.0

@@ -13,7 +13,7 @@ import math
 from warmup_project.params import Param, ParamError, read_params
 from warmup_project.sim import faults as sim_faults
 from warmup_project.sim import link, profiles
-from warmup_project.sim.core import NO_RETURN_VALUES, ODOM_PERIOD_S, every
+from warmup_project.sim.core import NO_RETURN_VALUES, ODOM_PERIOD_S, every, latency_ticks
 from warmup_project.sim.laser import DROPOUT_MODELS
 
 MAX_TICK_S = 0.05               # beyond this odometry would fall under 20 Hz
@@ -121,7 +121,7 @@ def sim_params(getter):
         if ticks % p['clock_every']:
             raise ParamError('~clock_every = %d: must divide the %d ticks between odometry '
                              'messages' % (p['clock_every'], ticks))
-    late_ticks = int(round(p['scan_latency_s'] / p['tick_s']))
+    late_ticks = latency_ticks(p['scan_latency_s'], p['tick_s'])
     if late_ticks % p['clock_every']:
         # a late scan goes out between two /clock messages: stamped in every node's future
         raise ParamError('~clock_every = %d: must divide the %d ticks of ~scan_latency_s'
