@@ -45,7 +45,8 @@
 
   <!-- When the square is done the node ends; on a robot (sim:=false) the whole launch ends with it (the watchdog
        sends a last zero Twist); in the simulator, the simulator stays up to be looked at -->
-  <remap from="scan" to="$(arg scan)"/>
+  <!-- only when asked: a remap of scan around this file (a group's) must still hold -->
+  <remap if="$(eval scan != 'scan')" from="scan" to="$(arg scan)"/>
   <remap if="$(arg bump_2017)" from="bump" to="bump_std"/>
   <include if="$(arg bump_2017)" file="$(find warmup_project)/launch/bump_2017.launch"/>
   <include if="$(arg guard)" file="$(find warmup_project)/launch/guard.launch"/>

@@ -45,7 +45,8 @@
   <node if="$(eval not sim and rviz)" pkg="rviz" type="rviz" name="rviz"
         args="-d $(find warmup_project)/rviz/warmup.rviz"/>
 
-  <remap from="scan" to="$(arg scan)"/>
+  <!-- only when asked: a remap of scan around this file (a group's) must still hold -->
+  <remap if="$(eval scan != 'scan')" from="scan" to="$(arg scan)"/>
   <remap if="$(arg bump_2017)" from="bump" to="bump_std"/>
   <include if="$(arg bump_2017)" file="$(find warmup_project)/launch/bump_2017.launch"/>
   <include if="$(arg guard)" file="$(find warmup_project)/launch/guard.launch"/>

@@ -70,3 +70,42 @@ def test_a_drifted_doc_is_caught_and_rewritten(tmp_path):
     launch_docs.rewrite(str(launch), fixes)
     assert launch_docs.disagreements(str(launch), TABLES) == []
     assert 'doc="%s"' % TABLES['drive_square']['side_m'].doc in launch.read_text()
+
+
+BEHAVIOURS = ('drive_square', 'wall_follow', 'person_follow', 'obstacle_avoid', 'fsm')
+
+
+def behaviour_remaps(tmp_path, monkeypatch, launch, inner_args='', outer_remaps=()):
+    """The remappings roslaunch gives the behaviour node of launch/LAUNCH.launch when it is
+    included in a group with outer_remaps [(from, to)] around it: {from: to}, the last
+    remap of a name winning as in rospy's own reading of its arguments."""
+    roslaunch = pytest.importorskip('roslaunch.xmlloader')
+    import roslaunch.config
+    monkeypatch.setenv('ROS_PACKAGE_PATH', os.pathsep.join(
+        p for p in (ROOT, os.environ.get('ROS_PACKAGE_PATH', '')) if p))
+    outer = tmp_path / 'outer.launch'
+    outer.write_text('<launch>\n  <group ns="g">\n%s    <include file="%s">\n%s    </include>\n'
+                     '  </group>\n</launch>\n' % (
+                         ''.join('    <remap from="%s" to="%s"/>\n' % r for r in outer_remaps),
+                         os.path.join(ROOT, 'launch', launch + '.launch'), inner_args))
+    config = roslaunch.config.ROSLaunchConfig()
+    roslaunch.xmlloader.XmlLoader().load(str(outer), config, verbose=False)
+    node = next(n for n in config.nodes if n.type == launch)
+    return dict((a, b) for a, b in node.remap_args)
+
+
+@pytest.mark.parametrize('launch', BEHAVIOURS)
+def test_a_remap_around_a_launch_file_reaches_its_node(tmp_path, monkeypatch, launch):
+    # as the replay tests and any multi-robot launch do: <group><remap scan to /scan/>...
+    remaps = behaviour_remaps(tmp_path, monkeypatch, launch,
+                              outer_remaps=[('scan', '/scan'), ('odom', '/odom')])
+    assert remaps.get('scan') == '/scan'
+    assert remaps.get('odom', 'odom') == '/odom'
+
+
+@pytest.mark.parametrize('launch', BEHAVIOURS)
+def test_the_scan_arg_picks_the_topic_the_node_reads(tmp_path, monkeypatch, launch):
+    remaps = behaviour_remaps(tmp_path, monkeypatch, launch,
+                              inner_args='      <arg name="scan" value="stable_scan"/>\n')
+    assert remaps.get('scan') == 'stable_scan'
+    assert 'scan' not in behaviour_remaps(tmp_path, monkeypatch, launch)
