@@ -11,8 +11,9 @@ SPEED ?= 1
 PACKAGE_PARTS := package.xml CMakeLists.txt setup.py src scripts launch rviz worlds test tools
 
 .PHONY: demo test unit deps build bench eval clean
-# make eval: every behaviour on EVAL_N fresh scenes of each family (seed EVAL_SEED: the tests
-# use seed 1, so these are scenes nothing was tuned on), figures into doc/results.md
+# make eval: every behaviour on EVAL_N scenes of each family from seed EVAL_SEED, figures into
+# doc/results.md (the unit tests use seed 11; some failures found on seed 3 were fixed and
+# kept as regression scenes, so judge a change on a fresh seed too: make eval EVAL_SEED=19)
 EVAL_N ?= 200
 EVAL_SEED ?= 3
 EVAL_JOBS ?= 2

@@ -7,7 +7,7 @@
   <arg name="noise" default="true" doc="false: exact sensors (exact ranges, every beam returns, exact odometry)"/>
   <arg name="profile" default="neato" doc="what to imitate: neato (the real robot) or gazebo (the course's Gazebo Neato)"/>
   <arg name="no_return" default="" doc="a missing beam reads 0.0 ('zero', the robot) or inf ('inf'); '' = the profile's"/>
-  <arg name="dropouts" default="" doc="missing beams: per_scan, surface (persistent, as on the robot) or none; '' = the profile's"/>
+  <arg name="dropouts" default="" doc="missing beams: per_scan, surface (persistent, as on the robot) or none; '' = the profile's (neato: per_scan, gazebo: none)"/>
   <arg name="cmd_timeout_s" default="0.0" doc="stop after this long without a command, sim s; 0 = never, like the driver"/>
   <arg name="tick_s" default="0.01" doc="simulation step, sim seconds"/>
   <arg name="clock_every" default="1" doc="publish /clock every this many ticks (5: fast runs go faster)"/>

@@ -22,7 +22,7 @@
    planner the grid, the scan match and the plan, on the subscriber thread) in lockstep, on
    CONTROL_SCENES evaluator scenes of each family (seed 1), one core: median and 99th
    percentile, ms; obstacles for each of its methods.
---results FILE writes the whole output into FILE's 'bench' section (doc/results.md).
+--results FILE writes each part into FILE's 'bench-PART' section (doc/results.md).
 Each simulated run is a roslaunch on a private port plus a small client process; the
 figures come back as JSON on the client's stdout.
 """
@@ -53,8 +53,9 @@ def percentile(values, q):
 # --- 1. perception on the recordings ---------------------------------------------------
 
 def controller_steps():
-    """Each behaviour's per-scan work with its default params, as pure code: name -> a
-    function (scan, t, pose) -> command. The same calls as the controllers' step()."""
+    """Each behaviour's per-scan work as pure code (the wall follower's corners method and
+    the obstacle avoider's field method, with their default params): name -> a function
+    (scan, t, pose) -> command. The same calls as those controllers' step()."""
     import math
     import numpy as np
     from warmup_project import neato
@@ -93,9 +94,10 @@ def controller_steps():
         state = navigator.update(t, points, goal)
         return law.compute(state.forces.total, field.clearance_ahead(points, state.forces.total),
                            math.hypot(*goal))
-    return {'wall follower step (memory + 3 fits + corner machine)': wall_step,
+    return {'wall follower step, corners method (memory + 3 fits + corner machine)': wall_step,
             'person follower step (tracker + law)': person_step,
-            'obstacle avoider step (memory + field + navigator + law)': obstacle_step}
+            'obstacle avoider step, field method (memory + field + navigator + law)':
+                obstacle_step}
 
 
 def bench_perception():
@@ -132,8 +134,10 @@ def bench_perception():
     for name, ms in times.items():
         lines.append('| %s | %.2f | %.2f |' % (name, percentile(ms, 50), percentile(ms, 99)))
     return ('On %d scans of the recordings, this machine, one core; the last three rows are a '
-            "whole control step with the default params (the robot's pose held still):\n\n"
-            % scans + '\n'.join(lines))
+            "whole control step (the robot's pose held still): the wall follower's corners "
+            "method, the person follower, the obstacle avoider's field method (the default "
+            "methods, contour and planner, need the robot to move: their steps are timed in "
+            "lockstep, in the control section):\n\n" % scans + '\n'.join(lines))
 
 
 # --- simulated runs ------------------------------------------------------------------------
@@ -411,7 +415,7 @@ def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument('--only', choices=('sim', 'perception', 'latency', 'behaviours', 'speed',
                                       'lockstep', 'control'))
-    p.add_argument('--results', help="write the output into this file's 'bench' section")
+    p.add_argument('--results', help="write each part into this file's 'bench-PART' section")
     p.add_argument('--speed', type=float, default=10.0, help='speed factor of the behaviour runs')
     a = p.parse_args()
     random.seed(0)
@@ -419,23 +423,22 @@ def main():
              ('behaviours', lambda: bench_behaviours(a.speed)), ('speed', bench_speed),
              ('lockstep', bench_lockstep), ('control', bench_control)]
     print('# warmup_project benchmark (%s, %d cores)\n' % (os.uname().nodename, os.cpu_count()))
-    report = []
+    status = 0
     for name, fn in parts:
         if a.only and a.only != name:
             continue
         t0 = time.time()
         part = '### %s\n\n%s\n\n(%.0f s)\n' % (name, fn(), time.time() - t0)
-        report.append(part)
         print(part, flush=True)
-    if a.results:
-        from warmup_project.tools.results_doc import ResultsDocError, write_section
-        try:
-            write_section(a.results, 'bench' + ('-' + a.only if a.only else ''),
-                          '## Benchmark%s\n\n%s' % (' (%s)' % a.only if a.only else '',
-                                                     '\n'.join(report)))
-        except (ResultsDocError, OSError) as err:   # the figures are printed above
-            sys.stderr.write('bench: %s not updated: %s\n' % (a.results, err))
-            return 2
+        if a.results:               # each part into its own section, as soon as it is measured
+            from warmup_project.tools.results_doc import ResultsDocError, write_section
+            try:
+                write_section(a.results, 'bench-' + name,
+                              '## Benchmark (%s)\n\n%s' % (name, part))
+            except (ResultsDocError, OSError) as err:   # the figures are printed above
+                sys.stderr.write('bench: %s not updated: %s\n' % (a.results, err))
+                status = 2
+    return status
 
 
 if __name__ == '__main__':

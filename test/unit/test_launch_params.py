@@ -91,7 +91,9 @@ def behaviour_remaps(tmp_path, monkeypatch, launch, inner_args='', outer_remaps=
     config = roslaunch.config.ROSLaunchConfig()
     roslaunch.xmlloader.XmlLoader().load(str(outer), config, verbose=False)
     node = next(n for n in config.nodes if n.type == launch)
-    return dict((a, b) for a, b in node.remap_args)
+    remaps = dict((a, b) for a, b in node.remap_args)
+    remaps['<nodes>'] = sorted(n.type for n in config.nodes)
+    return remaps
 
 
 @pytest.mark.parametrize('launch', BEHAVIOURS)
@@ -109,3 +111,19 @@ def test_the_scan_arg_picks_the_topic_the_node_reads(tmp_path, monkeypatch, laun
                               inner_args='      <arg name="scan" value="stable_scan"/>\n')
     assert remaps.get('scan') == 'stable_scan'
     assert 'scan' not in behaviour_remaps(tmp_path, monkeypatch, launch)
+
+
+@pytest.mark.parametrize('launch', BEHAVIOURS + ('teleop',))
+def test_with_the_guard_on_the_robot_the_controller_still_goes_through_it(
+        tmp_path, monkeypatch, launch):
+    # README: on a poor link cmd_guard runs on the robot (guard.launch there); the laptop's
+    # launch file must then start no second cmd_guard (same name: the master would kill the
+    # robot's) and still publish to the guard's cmd_vel_in, not to the driver's cmd_vel
+    here = behaviour_remaps(tmp_path, monkeypatch, launch)
+    assert 'cmd_guard' in here['<nodes>'] and here.get('cmd_vel') == 'cmd_vel_in'
+    remote = behaviour_remaps(tmp_path, monkeypatch, launch,
+                              inner_args='      <arg name="guard_on_robot" value="true"/>\n')
+    assert 'cmd_guard' not in remote['<nodes>'] and remote.get('cmd_vel') == 'cmd_vel_in'
+    bare = behaviour_remaps(tmp_path, monkeypatch, launch,
+                            inner_args='      <arg name="guard" value="false"/>\n')
+    assert 'cmd_guard' not in bare['<nodes>'] and bare.get('cmd_vel', 'cmd_vel') == 'cmd_vel'

@@ -60,10 +60,11 @@ Defaults = namedtuple('Defaults', 'seed noise no_return cmd_timeout_s tick_s fau
                                    'profile odom_start stale_repeat link_delay_s link_loss '
                                    'scan_latency_s sensor_period_s')
 # profile: 'neato' (the real robot) or 'gazebo' (the course's Gazebo Neato), sim/profiles.py.
-# no_return and dropouts None: the profile's. dropouts 'per_scan': missing beams drawn afresh
-# each scan in runs like the recordings'; 'surface' (sim/laser.py): they belong to stretches
-# of the surfaces and persist, as on the robot, but a whole wall may stay dark, which the
-# behaviours do not cope with yet, so the neato profile's default here is per_scan.
+# no_return and dropouts None: the profile's (sim/profiles.py; the neato profile's dropouts
+# are 'per_scan': missing beams drawn afresh each scan in runs like the recordings'; 'surface'
+# (sim/laser.py): they belong to stretches of the surfaces and persist, as on the robot, but
+# a whole wall may stay dark, which the wall follower and the obstacle avoider do not cope
+# with yet).
 # odom_start: the odometry pose (x, y, yaw) at the start, as on a robot that has driven
 # before the node starts. stale_repeat: the share of a still robot's readings the 2017
 # driver repeated (0: the Noetic driver). link_delay_s, link_loss: the Wi-Fi link between the
@@ -81,7 +82,6 @@ DEFAULTS = Defaults(seed=0, noise=True, no_return=None, cmd_timeout_s=0.0, tick_
                     link_loss=0.0, scan_latency_s=0.0, sensor_period_s=ODOM_PERIOD_S)
 LINK_TOPICS = frozenset(('odom', 'tf', 'scan', 'stable_scan', 'projected_stable_scan', 'bump',
                          'accel', 'encoders'))
-NEATO_DROPOUTS = 'per_scan'
 SCAN_TOPICS = frozenset(('scan', 'stable_scan', 'projected_stable_scan'))
 SENSOR_TOPICS = frozenset(('odom', 'tf', 'bump', 'accel', 'encoders'))   # at sensor_period_s
 
@@ -118,11 +118,8 @@ class SimCore(object):
         laser_overrides = {'stale_repeat': p['stale_repeat']}
         if p['no_return'] is not None:
             laser_overrides['no_return'] = NO_RETURN_VALUES[p['no_return']]
-        dropouts = p['dropouts']
-        if dropouts is None and self.profile.name == profiles.DEFAULT_PROFILE:
-            dropouts = NEATO_DROPOUTS
-        if dropouts is not None:
-            laser_overrides['dropouts'] = dropouts
+        if p['dropouts'] is not None:
+            laser_overrides['dropouts'] = p['dropouts']
         self.robot = profiles.make_robot(self.profile, world, np.random.default_rng(robot_seed),
                                          noise=p['noise'])
         self.laser = profiles.make_laser(self.profile, np.random.default_rng(laser_seed),

@@ -11,7 +11,8 @@ or farther than range_max (5 m) returns.
 With noise (measured on the recordings in ../shared/bags, tools/sim_vs_bags.py):
   - range noise: Gaussian, RANGE_NOISE_SIGMA_M, then rounded to the 1 mm the
     driver reports;
-  - missing returns (dropouts='surface', the default) that stay where the real
+  - missing returns (dropouts='surface', this class's default; neato_sim's neato profile
+    uses 'per_scan', below, unless ~dropouts asks for this one) that stay where the real
     ones do. The recordings miss about 70 % of the beams in runs (missing runs of
     median 8 beams, 90th percentile ~52; runs of returns of median 5, 90th
     percentile ~28), a still robot's missing beams are missing in the next scan
@@ -118,7 +119,8 @@ class Laser(object):
     """Casts the Neato's beams. scan(world, robot_pose, legs) -> numpy (361,) ranges.
 
     Keyword arguments beyond the first five (all optional, the robot's by default):
-      dropouts            'surface' (persistent, default), 'per_scan' (the older model) or
+      dropouts            'surface' (persistent, the default here; the simulator's neato
+                          profile asks for 'per_scan'), 'per_scan' (the older model) or
                           'none' (every beam that hits something in range returns); only
                           with noise
       range_noise_sigma_m Gaussian range noise with noise on

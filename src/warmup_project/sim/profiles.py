@@ -46,7 +46,10 @@ value), dropouts (sim/laser.py's model), range noise and resolution (m), laser_f
 odom_child_frame, max_wheel_mps (inf: no limit), bump_model (sim/robot.py's)."""
 
 PROFILES = {
-    'neato': Profile('neato', neato.NO_RETURN, 'surface', RANGE_NOISE_SIGMA_M, RANGE_RESOLUTION_M,
+    # dropouts per_scan, not the laser's own 'surface' (persistent, as on the robot): a whole
+    # wall may stay dark in it, which the wall follower and the obstacle avoider do not cope
+    # with yet (~dropouts:=surface asks for it)
+    'neato': Profile('neato', neato.NO_RETURN, 'per_scan', RANGE_NOISE_SIGMA_M, RANGE_RESOLUTION_M,
                      neato.LASER_FRAME, neato.BASE_FRAME, neato.MAX_WHEEL_MPS, 'neato'),
     'gazebo': Profile('gazebo', math.inf, 'none', GAZEBO_RANGE_NOISE_SIGMA_M, 0.0,
                       GAZEBO_LASER_FRAME, GAZEBO_ODOM_CHILD_FRAME, math.inf, 'gazebo'),
