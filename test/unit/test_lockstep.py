@@ -140,3 +140,39 @@ def test_a_stuck_side_switch_does_not_back_the_wall_follower_off_for_good():
     later = [v for t, v in speeds if t >= stuck_at + BUMP_STUCK_S + 2.0]
     assert later and max(later) > 0.1, 'never drove on: %.3f m/s at most' % max(later)
     assert sum(1 for v in later if v < -0.01) == 0      # no more backing off
+
+
+@pytest.mark.parametrize('fault', ['laser_frozen', 'laser_frame'])
+def test_a_laser_that_stops_pauses_the_square_which_then_closes(fault):
+    """The square runs on odometry, but its laser keeps it off things: a laser that worked
+    and then stops (frozen: no scan; no transform for its frame) pauses it, and it goes on
+    once the laser is back, closing as it would have."""
+    from warmup_project.sim import faults
+    at_s, for_s = 4.0, 4.0
+    runner = Lockstep(load_world('room'), {'seed': 1, 'faults': [
+        faults.make_fault(fault, at_s, for_s)]}, duration_s=60.0,
+        score_config=score.ScoreConfig(task='square', side_m=1.0))
+    speeds = []
+    runner.probes.append(lambda r: speeds.append((r.core.now_s, r.core.robot.twist_mps_radps)))
+    square = DriveSquare(io=runner.io)
+    assert runner.run(square.run) == DONE
+    runner.advance_to(runner.now_s() + 1.0)
+    # frozen: noticed after stale_s without a scan; unframed: at the first scan in that frame
+    noticed_s = at_s + (square.params.stale_s if fault == 'laser_frozen' else 0.2) + 0.5
+    paused = [max(abs(v), abs(w)) for t, (v, w) in speeds if noticed_s <= t <= at_s + for_s]
+    assert paused and max(paused) < 1e-6
+    assert any(abs(v) > 0.05 for t, (v, w) in speeds if t < at_s)
+    assert any(abs(v) > 0.05 for t, (v, w) in speeds if t > at_s + for_s + 0.5)
+    assert runner.scorer.figures()['closure_error_m'] < 0.05
+
+
+def test_a_square_with_no_laser_at_all_runs_on_odometry():
+    from warmup_project.sim import faults
+    runner = Lockstep(load_world('room'), {'seed': 1, 'faults': [
+        faults.make_fault('laser_frozen', 0.0, 100.0)]}, duration_s=40.0,
+        score_config=score.ScoreConfig(task='square', side_m=1.0))
+    square = DriveSquare(io=runner.io, overrides={'fit_square': False})
+    assert runner.run(square.run) == DONE
+    runner.advance_to(runner.now_s() + 1.0)
+    assert not square.laser_seen
+    assert runner.scorer.figures()['closure_error_m'] < 0.05

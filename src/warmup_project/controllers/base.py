@@ -3,7 +3,9 @@
 A behaviour subclasses Controller and writes:
   NAME      its name, for logs
   PARAMS    its own Param table (added to COMMON_PARAMS)
-  NEEDS     which inputs must be fresh before it may move: any of 'odom', 'scan'
+  NEEDS     which inputs must be fresh before it may move: any of 'odom', 'scan' (needs()
+            returns them; drive_square's grow to the scan once one has come)
+  BLIND_IS_UNUSABLE  whether a scan with too few returns stops it (default True)
   step(now_s) -> (linear_mps, angular_radps), or a string outcome to end run()
   draw()    -> a list of Markers (optional)
   reset()   forget the behaviour's progress (call super().reset())
@@ -17,7 +19,7 @@ always sends a zero Twist when it ends, however it ends.
 
 What counts as unusable: no message yet or none for ~stale_s; a scan that cannot be read,
 in a frame with no transform to base_link, or with fewer than ~min_valid_beams returns
-(a blind laser); an odometry pose that is not finite. Odometry spikes are dropped and
+(a blind laser, unless BLIND_IS_UNUSABLE is false); an odometry pose that is not finite. Odometry spikes are dropped and
 odometry resets absorbed (perception/odometry.py), so `self.pose` is continuous. No rospy.init_node here:
 the state machine builds several controllers inside one node.
 
@@ -74,6 +76,7 @@ class Controller(object):
     NAME = 'controller'
     PARAMS = ()
     NEEDS = ('odom', 'scan')
+    BLIND_IS_UNUSABLE = True    # a scan with fewer than ~min_valid_beams returns stops it
 
     def __init__(self, param_ns='~', overrides=None, subscribe=True, cmd_topic='cmd_vel',
                  marker_topic=None, io=None):
@@ -150,7 +153,7 @@ class Controller(object):
         except (neato.ScanError, ValueError, TypeError) as err:
             self._fault['scan'] = 'scan refused: %s' % err
             return
-        if len(scan) < self.params.min_valid_beams:
+        if len(scan) < self.params.min_valid_beams and self.BLIND_IS_UNUSABLE:
             self._fault['scan'] = ('the laser is blind: %d returns of %d beams (need %d)'
                                    % (len(scan), scan.beams, self.params.min_valid_beams))
         else:
@@ -230,9 +233,13 @@ class Controller(object):
 
     # --- the loop ----------------------------------------------------------------------
 
+    def needs(self):
+        """The inputs that must be usable now before the robot may move (NEEDS by default)."""
+        return self.NEEDS
+
     def unusable(self, now_s):
         """Why the robot may not move now (a string), or None when every needed input is fresh."""
-        for need in self.NEEDS:
+        for need in self.needs():
             if need in self._fault:
                 return self._fault[need]
             stamp = self.odom_time_s if need == 'odom' else self.scan_time_s

@@ -73,7 +73,10 @@ SMEARED_RAD = 0.1       # a scan seen this much turned from the one before (0.5 
 
 class DriveSquare(Controller):
     NAME = 'drive_square'
-    NEEDS = ('odom',)
+    NEEDS = ('odom',)           # the square runs on odometry; the laser keeps it off things:
+                                # once a scan has come, scans are needed too (needs())
+    BLIND_IS_UNUSABLE = False   # a scan with no return in range is open space to the square
+                                # (a blind laser looks the same): nothing ahead to stop for
     PARAMS = (
         Param('side_m', _D.side_m, 'side length, m', low=0.05, high=20.0),
         Param('sides', _D.sides, 'number of sides', low=1, high=100),
@@ -129,6 +132,22 @@ class DriveSquare(Controller):
         self.blocked_since_s = None
         self.clear_since_s = None
         self._fit_from_s = None     # when the first step after reset() looked for room
+        self.laser_seen = False     # a readable scan has come: from then on one is needed
+
+    def needs(self):
+        """odom, and once a readable scan has come (with stop_ahead_m > 0), the scan too: a
+        laser that stops (frozen, gone) or sends scans that cannot be read or placed (no
+        transform) pauses the square, with a warning, until it is back (the robot does not
+        drive on blind to what it was watching for); a robot that never had a laser drives
+        the square on odometry alone, as the 2017 robot did."""
+        if self.laser_seen and self.params.stop_ahead_m > 0.0:
+            return ('odom', 'scan')
+        return self.NEEDS
+
+    def on_scan(self, msg):
+        super(DriveSquare, self).on_scan(msg)
+        if 'scan' not in self._fault and self.scan is not None:
+            self.laser_seen = True
 
     def reset(self):
         super(DriveSquare, self).reset()
@@ -145,7 +164,8 @@ class DriveSquare(Controller):
 
     def speed_limit(self, now_s, linear_mps):
         """(forward speed allowed, blocked) from the remembered laser points; no limit
-        without a fresh scan (the square runs on odometry alone) or with stop_ahead_m 0."""
+        without a fresh scan (no laser ever: the square runs on odometry alone; a laser that
+        stops pauses the square, see needs()) or with stop_ahead_m 0."""
         p = self.params
         if p.stop_ahead_m <= 0.0 or self.scan is None or self.scan_time_s is None or \
                 now_s - self.scan_time_s > p.stale_s:
