@@ -29,8 +29,9 @@ Figures (keys), every length in m, time in s, angle in degrees:
           wall_within_band_fraction, wall_heading_error_deg (median abs), corners,
           wall_samples (how many samples were judged: on a straight at least settle_s
           after it began, heading within ALONG_WALL_DEG of the nearest surface)
-  person  person_distance_m (median), person_within_band_fraction, person_losses,
-          min_person_distance_m, person_samples
+  person  person_distance_m (median), person_within_band_fraction (time-weighted, from the
+          first sample in the band, or person_find_s after the first, whichever is first),
+          person_losses, min_person_distance_m, person_samples
   goal    goal_reached, time_to_goal_s, final_goal_distance_m, min_goal_distance_m,
           goal_x_m, goal_y_m (the goal in the world frame)
 A figure that cannot be computed (no samples, no world) is None (JSON null).
@@ -58,6 +59,10 @@ BUMP_WINDOW_S = 0.5        # the impact speed is the highest speed this long bef
 SETTLE_S = 2.0             # wall: a straight is judged this long after it starts
 ALONG_WALL_DEG = 30.0      # wall: a straight more than this off the wall's direction is not along it
 LOSS_S = 2.0               # person: out of 2 x band for longer than this is a loss
+PERSON_FIND_S = 10.0       # person: the band's share counts from the first sample in the band,
+                           # but from this long after the first person sample at the latest
+                           # (the follower has this long to find the person and reach the band;
+                           # a follower that takes longer is out of the band for the rest)
 LOSS_BAND_FACTOR = 2.0
 MAX_SAMPLE_GAP_S = 1.0     # time-weighting: a gap longer than this counts as this
 TELEPORT_M = 0.3           # a ground-truth pose this much further from the last one than the
@@ -67,11 +72,11 @@ TELEPORT_M = 0.3           # a ground-truth pose this much further from the last
 ScoreConfig = namedtuple('ScoreConfig', (
     'task side_m follow_m band_m distance_m wall_band_m goal_x goal_y goal_tolerance_m '
     'segments obstacles turn_rate_radps moving_mps min_side_m min_corner_deg settle_s '
-    'bump_window_s start_pose'))
+    'bump_window_s start_pose person_find_s'))
 ScoreConfig.__new__.__defaults__ = (
     'any', 1.0, 0.8, 0.2, 0.5, 0.05, None, None, 0.2,
     None, None, TURN_RATE_RADPS, MOVING_MPS, MIN_SIDE_M, MIN_CORNER_DEG, SETTLE_S,
-    BUMP_WINDOW_S, None)
+    BUMP_WINDOW_S, None, PERSON_FIND_S)
 ScoreConfig.__doc__ = """What the scorer judges against.
 
 task: one of TASKS; side_m (square); follow_m, band_m (person); distance_m, wall_band_m
@@ -79,7 +84,9 @@ task: one of TASKS; side_m (square); follow_m, band_m (person); distance_m, wall
 goal_tolerance_m (goal); segments (M, 4) x1 y1 x2 y2 and obstacles (K, 3) x y r of the
 world, for the wall figures (None = no world); segmentation thresholds as in score_path;
 start_pose (x, y, yaw) in world, the frame the goal is given in (None = the first pose
-sample, which is wrong if the scorer starts after the robot has moved)."""
+sample, which is wrong if the scorer starts after the robot has moved); person_find_s (person:
+the band's share is counted from the first sample in the band or from this long after the
+first person sample, whichever comes first)."""
 
 
 # --- small numeric helpers ---------------------------------------------------------
@@ -368,7 +375,11 @@ class Scorer(object):
         if not len(first):
             out.update(person_within_band_fraction=0.0, person_losses=0)
             return out
-        i0 = first[0]
+        # from the first sample in the band: the follower finds the person and closes in
+        # first; but no later than person_find_s (a follower that takes longer is judged
+        # out of the band for the rest, not excused)
+        late = np.flatnonzero(tp >= tp[0] + c.person_find_s)
+        i0 = min(first[0], late[0]) if len(late) else first[0]
         wt = sample_weights(tp[i0:])
         out['person_within_band_fraction'] = float(np.sum(wt * in_band[i0:]) /
                                                    max(np.sum(wt), NEAR_ZERO))

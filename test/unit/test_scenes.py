@@ -309,13 +309,21 @@ def _figures(**kw):
     return f
 
 
+def _square_figures(scene, **kw):
+    from warmup_project.controllers.drive_square import DriveSquare
+    from warmup_project.evaluate.episode import _param
+    side_m = _param(scene, DriveSquare, 'side_m')
+    return _figures(sides_m=[side_m] * 4, corners_deg=[90.0] * 4, **kw)
+
+
 def test_a_square_never_driven_and_a_wall_follower_that_stops_are_failures():
     """Both once passed: a robot standing still closes its square perfectly, and a follower
     that stops after a metre is in band on every straight it drove."""
     from warmup_project.evaluate.episode import _judge_square, _judge_wall
     square = generate('square', 'open', 7, 1)[0]
-    assert _judge_square(square, _figures(path_length_m=4.1), {}, None, None) == []
-    assert _judge_square(square, _figures(path_length_m=0.0), {}, None, None)
+    assert _judge_square(square, _square_figures(square, path_length_m=4.1), {}, None,
+                         None) == []
+    assert _judge_square(square, _square_figures(square, path_length_m=0.0), {}, None, None)
     wall = generate('wall', 'rooms', 7, 1)[0]
     assert _judge_wall(wall, _figures(path_length_m=9.0), {}, None, None) == []
     why = _judge_wall(wall, _figures(path_length_m=0.8), {}, None, None)
@@ -357,3 +365,87 @@ def test_the_person_and_the_passer_by_never_walk_into_each_other():
             other = core.others[0]
             closest = min(closest, math.hypot(other.x - core.person.x, other.y - core.person.y))
         assert closest >= MEET_M, scene.name
+
+
+def test_a_drive_out_and_back_or_a_smaller_square_is_no_square():
+    # both close, and are as long as the square: the judge looks at the shape too
+    from warmup_project.evaluate.episode import _judge_square
+    square = generate('square', 'open', 7, 1)[0]
+    f = _square_figures(square, path_length_m=4.1)
+    side_m = f['sides_m'][0]
+    out_and_back = dict(f, sides_m=[2.0 * side_m, 2.0 * side_m], corners_deg=[180.0])
+    why = _judge_square(square, out_and_back, {}, None, None)
+    assert any('sides' in w for w in why) and any('corners' in w for w in why)
+    smaller = dict(f, sides_m=[0.9 * side_m] * 4)
+    assert any('sides' in w for w in _judge_square(square, smaller, {}, None, None))
+
+
+def _fsm_recorder(duration_s, square=None):
+    """The person still, the follower on them, the robot still but for a square of side_m
+    driven from t0 to t1 (square: (t0, t1, side_m)), closed where it began."""
+    samples = []
+    for k in range(int(duration_s / 0.2) + 1):
+        t, x, y = round(0.2 * k, 3), 0.0, 0.0
+        if square is not None and square[0] <= t <= square[1]:
+            u = 4.0 * (t - square[0]) / (square[1] - square[0])     # 0..4 round the square
+            side, f = min(int(u), 3), u - min(int(u), 3)
+            corners = [(0, 0), (1, 0), (1, 1), (0, 1), (0, 0)]
+            (ax, ay), (bx, by) = corners[side], corners[side + 1]
+            x, y = square[2] * (ax + f * (bx - ax)), square[2] * (ay + f * (by - ay))
+        samples.append([t, x, y])
+    person = [[t, 0.8, 0.0] for t, _, _ in samples]
+    return type('Rec', (), {'path': samples, 'estimate': person, 'person': person})()
+
+
+def test_a_press_the_machine_ignored_is_not_covered_by_a_later_cycle():
+    from warmup_project.evaluate import episode
+    scene = generate('fsm', 'bumps', 7, 1)[0]
+    presses = [float(e['at_s']) for e in scene.events if e.get('press_bump')]
+    assert len(presses) >= 2
+    # the first press gets no answer; the second starts the only square, 10 s long
+    later = presses[1]
+    side_m = episode._square_param(scene, 'side_m')
+    assert episode._square_param(scene, 'sides') == 4
+    runner = _Runner([(0.0, 'PERSON_FOLLOW'), (later + 0.1, 'DRIVE_SQUARE'),
+                      (later + 10.0, 'PERSON_FOLLOW')])
+    rec = _fsm_recorder(scene.duration_s, (later + 0.1, later + 10.0, side_m))
+    why = episode._judge_fsm(scene, {}, {}, runner, rec)
+    assert any('press at %.1f s: then DRIVE_SQUARE' % presses[0] in w for w in why)
+    assert not any('press at %.1f s' % later in w for w in why)    # its own square counts
+
+
+def test_a_machine_stuck_in_its_square_does_not_excuse_the_presses_it_ignores():
+    from warmup_project.evaluate import episode
+    scene = generate('fsm', 'bumps', 7, 1)[0]
+    presses = [float(e['at_s']) for e in scene.events if e.get('press_bump')]
+    runner = _Runner([(0.0, 'PERSON_FOLLOW'), (presses[0] - 2.0, 'DRIVE_SQUARE')])
+    why = episode._judge_fsm(scene, {}, {}, runner, _fsm_recorder(scene.duration_s))
+    assert any('never ended in PERSON_FOLLOW' in w for w in why)
+
+
+def test_an_obstacle_run_that_gives_up_near_the_goal_is_a_failure():
+    from warmup_project.evaluate.episode import _judge_obstacles
+    scene = generate('obstacles', 'round', 7, 1)[0]
+    f = _figures(final_goal_distance_m=0.15, min_clearance_m=0.2, path_length_m=4.0)
+    assert _judge_obstacles(scene, f, {'outcome': 'done'}, None, None) == []
+    for outcome in ('aborted', 'preempted'):
+        why = _judge_obstacles(scene, f, {'outcome': outcome}, None, None)
+        assert why and 'not done' in why[0]
+
+
+def test_flicking_onto_the_passer_by_in_short_stretches_is_following_them():
+    from warmup_project.evaluate.episode import _judge_person
+    scene = generate('person', 'distractor', 7, 1)[0]
+    person, others, estimate = [], [], []
+    for k in range(300):                    # 60 s at 5 Hz; on the other 0.8 s of every 1.2 s
+        t = round(0.2 * k, 3)
+        on_other = k % 6 < 4
+        person.append([t, 1.0, 0.0])
+        others.append([t, [[1.0, 2.0]]])
+        estimate.append([t, 1.0, 2.0] if on_other else [t, 1.0, 0.0])
+    rec = type('Rec', (), {'path': [], 'estimate': estimate, 'person': person,
+                           'others': others})()
+    extra = {}
+    why = _judge_person(scene, _figures(person_within_band_fraction=1.0), extra, None, rec)
+    assert extra['on_other'] == 0            # no stretch over a second...
+    assert any('followed another walker' in w for w in why)   # ...but 40 s in all

@@ -346,6 +346,23 @@ def test_person_loss_counted_and_band_fraction():
     assert short['person_losses'] == 0
 
 
+def test_a_follower_that_reaches_the_band_only_at_the_end_is_not_excused():
+    # in band for the last 6 s of 60 only: the share counts from PERSON_FIND_S at the latest
+    from warmup_project.score import PERSON_FIND_S
+    robot, person = [], []
+    for k in range(601):
+        t = 0.1 * k
+        gap = 1.6 if t < 54.0 else 0.8
+        robot.append((t, 0.0, 0.0, 0.0, 0.0, 0.0))
+        person.append((t, gap, 0.0))
+    fig = score_person(robot, person)
+    assert fig['person_within_band_fraction'] == pytest.approx(
+        6.0 / (60.0 - PERSON_FIND_S), abs=0.01)
+    # found within PERSON_FIND_S: counted from then, as before
+    early = [(t, 1.6 if t < 5.0 else 0.8, y) for t, _, y in person]
+    assert score_person(robot, early)['person_within_band_fraction'] == pytest.approx(1.0)
+
+
 def test_person_never_in_band():
     fig = score_person(*person_run(gap_m=2.0))
     assert fig['person_within_band_fraction'] == 0.0

@@ -6,7 +6,9 @@ run_scene(scene, method=None, seed=0, sim_params=None) returns a plain dict (JSO
   world frame, 5 Hz), person ([t, x, y]), others ([t, [[x, y] of each other walker]]),
   sim_s, wall_s
 The success criteria (CRITERIA) are the targets of the evaluator's issue:
-  square     closure_error_m <= 0.05
+  square     closure_error_m <= 0.05, every side within SQUARE_SIDE_M of side_m and every
+             corner within SQUARE_CORNER_DEG of a regular polygon's (a drive out and back
+             closes too)
   wall       wall_within_band_fraction >= 0.95, no touch
   person     person_within_band_fraction >= 0.90, no touch (fast walkers: the track kept:
              the follower's estimate within TRACK_M of the person while they are within
@@ -14,18 +16,22 @@ The success criteria (CRITERIA) are the targets of the evaluator's issue:
              in the band at the end of every pause); in a world with other walkers
              (family distractor), never on one of them: the estimate within TRACK_M of
              another walker and further than that from the person for longer than ON_OTHER_S
-  obstacles  within 0.2 m of the goal at the end by ground truth, no touch, min clearance
-             >= 0.05 m, never 'unreachable'; in a scene with no way to the goal (family
+             at a time, nor for more than ON_OTHER_TOTAL_S in all (flicking to and fro)
+  obstacles  outcome 'done' and within 0.2 m of the goal at the end by ground truth, no
+             touch, min clearance >= 0.05 m; in a scene with no way to the goal (family
              unreachable): outcome 'unreachable', then standing still (under STILL_M over
              the AFTER_DONE_S after it), no touch
-  fsm        every press during PERSON_FOLLOW gives DRIVE_SQUARE then PERSON_FOLLOW again
+  fsm        every press during PERSON_FOLLOW gives DRIVE_SQUARE (within PRESS_ANSWER_S)
+             then PERSON_FOLLOW again, the square driven and the person found again; every
+             DRIVE_SQUARE, pressed or not, ends in PERSON_FOLLOW (unless it began in the
+             scene's last SQUARE_MAX_S); no touch
 """
 import math
 import time
 
 from warmup_project import score
 from warmup_project.geometry import to_parent
-from warmup_project.controllers.base import PREEMPTED, UNREACHABLE
+from warmup_project.controllers.base import DONE, PREEMPTED, UNREACHABLE
 from warmup_project.controllers.drive_square import DriveSquare
 from warmup_project.controllers.obstacle_avoid import ObstacleAvoid
 from warmup_project.controllers.person_follow import PersonFollow
@@ -35,6 +41,8 @@ from warmup_project.evaluate.lockstep import Lockstep, quiet_ros_logging
 from warmup_project.params import read_params
 
 SQUARE_CLOSURE_M = 0.05
+SQUARE_SIDE_M = 0.05            # square: each side this near side_m...
+SQUARE_CORNER_DEG = 5.0         # ...and each corner this near 360 / sides
 WALL_BAND_FRACTION = 0.95
 PERSON_BAND_FRACTION = 0.90
 GOAL_M = 0.2
@@ -46,6 +54,9 @@ TRACK_M = 0.3                   # fast walkers: an estimate this near the person
 TRACK_REACH_M = 2.0             # ...judged while they are this near the robot (the follower's
                                 # window is 2 m deep: a walker who outruns it is out of reach)
 ON_OTHER_S = 1.0                # person: on another walker this long is following the wrong one
+ON_OTHER_TOTAL_S = 2.0          # ...and so is this long in all, in shorter stretches
+PRESS_ANSWER_S = 1.0            # fsm: a press while following starts the square within this
+SQUARE_MAX_S = 40.0             # fsm: a square begun this near the end need not have ended
 CLEARANCE_M = 0.05
 STILL_M = 0.02                  # an unreachable goal: the robot moves less than this after it
 PATH_PERIOD_S = 0.2             # the path kept for the picture
@@ -158,7 +169,8 @@ def run_scene(scene, method=None, seed=0, sim_params=None):
 # --- the judges: each returns the list of criteria not met ----------------------------------
 
 def _touch(figures):
-    return ['touched something %d times' % figures['touches']] if figures['touches'] else []
+    touches = figures.get('touches')
+    return ['touched something %d times' % touches] if touches else []
 
 
 def _judge_square(scene, f, extra, runner, rec):
@@ -168,9 +180,18 @@ def _judge_square(scene, f, extra, runner, rec):
     c = f['closure_error_m']
     if c is None or c > SQUARE_CLOSURE_M:
         why.append('closure %s m > %g m' % (c, SQUARE_CLOSURE_M))
-    perimeter_m = _param(scene, DriveSquare, 'sides') * _param(scene, DriveSquare, 'side_m')
+    sides, side_m = _param(scene, DriveSquare, 'sides'), _param(scene, DriveSquare, 'side_m')
+    perimeter_m = sides * side_m
     if f['path_length_m'] < SQUARE_DRIVEN_SHARE * perimeter_m:
         why.append('drove %.2f m of the %.2f m square' % (f['path_length_m'], perimeter_m))
+    # its shape: a drive out and back, or a smaller square, can close and be long enough
+    got = f.get('sides_m') or []
+    if len(got) != sides or any(abs(s - side_m) > SQUARE_SIDE_M for s in got):
+        why.append('sides %s m, not %d of %g m' % (got, sides, side_m))
+    corner = 360.0 / sides
+    bad = [a for a in f.get('corners_deg') or [] if abs(abs(a) - corner) > SQUARE_CORNER_DEG]
+    if sides > 1 and bad:
+        why.append('corners of %s deg, not %g' % (bad, corner))
     return why
 
 
@@ -204,7 +225,7 @@ def _judge_person(scene, f, extra, runner, rec):
         why.append('in band %s < %g' % (band, PERSON_BAND_FRACTION))
     if rec.others:
         extra.update(_other_figures(rec))
-        if extra['on_other']:
+        if extra['on_other'] or extra['on_other_s'] > ON_OTHER_TOTAL_S:
             why.append('followed another walker %d times (%.1f s in all)'
                        % (extra['on_other'], extra['on_other_s']))
     return why
@@ -308,6 +329,8 @@ def _judge_obstacles(scene, f, extra, runner, rec):
         return why
     if extra.get('outcome') == UNREACHABLE:
         why.append("said 'unreachable' where a way exists")
+    elif extra.get('outcome') != DONE:      # aborted, or still going when the scene ended
+        why.append('ended %s, not done' % extra.get('outcome'))
     final = f['final_goal_distance_m']
     if final is None or final > GOAL_M:
         why.append('ended %s m from the goal' % final)
@@ -368,7 +391,15 @@ def _judge_fsm(scene, f, extra, runner, rec):
     states = [(t, m.data) for t, m in runner.io.published.get('fsm/state', [])]
     presses = [float(e['at_s']) for e in scene.events if e.get('press_bump')]
     perimeter_m = _square_param(scene, 'sides') * _square_param(scene, 'side_m')
-    why, cycles = [], 0
+    why, cycles = _touch(f), 0
+    # every square ends in following again, whatever began it (a press, or a real bump):
+    # a machine stuck in DRIVE_SQUARE would otherwise excuse every press that finds it there
+    for i, (ts, name) in enumerate(states):
+        following = i + 1 < len(states) and states[i + 1][1] == 'PERSON_FOLLOW'
+        if name == 'DRIVE_SQUARE' and not following and \
+                ts < scene.duration_s - SQUARE_MAX_S:
+            why.append('the square begun at %.1f s never ended in PERSON_FOLLOW (then %s)'
+                       % (ts, states[i + 1][1] if i + 1 < len(states) else 'nothing'))
     for t in presses:
         state_at = None
         for ts, name in states:
@@ -379,10 +410,14 @@ def _judge_fsm(scene, f, extra, runner, rec):
         if state_at != 'PERSON_FOLLOW':   # the machine ended (aborted), or never began
             why.append('press at %.1f s: the machine was %s' % (t, state_at or 'not running'))
             continue
+        # what this press began: the very next states, the square at once (a later press's
+        # square is not this one's)
         after = [(ts, name) for ts, name in states if ts > t]
-        if [name for _, name in after[:2]] != ['DRIVE_SQUARE', 'PERSON_FOLLOW']:
+        if [name for _, name in after[:2]] != ['DRIVE_SQUARE', 'PERSON_FOLLOW'] or \
+                after[0][0] - t > PRESS_ANSWER_S:
             why.append('press at %.1f s: then %s' % (
-                t, ' -> '.join(name for _, name in after[:2]) or 'nothing'))
+                t, ' -> '.join('%s at %.1f s' % (name, ts) for ts, name in after[:2])
+                or 'nothing'))
             continue
         driven = _driven_m(rec.path, after[0][0], after[1][0])
         if driven < SQUARE_DRIVEN_SHARE * perimeter_m:
