@@ -244,13 +244,14 @@ def test_finding_a_fast_walker_at_the_start_is_no_loss_but_never_finding_them_is
     assert late['track_losses'] == 1
 
 
-def _pausing_recorder(gap_at_pause_m):
+def _pausing_recorder(gap_at_pause_m, walk_on=True):
     """A fast walker at 5 Hz: waits 3 s at the start (the robot 1 m behind), walks 4 s, pauses
-    3 s with the robot gap_at_pause_m behind, walks on 2 s."""
+    3 s with the robot gap_at_pause_m behind, walks on 2 s (walk_on false: the run ends in the
+    pause)."""
     from warmup_project.evaluate.episode import _Recorder
     rec = _Recorder()
     x = 1.0
-    for i in range(60):
+    for i in range(60 if walk_on else 50):
         t = round(0.2 * i, 3)
         walking = 3.0 <= t < 7.0 or t >= 10.0
         x += 0.08 if walking else 0.0
@@ -264,6 +265,14 @@ def test_a_fast_walker_pause_counts_but_the_wait_to_be_found_does_not():
     from warmup_project.evaluate.episode import _pause_figures
     assert _pause_figures(None, None, _pausing_recorder(0.8)) == {'pauses': 1, 'pauses_closed': 1}
     assert _pause_figures(None, None, _pausing_recorder(1.5)) == {'pauses': 1, 'pauses_closed': 0}
+
+
+def test_a_fast_walker_last_stop_at_the_end_of_the_run_is_a_pause_too():
+    from warmup_project.evaluate.episode import _pause_figures
+    assert _pause_figures(None, None, _pausing_recorder(0.8, walk_on=False)) == {
+        'pauses': 1, 'pauses_closed': 1}
+    assert _pause_figures(None, None, _pausing_recorder(1.5, walk_on=False)) == {
+        'pauses': 1, 'pauses_closed': 0}
 
 
 def test_following_another_walker_is_counted_once_it_lasts():

@@ -293,8 +293,8 @@ def _first_wait_s(scene):
 
 
 def _pause_figures(scene, f, rec):
-    """Fast walkers: at the end of each pause (the person still for its last second), is the
-    robot in the band? The person's wait before their first leg (START_WAIT_S, the time the
+    """Fast walkers: at the end of each pause (the person still for its last second; their
+    last stop, if the run ends with one, included), is the robot in the band? The person's wait before their first leg (START_WAIT_S, the time the
     follower has to find them) is no pause: the robot starts START_AHEAD_M behind them."""
     cfg = score.ScoreConfig()
     band_hi = cfg.follow_m + cfg.band_m
@@ -311,6 +311,13 @@ def _pause_figures(scene, f, rec):
             r = robot[a[0]]
             closed += math.hypot(r[1] - a[1], r[2] - a[2]) <= band_hi
         still, walked = 0.0, True
+    # the person's last stop, at the end of the run, is a pause too (the robot has had as
+    # long to close in as at any other: a follower that lost them there must not pass)
+    last = rec.person[-1] if rec.person else None
+    if walked and still >= 1.0 and last[0] in robot:
+        pauses += 1
+        r = robot[last[0]]
+        closed += math.hypot(r[1] - last[1], r[2] - last[2]) <= band_hi
     return {'pauses': pauses, 'pauses_closed': closed}
 
 
