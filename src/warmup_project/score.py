@@ -59,8 +59,8 @@ BUMP_WINDOW_S = 0.5        # the impact speed is the highest speed this long bef
 SETTLE_S = 2.0             # wall: a straight is judged this long after it starts
 ALONG_WALL_DEG = 30.0      # wall: a straight more than this off the wall's direction is not along it
 LOSS_S = 2.0               # person: out of 2 x band for longer than this is a loss
-PERSON_FIND_S = 10.0       # person: the band's share counts from the first sample in the band,
-                           # but from this long after the first person sample at the latest
+PERSON_FIND_S = 10.0       # person: the band's share counts from the first sample in the
+                           # band, but from this long after the first person sample at the latest
                            # (the follower has this long to find the person and reach the band;
                            # a follower that takes longer is out of the band for the rest)
 LOSS_BAND_FACTOR = 2.0

@@ -19,9 +19,10 @@ always sends a zero Twist when it ends, however it ends.
 
 What counts as unusable: no message yet or none for ~stale_s; a scan that cannot be read,
 in a frame with no transform to base_link, or with fewer than ~min_valid_beams returns
-(a blind laser, unless BLIND_IS_UNUSABLE is false); an odometry pose that is not finite. Odometry spikes are dropped and
-odometry resets absorbed (perception/odometry.py), so `self.pose` is continuous. No rospy.init_node here:
-the state machine builds several controllers inside one node.
+(a blind laser, unless BLIND_IS_UNUSABLE is false); an odometry pose that is not finite.
+Odometry spikes are dropped and odometry resets absorbed (perception/odometry.py), so
+`self.pose` is continuous. No rospy.init_node here: the state machine builds several
+controllers inside one node.
 
 Common params (each read once at construction, under `param_ns`, default '~'):
   rate_hz (default 10)        control loop rate, at least MIN_RATE_HZ (4): cmd_guard's

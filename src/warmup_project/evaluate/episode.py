@@ -294,8 +294,9 @@ def _first_wait_s(scene):
 
 def _pause_figures(scene, f, rec):
     """Fast walkers: at the end of each pause (the person still for its last second; their
-    last stop, if the run ends with one, included), is the robot in the band? The person's wait before their first leg (START_WAIT_S, the time the
-    follower has to find them) is no pause: the robot starts START_AHEAD_M behind them."""
+    last stop, if the run ends with one, included), is the robot in the band? The person's
+    wait before their first leg (START_WAIT_S, the time the follower has to find them) is
+    no pause: the robot starts START_AHEAD_M behind them."""
     cfg = score.ScoreConfig()
     band_hi = cfg.follow_m + cfg.band_m
     still, closed, pauses = 0.0, 0, 0
