@@ -18,7 +18,7 @@
   <arg name="clock_every" default="1" doc="simulator: /clock every this many ticks (5: faster fast runs)"/>
   <arg name="pace_lag_s" default="0.0" doc="simulator: hold the clock for a driver this late, sim s (tests: 0.25); 0 = never"/>
   <arg name="guard" default="true" doc="put cmd_guard between the state machine and the robot"/>
-  <arg name="guard_on_robot" default="false" doc="cmd_guard runs on the robot itself (roslaunch warmup_project guard.launch there, for a poor link): publish to its cmd_vel_in and start none here"/>
+  <arg name="guard_on_robot" default="false" doc="cmd_guard runs on the robot itself (roslaunch warmup_project guard.launch there, for a poor link): publish to its cmd_vel_in and start none here (ignored with sim:=true: the simulator is here)"/>
   <arg name="record" default="" doc="a bag path: record the run for plot_run"/>
   <arg name="initial_state" default="PERSON_FOLLOW" doc="the state the machine starts in"/>
   <arg name="follow_m" default="0.8" doc="distance to keep to the person, m (the laser sees nothing under 0.2 m)"/>
@@ -47,10 +47,10 @@
   <remap if="$(eval scan != 'scan')" from="scan" to="$(arg scan)"/>
   <remap if="$(arg bump_2017)" from="bump" to="bump_std"/>
   <include if="$(arg bump_2017)" file="$(find warmup_project)/launch/bump_2017.launch"/>
-  <include if="$(eval guard and not guard_on_robot)" file="$(find warmup_project)/launch/guard.launch"/>
+  <include if="$(eval guard and not (guard_on_robot and not sim))" file="$(find warmup_project)/launch/guard.launch"/>
 
   <node pkg="warmup_project" type="fsm" name="fsm" output="screen" required="true">
-    <remap from="cmd_vel" to="$(eval 'cmd_vel_in' if guard or guard_on_robot else 'cmd_vel')"/>
+    <remap from="cmd_vel" to="$(eval 'cmd_vel_in' if guard or (guard_on_robot and not sim) else 'cmd_vel')"/>
     <param name="initial_state" value="$(arg initial_state)"/>
     <param name="status_period_s" value="$(arg status_period_s)"/>
     <param name="follow/follow_m" value="$(arg follow_m)"/>

@@ -14,7 +14,7 @@
   <arg name="clock_every" default="1" doc="simulator: /clock every this many ticks (5: faster fast runs)"/>
   <arg name="pace_lag_s" default="0.0" doc="simulator: hold the clock for a driver this late, sim s (tests: 0.25); 0 = never"/>
   <arg name="guard" default="true" doc="put cmd_guard between teleop and the robot"/>
-  <arg name="guard_on_robot" default="false" doc="cmd_guard runs on the robot itself (roslaunch warmup_project guard.launch there, for a poor link): publish to its cmd_vel_in and start none here"/>
+  <arg name="guard_on_robot" default="false" doc="cmd_guard runs on the robot itself (roslaunch warmup_project guard.launch there, for a poor link): publish to its cmd_vel_in and start none here (ignored with sim:=true: the simulator is here)"/>
   <arg name="linear_mps" default="0.2" doc="forward speed at start, m/s"/>
   <arg name="angular_radps" default="1.0" doc="turn rate at start, rad/s"/>
   <arg name="key_timeout_s" default="0.0" doc="stop after this long with no key; 0 = never"/>
@@ -36,9 +36,9 @@
        timeout only fires if teleop dies -->
   <remap if="$(arg bump_2017)" from="bump" to="bump_std"/>
   <include if="$(arg bump_2017)" file="$(find warmup_project)/launch/bump_2017.launch"/>
-  <include if="$(eval guard and not guard_on_robot)" file="$(find warmup_project)/launch/guard.launch"/>
+  <include if="$(eval guard and not (guard_on_robot and not sim))" file="$(find warmup_project)/launch/guard.launch"/>
   <node pkg="warmup_project" type="teleop" name="teleop" output="screen" required="true">
-    <remap from="cmd_vel" to="$(eval 'cmd_vel_in' if guard or guard_on_robot else 'cmd_vel')"/>
+    <remap from="cmd_vel" to="$(eval 'cmd_vel_in' if guard or (guard_on_robot and not sim) else 'cmd_vel')"/>
     <param name="linear_mps" value="$(arg linear_mps)"/>
     <param name="angular_radps" value="$(arg angular_radps)"/>
     <param name="key_timeout_s" value="$(arg key_timeout_s)"/>

@@ -17,7 +17,7 @@
   <arg name="clock_every" default="1" doc="simulator: /clock every this many ticks (5: faster fast runs)"/>
   <arg name="pace_lag_s" default="0.0" doc="simulator: hold the clock for a driver this late, sim s (tests: 0.25); 0 = never"/>
   <arg name="guard" default="true" doc="put cmd_guard between the controller and the robot"/>
-  <arg name="guard_on_robot" default="false" doc="cmd_guard runs on the robot itself (roslaunch warmup_project guard.launch there, for a poor link): publish to its cmd_vel_in and start none here"/>
+  <arg name="guard_on_robot" default="false" doc="cmd_guard runs on the robot itself (roslaunch warmup_project guard.launch there, for a poor link): publish to its cmd_vel_in and start none here (ignored with sim:=true: the simulator is here)"/>
   <arg name="score" default="false" doc="judge the run by ground truth (sim only): scorer node, figures on score/figures"/>
   <arg name="result" default="" doc="JSON file to write the figures to at shutdown ('' = none)"/>
 
@@ -50,10 +50,10 @@
   <remap if="$(eval scan != 'scan')" from="scan" to="$(arg scan)"/>
   <remap if="$(arg bump_2017)" from="bump" to="bump_std"/>
   <include if="$(arg bump_2017)" file="$(find warmup_project)/launch/bump_2017.launch"/>
-  <include if="$(eval guard and not guard_on_robot)" file="$(find warmup_project)/launch/guard.launch"/>
+  <include if="$(eval guard and not (guard_on_robot and not sim))" file="$(find warmup_project)/launch/guard.launch"/>
 
   <node pkg="warmup_project" type="wall_follow" name="wall_follow" output="screen" required="true">
-    <remap if="$(eval guard or guard_on_robot)" from="cmd_vel" to="cmd_vel_in"/>
+    <remap if="$(eval guard or (guard_on_robot and not sim))" from="cmd_vel" to="cmd_vel_in"/>
     <param name="method" value="$(arg method)"/>
     <param name="distance_m" value="$(arg distance_m)"/>
     <param name="side" value="$(arg side)"/>

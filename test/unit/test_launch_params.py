@@ -122,8 +122,14 @@ def test_with_the_guard_on_the_robot_the_controller_still_goes_through_it(
     here = behaviour_remaps(tmp_path, monkeypatch, launch)
     assert 'cmd_guard' in here['<nodes>'] and here.get('cmd_vel') == 'cmd_vel_in'
     remote = behaviour_remaps(tmp_path, monkeypatch, launch,
-                              inner_args='      <arg name="guard_on_robot" value="true"/>\n')
+                              inner_args='      <arg name="guard_on_robot" value="true"/>\n'
+                                         '      <arg name="sim" value="false"/>\n')
     assert 'cmd_guard' not in remote['<nodes>'] and remote.get('cmd_vel') == 'cmd_vel_in'
+    # in the simulator the "robot" is here: the guard starts here, or nothing would move it
+    simulated = behaviour_remaps(tmp_path, monkeypatch, launch,
+                                 inner_args='      <arg name="guard_on_robot" value="true"/>\n'
+                                            '      <arg name="sim" value="true"/>\n')
+    assert 'cmd_guard' in simulated['<nodes>'] and simulated.get('cmd_vel') == 'cmd_vel_in'
     bare = behaviour_remaps(tmp_path, monkeypatch, launch,
                             inner_args='      <arg name="guard" value="false"/>\n')
     assert 'cmd_guard' not in bare['<nodes>'] and bare.get('cmd_vel', 'cmd_vel') == 'cmd_vel'

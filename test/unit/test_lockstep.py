@@ -148,7 +148,7 @@ def test_a_laser_that_stops_pauses_the_square_which_then_closes(fault):
     and then stops (frozen: no scan; no transform for its frame) pauses it, and it goes on
     once the laser is back, closing as it would have."""
     from warmup_project.sim import faults
-    at_s, for_s = 4.0, 4.0
+    at_s, for_s = 4.0, 3.0          # shorter than blocked_timeout_s (4 s)
     runner = Lockstep(load_world('room'), {'seed': 1, 'faults': [
         faults.make_fault(fault, at_s, for_s)]}, duration_s=60.0,
         score_config=score.ScoreConfig(task='square', side_m=1.0))
@@ -176,3 +176,19 @@ def test_a_square_with_no_laser_at_all_runs_on_odometry():
     runner.advance_to(runner.now_s() + 1.0)
     assert not square.laser_seen
     assert runner.scorer.figures()['closure_error_m'] < 0.05
+
+
+def test_a_square_held_still_by_its_laser_too_long_is_given_up():
+    """As a square blocked by something ahead is: after blocked_timeout_s (the state machine
+    then goes back to following; a square must not hold it for good)."""
+    from warmup_project.sim import faults
+    at_s = 4.0
+    runner = Lockstep(load_world('room'), {'seed': 1, 'faults': [
+        faults.make_fault('laser_frozen', at_s, 30.0)]}, duration_s=60.0)
+    square = DriveSquare(io=runner.io)
+    assert runner.run(square.run) == DONE
+    ended_s = runner.now_s()
+    # frozen: noticed after stale_s, then blocked_timeout_s of standing still
+    want_s = at_s + square.params.stale_s + square.params.blocked_timeout_s
+    assert want_s - 0.5 <= ended_s <= want_s + 0.5
+    assert not square.sequencer.done            # given up, not finished

@@ -244,18 +244,19 @@ def test_finding_a_fast_walker_at_the_start_is_no_loss_but_never_finding_them_is
     assert late['track_losses'] == 1
 
 
-def _pausing_recorder(gap_at_pause_m, walk_on=True):
+def _pausing_recorder(gap_at_pause_m, last_stop_s=None):
     """A fast walker at 5 Hz: waits 3 s at the start (the robot 1 m behind), walks 4 s, pauses
-    3 s with the robot gap_at_pause_m behind, walks on 2 s (walk_on false: the run ends in the
-    pause)."""
+    3 s with the robot gap_at_pause_m behind, walks on 2 s; with last_stop_s, the run ends
+    instead in a stop of that long, from 7 s."""
     from warmup_project.evaluate.episode import _Recorder
     rec = _Recorder()
     x = 1.0
-    for i in range(60 if walk_on else 50):
+    end_s = 12.0 if last_stop_s is None else 7.0 + last_stop_s
+    for i in range(int(round(end_s / 0.2))):
         t = round(0.2 * i, 3)
-        walking = 3.0 <= t < 7.0 or t >= 10.0
+        walking = 3.0 <= t < 7.0 or (t >= 10.0 and last_stop_s is None)
         x += 0.08 if walking else 0.0
-        gap = gap_at_pause_m if 7.0 <= t < 10.0 else 1.0
+        gap = gap_at_pause_m if t >= 7.0 and (t < 10.0 or last_stop_s) else 1.0
         rec.person.append([t, x, 0.0])
         rec.path.append([t, x - gap, 0.0])
     return rec
@@ -268,11 +269,17 @@ def test_a_fast_walker_pause_counts_but_the_wait_to_be_found_does_not():
 
 
 def test_a_fast_walker_last_stop_at_the_end_of_the_run_is_a_pause_too():
+    # once it has lasted as long as the family's shortest pause: a run that ends a second
+    # into the last stop has given the robot no time to close in
     from warmup_project.evaluate.episode import _pause_figures
-    assert _pause_figures(None, None, _pausing_recorder(0.8, walk_on=False)) == {
+    from warmup_project.evaluate.families.person import FAST_PAUSE_S
+    long_stop = FAST_PAUSE_S[0] + 1.0
+    assert _pause_figures(None, None, _pausing_recorder(0.8, long_stop)) == {
         'pauses': 1, 'pauses_closed': 1}
-    assert _pause_figures(None, None, _pausing_recorder(1.5, walk_on=False)) == {
+    assert _pause_figures(None, None, _pausing_recorder(1.5, long_stop)) == {
         'pauses': 1, 'pauses_closed': 0}
+    assert _pause_figures(None, None, _pausing_recorder(1.5, FAST_PAUSE_S[0] - 2.0)) == {
+        'pauses': 0, 'pauses_closed': 0}
 
 
 def test_following_another_walker_is_counted_once_it_lasts():
@@ -387,6 +394,11 @@ def test_a_drive_out_and_back_or_a_smaller_square_is_no_square():
     assert any('sides' in w for w in why) and any('corners' in w for w in why)
     smaller = dict(f, sides_m=[0.9 * side_m] * 4)
     assert any('sides' in w for w in _judge_square(square, smaller, {}, None, None))
+    # a square fitted a quarter turn off straight on ends with half a turn back to the start
+    # heading (square_fit), or none: that last turn is no corner of the shape
+    for last in (180.0, 0.0):
+        fitted = dict(f, corners_deg=[90.0, 90.0, 90.0, last])
+        assert _judge_square(square, fitted, {}, None, None) == []
 
 
 def _fsm_recorder(duration_s, square=None):

@@ -257,6 +257,11 @@ class Controller(object):
                                                                     self.params.stale_s)
         return None
 
+    def stopped_for(self, now_s, waited_s, why):
+        """Called while run() holds the robot still for unusable data (why), waited_s so far:
+        an outcome string ends run(); None (the default) waits on."""
+        return None
+
     def begin(self):
         """Called as run() starts; override to set up what a run needs (call super().begin())."""
 
@@ -282,6 +287,10 @@ class Controller(object):
                     # a short start-up wait is normal; say it only once it lasts
                     if now_s - waiting_since > self.params.stale_s:
                         rospy.logwarn_throttle(WARN_PERIOD_S, '%s: stopped: %s' % (self.NAME, why))
+                    result = self.stopped_for(now_s, now_s - waiting_since, why)
+                    if isinstance(result, str):
+                        outcome = result
+                        break
                 else:
                     waiting_since = None
                     result = self.step(now_s)

@@ -22,7 +22,9 @@ Params (~ private, or under the namespace given to the constructor):
                                slow down for what the laser sees)
   blocked_timeout_s (4.0)      give the square up (run() returns 'done', with a warning)
                                after a pause this long: the way counts as clear again only
-                               after 1 s with nothing ahead, so missing beams do not restart it
+                               after 1 s with nothing ahead, so missing beams do not restart it;
+                               a square held still this long for unusable data (a laser that
+                               stopped, see needs()) is given up too
   memory_s (1.0)               the laser's points are remembered this long (in odom)
   fit_square (true)            plan the square where the laser sees room for it: of the four
                                squares with a corner at the start and the same turns, the
@@ -148,6 +150,17 @@ class DriveSquare(Controller):
         super(DriveSquare, self).on_scan(msg)
         if 'scan' not in self._fault and self.scan is not None:
             self.laser_seen = True
+
+    def stopped_for(self, now_s, waited_s, why):
+        """A square under way that has stood blocked_timeout_s for unusable data (a laser
+        that stopped, odometry gone bad) is given up, as one blocked by something ahead is:
+        the state machine then goes back to following."""
+        if self.sequencer.corners is not None and not self.sequencer.done and \
+                waited_s > self.params.blocked_timeout_s:
+            rospy.logwarn('%s: stopped for %.0f s (%s); square given up'
+                          % (self.NAME, waited_s, why))
+            return DONE
+        return None
 
     def reset(self):
         super(DriveSquare, self).reset()

@@ -7,8 +7,8 @@ run_scene(scene, method=None, seed=0, sim_params=None) returns a plain dict (JSO
   sim_s, wall_s
 The success criteria (CRITERIA) are the targets of the evaluator's issue:
   square     closure_error_m <= 0.05, every side within SQUARE_SIDE_M of side_m and every
-             corner within SQUARE_CORNER_DEG of a regular polygon's (a drive out and back
-             closes too)
+             corner between them within SQUARE_CORNER_DEG of a quarter turn (a drive out
+             and back closes too)
   wall       wall_within_band_fraction >= 0.95, no touch
   person     person_within_band_fraction >= 0.90, no touch (fast walkers: the track kept:
              the follower's estimate within TRACK_M of the person while they are within
@@ -42,7 +42,8 @@ from warmup_project.params import read_params
 
 SQUARE_CLOSURE_M = 0.05
 SQUARE_SIDE_M = 0.05            # square: each side this near side_m...
-SQUARE_CORNER_DEG = 5.0         # ...and each corner this near 360 / sides
+SQUARE_CORNER_DEG = 5.0         # ...and each corner this near a quarter turn
+SQUARE_CORNER_TURN_DEG = 90.0
 WALL_BAND_FRACTION = 0.95
 PERSON_BAND_FRACTION = 0.90
 GOAL_M = 0.2
@@ -188,10 +189,13 @@ def _judge_square(scene, f, extra, runner, rec):
     got = f.get('sides_m') or []
     if len(got) != sides or any(abs(s - side_m) > SQUARE_SIDE_M for s in got):
         why.append('sides %s m, not %d of %g m' % (got, sides, side_m))
-    corner = 360.0 / sides
-    bad = [a for a in f.get('corners_deg') or [] if abs(abs(a) - corner) > SQUARE_CORNER_DEG]
-    if sides > 1 and bad:
-        why.append('corners of %s deg, not %g' % (bad, corner))
+    # DriveSquare turns a quarter at every corner (sides 8: two laps); the turn after the last
+    # side only brings the heading back round (with a square fitted off straight on, it may
+    # be half a turn or none), so it is no corner of the shape
+    bad = [a for a in (f.get('corners_deg') or [])[:max(int(round(sides)) - 1, 0)]
+           if abs(abs(a) - SQUARE_CORNER_TURN_DEG) > SQUARE_CORNER_DEG]
+    if bad:
+        why.append('corners of %s deg, not %g' % (bad, SQUARE_CORNER_TURN_DEG))
     return why
 
 
@@ -294,7 +298,8 @@ def _first_wait_s(scene):
 
 def _pause_figures(scene, f, rec):
     """Fast walkers: at the end of each pause (the person still for its last second; their
-    last stop, if the run ends with one, included), is the robot in the band? The person's
+    last stop too, if the run ends in one as long as the family's shortest pause), is the
+    robot in the band? The person's
     wait before their first leg (START_WAIT_S, the time the follower has to find them) is
     no pause: the robot starts START_AHEAD_M behind them."""
     cfg = score.ScoreConfig()
@@ -312,10 +317,12 @@ def _pause_figures(scene, f, rec):
             r = robot[a[0]]
             closed += math.hypot(r[1] - a[1], r[2] - a[2]) <= band_hi
         still, walked = 0.0, True
-    # the person's last stop, at the end of the run, is a pause too (the robot has had as
-    # long to close in as at any other: a follower that lost them there must not pass)
+    # the person's last stop, at the end of the run, is a pause too once it has lasted as
+    # long as the shortest of the family's pauses (the robot has had as long to close in:
+    # a follower that lost them on the last leg must not pass)
+    from warmup_project.evaluate.families.person import FAST_PAUSE_S
     last = rec.person[-1] if rec.person else None
-    if walked and still >= 1.0 and last[0] in robot:
+    if walked and still >= FAST_PAUSE_S[0] and last[0] in robot:
         pauses += 1
         r = robot[last[0]]
         closed += math.hypot(r[1] - last[1], r[2] - last[2]) <= band_hi
