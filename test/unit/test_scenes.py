@@ -32,6 +32,7 @@ def test_scenes_are_worlds_the_simulator_opens_and_the_same_for_a_seed(tmp_path,
         loaded = load_scene(path)
         assert loaded.behaviour == behaviour and loaded.family == family
         assert loaded.duration_s == s.duration_s and loaded.params == s.params
+        assert loaded.sim == s.sim
         assert len(world.segments) == len(s.world().segments)
     other = generate(behaviour, family, 8, 3)       # another seed, other scenes
     assert [(s.world_data, s.events) for s in other] != [(s.world_data, s.events)
@@ -470,3 +471,31 @@ def test_flicking_onto_the_passer_by_in_short_stretches_is_following_them():
     why = _judge_person(scene, _figures(person_within_band_fraction=1.0), extra, None, rec)
     assert extra['on_other'] == 0            # no stretch over a second...
     assert any('followed another walker' in w for w in why)   # ...but 40 s in all
+
+
+def test_person_scenes_run_with_the_robots_persistent_dropouts(tmp_path):
+    # issue 11: the real laser misses the same beams of a wall scan after scan; the person
+    # scenes ask neato_sim for that model, in their task file, and the runner applies it
+    from warmup_project.evaluate import episode
+    from warmup_project.evaluate.lockstep import Lockstep
+    for family in sorted(FAMILIES['person']):
+        scene = generate('person', family, 7, 1)[0]
+        assert scene.sim == {'dropouts': 'surface'}
+        loaded = load_scene(scene.write(str(tmp_path)))
+        assert loaded.sim == scene.sim
+        with open(loaded.world_path) as f:
+            assert 'dropouts:=surface' in f.read()      # the hint for sim.launch
+    made = []
+    real = Lockstep.__init__
+
+    def spy(self, *args, **kwargs):
+        real(self, *args, **kwargs)
+        made.append(self)
+    try:
+        Lockstep.__init__ = spy
+        episode.run_scene(generate('person', 'walk', 7, 1)[0], seed=7)
+        episode.run_scene(generate('person', 'walk', 7, 1)[0], seed=7,
+                          sim_params={'dropouts': 'per_scan'})   # the caller's own win
+    finally:
+        Lockstep.__init__ = real
+    assert [r.core.laser.dropouts for r in made] == ['surface', 'per_scan']

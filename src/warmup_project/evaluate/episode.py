@@ -124,7 +124,8 @@ def _events(scene):
 
 
 def run_scene(scene, method=None, seed=0, sim_params=None):
-    """sim_params: more of SimCore's params (odom_start, faults...), beside the seed."""
+    """sim_params: more of SimCore's params (odom_start, faults...), beside the seed and the
+    scene's own (scene.sim), which they override."""
     quiet_ros_logging()
     world = scene.world()
     params = dict(scene.params)
@@ -134,7 +135,8 @@ def run_scene(scene, method=None, seed=0, sim_params=None):
         params['method'] = method
     recorder = _Recorder()
     outcome = ended_s = None
-    runner = Lockstep(world, sim_params=dict(sim_params or {}, seed=seed),
+    runner = Lockstep(world, sim_params=dict(getattr(scene, 'sim', {}), **dict(sim_params or {},
+                                                                           seed=seed)),
                       duration_s=scene.duration_s,
                       score_config=score_config(scene, world), events=_events(scene),
                       probes=[recorder], params={'~' + k: v for k, v in params.items()})

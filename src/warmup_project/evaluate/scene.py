@@ -2,7 +2,8 @@
 
 A scene is two YAML files side by side:
   NAME.yaml       the world, as the simulator reads it (`sim.launch world:=.../NAME.yaml`)
-  NAME.task.yaml  behaviour, family, duration_s, params (the controller's ~params),
+  NAME.task.yaml  behaviour, family, duration_s, params (the controller's ~params), sim
+                  (neato_sim's own ~params the scene asks for, e.g. dropouts: surface),
                   score (score.ScoreConfig's fields: side_m, follow_m, distance_m, goal_x, ...),
                   events (a list of {at_s, press_bump: true}), extra (family figures, e.g.
                   the shortest free path, a distractor's path), feasible (why it is passable)
@@ -33,7 +34,7 @@ def rounded(value):
 
 class Scene(object):
     def __init__(self, name, behaviour, family, world, duration_s, params=None, score=None,
-                 events=(), extra=None, comment=''):
+                 events=(), extra=None, comment='', sim=None):
         if behaviour not in BEHAVIOURS:
             raise ValueError('behaviour %r: must be one of %s' % (behaviour, ', '.join(BEHAVIOURS)))
         self.name, self.behaviour, self.family = name, behaviour, family
@@ -44,6 +45,7 @@ class Scene(object):
         self.events = [rounded(dict(e)) for e in events]
         self.extra = rounded(dict(extra or {}))
         self.comment = comment
+        self.sim = dict(sim or {})
         self.world_path = None
 
     def world(self):
@@ -55,7 +57,7 @@ class Scene(object):
     def task(self):
         return {'behaviour': self.behaviour, 'family': self.family, 'duration_s': self.duration_s,
                 'params': self.params, 'score': self.score, 'events': self.events,
-                'extra': self.extra}
+                'extra': self.extra, 'sim': self.sim}
 
     def write(self, folder):
         """Write NAME.yaml and NAME.task.yaml into folder; returns the world file's path."""
@@ -64,6 +66,9 @@ class Scene(object):
         header = ''.join('# %s\n' % line for line in self.comment.splitlines())
         header += ('# Scene %s (%s / %s), written by the evaluator; its task: %s%s\n'
                    % (self.name, self.behaviour, self.family, self.name, TASK_SUFFIX))
+        if self.sim:
+            header += ('# It was run with neato_sim\'s %s: add them to sim.launch\n' % ' '.join(
+                '%s:=%s' % kv for kv in sorted(self.sim.items())))
         _write_atomically(path, header + yaml.safe_dump(self.world_data, default_flow_style=None,
                                                         sort_keys=False))
         _write_atomically(os.path.join(folder, self.name + TASK_SUFFIX),
@@ -94,6 +99,6 @@ def load_scene(world_path):
         world = yaml.safe_load(f)
     scene = Scene(os.path.basename(base), task['behaviour'], task.get('family', '?'), world,
                   task['duration_s'], task.get('params'), task.get('score'),
-                  task.get('events', ()), task.get('extra'))
+                  task.get('events', ()), task.get('extra'), sim=task.get('sim'))
     scene.world_path = base + WORLD_SUFFIX
     return scene

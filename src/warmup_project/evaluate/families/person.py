@@ -19,6 +19,9 @@ Families:
              cluster no tracker can part)
 Every waypoint and every leg of the walk keeps WALL_MARGIN_M from the walls and
 PATH_CLEAR_M from furniture, so the person can walk it and the robot can follow.
+Every person scene runs with the laser's persistent dropouts (SIM: missing beams that stay
+on the same stretches of wall and furniture scan after scan, as on the real robot; the
+default per_scan model redraws them every scan).
 """
 import math
 
@@ -48,6 +51,7 @@ FURNITURE_R_M = (0.02, 0.25)   # a chair leg to a box
 FURNITURE_OFF_PATH_M = (0.3, 0.8)
 PATH_CLEAR_M = 0.3             # the person's legs and the robot pass furniture by this
 DURATION_S = 60.0
+SIM = {'dropouts': 'surface'}  # neato_sim's params for every person scene (see above)
 OTHER_SPEED_MPS = (0.2, 0.45)
 OTHER_WAIT_S = (0.0, 8.0)
 OTHER_CROSS_AT = (0.4, 2.5)    # where it crosses, in robot-to-person distances from the robot
@@ -165,7 +169,7 @@ def _scene(rng, index, family):
     world, speed = _walk(rng, family)
     score = {'task': 'person'}
     return Scene('person_%s_%03d' % (family, index), 'person', family, world, DURATION_S,
-                 score=score,
+                 score=score, sim=SIM,
                  comment='A person walking at %.2f m/s (%s).' % (speed, family))
 
 
