@@ -134,7 +134,12 @@ class DriveSquare(Controller):
         self.blocked_since_s = None
         self.clear_since_s = None
         self._fit_from_s = None     # when the first step after reset() looked for room
-        self.laser_seen = False     # a readable scan has come: from then on one is needed
+
+    @property
+    def laser_seen(self):
+        """A readable scan has come (the base keeps only those in self.scan): from then on
+        one is needed."""
+        return self.scan is not None
 
     def needs(self):
         """odom, and once a readable scan has come (with stop_ahead_m > 0), the scan too: a
@@ -145,11 +150,6 @@ class DriveSquare(Controller):
         if self.laser_seen and self.params.stop_ahead_m > 0.0:
             return ('odom', 'scan')
         return self.NEEDS
-
-    def on_scan(self, msg):
-        super(DriveSquare, self).on_scan(msg)
-        if 'scan' not in self._fault and self.scan is not None:
-            self.laser_seen = True
 
     def stopped_for(self, now_s, waited_s, why):
         """A square under way that has stood blocked_timeout_s for unusable data (a laser

@@ -135,8 +135,7 @@ def run_scene(scene, method=None, seed=0, sim_params=None):
         params['method'] = method
     recorder = _Recorder()
     outcome = ended_s = None
-    runner = Lockstep(world, sim_params=dict(getattr(scene, 'sim', {}), **dict(sim_params or {},
-                                                                           seed=seed)),
+    runner = Lockstep(world, sim_params=dict(scene.sim, **dict(sim_params or {}, seed=seed)),
                       duration_s=scene.duration_s,
                       score_config=score_config(scene, world), events=_events(scene),
                       probes=[recorder], params={'~' + k: v for k, v in params.items()})

@@ -46,7 +46,8 @@ WORLD_FRAME = 'world'
 NS_PER_S = 1000000000
 OTHER_KEEP_M = 0.4              # the world's other walkers stop this short of the robot and
                                 # of the person (sim/person.py; the marker shows the person)
-ODOM_PERIOD_S = 0.05            # ground truth, and by default odom, tf, bump, accel, encoders: 20 Hz
+ODOM_PERIOD_S = 0.05            # ground truth, and by default odom, tf, bump, accel and
+                                # encoders: 20 Hz
 SCAN_PERIOD_S = neato.SCAN_TIME_S
 PRESS_BUMP_S = 0.2
 CLICK_REACH_M = 0.15            # a click this near the body counts as on it

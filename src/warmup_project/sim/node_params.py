@@ -95,7 +95,8 @@ PARAMS = (
     Param('link_loss', 0.0, 'the share of messages the link loses', low=0.0, high=link.MAX_LOSS),
     Param('scan_latency_s', 0.0, 'how long after its sweep a scan goes out, sim s',
           low=0.0, high=MAX_SCAN_LATENCY_S),
-    Param('sensor_period_s', 0.05, 'odom, tf, bump, accel and encoders every this long, sim s',
+    Param('sensor_period_s', ODOM_PERIOD_S, 'odom, tf, bump, accel and encoders every this '
+          'long, sim s',
           low=0.0, high=MAX_SENSOR_PERIOD_S, low_open=True),
     Param('pace_lag_s', 0.0, 'hold the clock when the latest command is older than '
           'this, sim s; 0 = never, like a real robot',
