@@ -31,6 +31,7 @@
   <arg name="coast_s" default="1.0" doc="tracker: keep the track this long unseen, s"/>
   <arg name="max_reverse_mps" default="0.3" doc="fastest backing off, m/s"/>
   <arg name="stop_ahead_m" default="0.32" doc="no driving on with something this near ahead in the body's way (from the centre), m; slower before it (0: off)"/>
+  <arg name="detour_rad" default="1.5708" doc="tracker: with something on the straight way to the person, steer at the nearest heading this near the person's bearing whose way is free for 0.8 m (0: never, wait behind it), rad"/>
 
   <include if="$(arg sim)" file="$(find warmup_project)/launch/sim.launch">
     <arg name="world" value="$(arg world)"/>
@@ -65,6 +66,7 @@
     <param name="coast_s" value="$(arg coast_s)"/>
     <param name="max_reverse_mps" value="$(arg max_reverse_mps)"/>
     <param name="stop_ahead_m" value="$(arg stop_ahead_m)"/>
+    <param name="detour_rad" value="$(arg detour_rad)"/>
   </node>
 
   <node if="$(arg score)" pkg="warmup_project" type="score" name="score" output="screen">

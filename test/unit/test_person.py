@@ -609,3 +609,66 @@ def test_a_tentative_track_that_moved_claims_its_candidates_but_not_one_on_the_p
     assert tracker._claimed(cands, 0.2) == {0}
     passer.moving_matches = 0                           # never seen moving: no claim
     assert tracker._claimed(cands, 0.2) == set()
+
+
+def test_a_track_on_furniture_gives_way_to_a_person_walking_off_beside_the_robot():
+    # the person stands 0.9 m off at 75 deg, outside the 45 deg window where a track may
+    # start, and a chair stands 0.8 m dead ahead: the chair is taken. From 2 s the person
+    # walks away along the robot's side. They must be found there: the robot faces the
+    # chair, and a person beside it was never looked for (person_furniture_040, seed 13)
+    tracker = P.PersonTracker(acquire_bearing_rad=math.radians(45.0), acquire_range_m=2.0)
+    chair = [(0.8, -0.12, 0.03), (0.8, 0.12, 0.03)]
+    start = (0.9 * math.cos(math.radians(75.0)), 0.9 * math.sin(math.radians(75.0)))
+    for seed in range(5):
+        rng = np.random.default_rng(30 + seed)
+        tracker.reset()
+        est = truth = None
+        for k in range(int(9.0 / SCAN_DT) + 1):
+            t = k * SCAN_DT
+            truth = (start[0], start[1] + 0.2 * max(0.0, t - 2.0))
+            circles = chair + legs_of(truth[0], truth[1], math.pi / 2.0)
+            est = tracker.update(scan_xy(render(ORIGIN, circles, room(), rng, 0.2)), t, ORIGIN)
+        assert est is not None and \
+            math.hypot(est.x_m - truth[0], est.y_m - truth[1]) < 0.3, (seed, est, truth)
+
+
+def test_furniture_beside_the_robot_does_not_take_a_still_persons_place():
+    # the person stands 0.9 m ahead (a still track); a chair beside the robot at 70 deg is
+    # seen only in every other scan (a dark one: the beams went through to the wall in the
+    # scans between, so the memory calls it moving), though it never moves. Outside the
+    # window, only a tentative track that has moved takes a still one's place (a chair so
+    # seen beside a robot backing off took the person's place: person_furniture_078, seed 13)
+    tracker = P.PersonTracker(acquire_bearing_rad=math.radians(45.0), acquire_range_m=2.0)
+    rng = np.random.default_rng(40)
+    chair = [(0.28, 0.8, 0.04), (0.42, 0.76, 0.04)]
+    for k in range(50):
+        t = k * SCAN_DT
+        circles = legs_of(0.9, 0.0) + (chair if k % 2 else [])
+        est = tracker.update(scan_xy(render(ORIGIN, circles, room(), rng, 0.2)), t, ORIGIN)
+        if k >= 10:
+            assert est is not None and abs(est.y_m) < 0.3, (k, est)
+
+
+def test_a_person_in_front_seen_weakly_takes_the_place_of_a_drum_seen_well():
+    # the person stands 1 m ahead, unseen in the first scans, then seen well once, then with
+    # most of their beams missing (3 returns): a drum 1.9 m off, seen well, is ready first
+    # and taken. The
+    # person, seen steadily, becomes ready later and, still and more in front, takes its
+    # place (person_furniture_047, seed 19: the robot drove at the drum and touched the
+    # person beside its way)
+    tracker = P.PersonTracker()
+    drum = (1.9, -0.4, 0.18)
+    for seed in range(5):
+        rng = np.random.default_rng(50 + seed)
+        tracker.reset()
+        est = None
+        for k in range(20):
+            full = render(ORIGIN, legs_of(1.0, 0.0) + [drum], room(), rng)
+            bare = render(ORIGIN, [drum], room(), rng, noise_m=0.0)
+            person = np.flatnonzero(np.abs(full - bare) > 0.05)
+            shown = 0 if k < 3 else len(person) if k == 3 else 3   # unseen, well seen once,
+            keep = rng.choice(person, size=min(shown, len(person)), replace=False)  # then weakly
+            ranges = np.where(np.isin(np.arange(len(full)), person) &
+                              ~np.isin(np.arange(len(full)), keep), 0.0, full)
+            est = tracker.update(scan_xy(ranges), k * SCAN_DT, ORIGIN)
+        assert est is not None and math.hypot(est.x_m - 1.0, est.y_m) < 0.3, (seed, est)

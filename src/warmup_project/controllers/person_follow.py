@@ -13,7 +13,10 @@ the robot stops and waits. Whatever the estimate, the tracker's robot does not d
 what the laser sees ahead: its forward speed is limited by the body's sweep through the last
 memory_s of scans (control.clearance, ahead only: stop_ahead_m from the centre, slowing
 before), so a wrong estimate (a chair behind the person, a passer-by) never takes it through
-a leg, a box or a waiting walker.
+a leg, a box or a waiting walker. Where that memory holds something on the straight way to
+the person (a chair they walked past), the tracker's robot steers at the nearest heading
+whose way is free instead (control.detour, up to ~detour_rad off the person's bearing), and
+drives round it rather than wait behind it.
 The points within PERSON_CLEAR_M of each scan's estimate are left out of that memory: the
 followed person's steps of a second ago lie between the robot and them, and would hold it
 back (the law keeps the distance to the person). The baseline drives as the original did.
@@ -45,6 +48,7 @@ from warmup_project import markers, neato
 from warmup_project.control.bump_reaction import BACKOFF_MPS
 from warmup_project.control.clearance import (BACKOFF_REAR_MARGIN_M, DEFAULT_STOP_AHEAD_M,
                                               ClearanceLimit, rear_clearance)
+from warmup_project.control import detour
 from warmup_project.control.person_law import (
     DEFAULT_FEEDFORWARD, DEFAULT_FOLLOW_M, DEFAULT_K_BEARING, DEFAULT_K_DISTANCE,
     DEFAULT_MAX_REVERSE_MPS, DEFAULT_REAR_MARGIN_M, MIN_FOLLOW_M, PersonLaw)
@@ -103,6 +107,10 @@ class PersonFollow(Controller):
         Param('stop_ahead_m', DEFAULT_STOP_AHEAD_M, 'no driving on with something this near '
               'ahead in the body\'s way (from the centre), m; slower before it (0: off)',
               low=0.0, high=2.0),
+        Param('detour_rad', detour.MAX_OFFSET_RAD, 'tracker: with something on the straight '
+              "way to the person, steer at the nearest heading this near the person's bearing "
+              'whose way is free for %.1f m (0: never, wait behind it), rad' % detour.REACH_M,
+              low=0.0, high=math.pi / 2.0),
         Param('memory_s', MEMORY_S, "the laser's points are remembered this long for "
               'stop_ahead_m (at most %d scans), s' % MEMORY_SCANS, low=0.0, high=2.0),
         Param('rear_memory_s', REAR_MEMORY_S, 'the points behind the body are remembered this '
@@ -126,6 +134,7 @@ class PersonFollow(Controller):
         self.clearance = ClearanceLimit(neato.ROBOT_RADIUS_M, stop_ahead_m=p.stop_ahead_m,
                                         side_margin_m=None)
         self.memory = ScanMemory(window_s=p.memory_s)
+        self.detour = detour.Detour(neato.ROBOT_RADIUS_M, max_offset_rad=p.detour_rad)
         self.rear_memory = ScanMemory(window_s=p.rear_memory_s, max_scans=REAR_MEMORY_SCANS)
         self.person = None          # the latest PersonEstimate (base_link) or None
         self._scan_used = None      # the scan object last given to the estimator
@@ -153,6 +162,7 @@ class PersonFollow(Controller):
         super(PersonFollow, self).reset()
         self.estimator.reset()
         self.memory.reset()
+        self.detour.reset()
         self.person = None
         self._scan_used = None
         self._bump_latched = False
@@ -222,10 +232,19 @@ class PersonFollow(Controller):
             rospy.loginfo_throttle(WARN_PERIOD_S, '%s: %s; waiting' % (
                 self.NAME, 'person lost' if self._ever_locked else 'no person in the window'))
             return 0.0, 0.0
-        linear, angular = self.law.compute(self.person.range_m, self.person.bearing_rad,
+        heading = self.person.bearing_rad
+        guarded = self.params.stop_ahead_m > 0.0 and self.params.method == TRACKER
+        ahead = self.memory.points(now_s, self.pose) if guarded else None
+        if guarded and self.params.detour_rad > 0.0:
+            # round a chair between the robot and the person, not wait behind it (no free
+            # way: steer at the person, and the clearance limit below holds the robot)
+            heading = self.detour.compute(ahead, heading, self.person.range_m)
+            if heading is None:
+                heading = self.person.bearing_rad
+        linear, angular = self.law.compute(self.person.range_m, heading,
                                            self.person.vx_mps, self.behind_m(now_s))
-        if linear > 0.0 and self.params.stop_ahead_m > 0.0 and self.params.method == TRACKER:
-            limit, blocked = self.clearance.compute(self.memory.points(now_s, self.pose), linear)
+        if linear > 0.0 and guarded:
+            limit, blocked = self.clearance.compute(ahead, linear)
             if blocked:
                 rospy.loginfo_throttle(WARN_PERIOD_S, '%s: something in the way ahead; '
                                        'not driving on' % self.NAME)

@@ -28,28 +28,40 @@ to stand still). The estimate is in base_link.
      in coast_s, up to OUTAGE_MAX_S of it;
   4. a new track: every candidate in the acquisition window that is not static and either
      well seen (strong) or moving starts a tentative track, the nearest to the robot first
-     (up to MAX_TENTATIVE); one seen in confirm_scans scans, CONFIRM_STRONG of them strong or
-     moving, becomes the track: the one most in front (nearest, each radian of bearing
-     counting FRONT_M_PER_RAD further), and none for up to HOLD_S while another more in
-     front is not ready yet (the person standing in front, hidden by missing beams for a
-     scan or two, was lost to a passer-by seen well). While the track has not shown itself
-     a person, tentative tracks are still followed, and once the track has been matched to
-     static things STATIC_RUN times in a row, a person confirmed among them takes its place
-     (furniture loses to a person) if they are at most GIVE_WAY_MARGIN_M less in front (a
-     person standing still in front is as still as furniture, and a passer-by further off
-     does not take their place), or to one further off, in the window, only once both have
-     stayed so for GIVE_WAY_HOLD_S. A tentative track matched to a moving candidate, seen in
-     confirm_scans scans and more than PAIR_MAX_M from the track claims the candidates nearer
-     its prediction than the track's (within gate_m): the track does not take them (the
-     person unseen for a scan, it took a passer-by followed as a tentative track).
-     For REACQUIRE_S after a loss, candidates near where the person was last seen
-     (REACQUIRE_M plus a REACQUIRE_WALK_MPS walk since, at most REACQUIRE_MAX_M) may start
-     one outside the window too. An odometry jump or time going backwards drops the track.
-     A static candidate continues a track only within gate_m of its prediction, however
-     long the track has gone unseen and after a lone leg too: furniture does not walk.
+     (up to MAX_TENTATIVE); one seen in confirm_scans scans, CONFIRM_STRONG of them strong
+     or moving (or in STEADY_MATCHES, strong or not: a person close by, most of their beams
+     missing, is seldom seen well), becomes the track: the one most in front (nearest, each
+     radian of bearing counting FRONT_M_PER_RAD further), and none for up to HOLD_S while
+     another more in front is not ready yet (the person standing in front, hidden by missing
+     beams for a scan or two, was lost to a passer-by seen well). For FIRST_CHOICE_S after a
+     first track is confirmed, while neither it nor a tentative track more in front by
+     FIRST_CHOICE_MARGIN_M has moved, that one takes its place once ready (the person
+     standing in front was seen weakly, and was ready only after a chair seen well). While
+     the track has not shown itself a person, tentative tracks are still followed, and once
+     the track has been matched to static things STATIC_RUN times in a row (it is on
+     furniture), they start all round the robot within the window's range (the robot faces
+     the furniture, and the person beside or behind it walks off unseen), and a person
+     confirmed among them takes its place (furniture loses to a person) if they are in the
+     window at most GIVE_WAY_MARGIN_M less in front (a person standing still in front is as
+     still as furniture, and a passer-by further off does not take their place), or, further
+     off or out of the window, only once both have stayed so for GIVE_WAY_HOLD_S (a
+     passer-by walking past a person who stands still beside the robot is gone by then).
+     Outside the window, only a tentative track that has moved MOVED_M is such a person: a
+     dark chair beside the robot, seen in every other scan, looks moving in the memory, and
+     does not move. A tentative track matched to a moving candidate, seen in confirm_scans
+     scans and more than PAIR_MAX_M from the track claims the candidates nearer its
+     prediction than the track's (within gate_m): the track does not take them (the person
+     unseen for a scan, it took a passer-by followed as a tentative track). For REACQUIRE_S
+     after a loss, candidates near where the person was last seen (REACQUIRE_M plus a
+     REACQUIRE_WALK_MPS walk since, at most REACQUIRE_MAX_M) may start one outside the
+     window too. An odometry jump or time going backwards drops the track. A static
+     candidate continues a track only within gate_m of its prediction, however long the
+     track has gone unseen and after a lone leg too: furniture does not walk.
 
 Known limit: a person standing still from before the robot first sees them is as still as
-the furniture; they are taken by shape (a pair of legs) until they move.
+the furniture; they are taken by shape (a pair of legs) until they move, and a walker who
+stays within the window's range of the robot for GIVE_WAY_HOLD_S meanwhile (out of the
+window, once they have moved MOVED_M) takes their place, as they would a chair's.
 """
 import math
 
@@ -89,7 +101,9 @@ FRONT_M_PER_RAD = 0.5               # ...more in front: nearer, counting each ra
 MAX_TENTATIVE = 5                   # tentative tracks kept while looking for a person
 CONFIRM_SCANS = 3                   # scans a tentative track is seen in (each within coast_s
                                     # of the last) before it is reported...
-CONFIRM_STRONG = 2                  # ...of which this many with a strong or moving match
+CONFIRM_STRONG = 2                  # ...of which this many with a strong or moving match,
+STEADY_MATCHES = 8                  # or seen in this many, strong or not (a person close by,
+                                    # most of their beams missing, is seldom seen well)
 ALPHA = 0.6                         # position gain of the alpha-beta filter
 BETA = 0.15                         # velocity gain
 LEG_ONLY_PENALTY_M = 0.10           # a lone leg counts as this much further than a person
@@ -104,6 +118,10 @@ GIVE_WAY_MARGIN_M = 1.0             # ...to a person at most this much less in f
 GIVE_WAY_HOLD_S = 3.0               # one further off, ready this long while the track stayed
                                     # on static things (a passer-by is gone by then; a chair
                                     # near the robot must not hold it from a person for good)
+FIRST_CHOICE_S = 3.0                # for this long after a first track is confirmed, while it
+                                    # has not moved, a still tentative track in the window more
+FIRST_CHOICE_MARGIN_M = 0.3         # in front by this much that gets ready takes its place (the
+                                    # person in front was seen too weakly, a chair well)
 MOVING_MATCHES = 2                  # a track matched to moving candidates this often is a person
 MOVED_M = 0.4                       # ...and so is one that has moved this far in odom matched to
                                     # things that were not background all along (a person walking
@@ -137,6 +155,7 @@ class _Track(object):
         self.anchor = self.p.copy()  # where its run of matches to non-background things began
         self.moved = False          # it has moved MOVED_M from there
         self.ready_s = None         # tentative: when it was first ready to be confirmed
+        self.confirmed_s = None     # when it became the first track (after none)
 
     @property
     def person(self):
@@ -375,11 +394,16 @@ class PersonTracker(object):
         used.add(best)
         return True
 
+    def _on_furniture(self):
+        """True while the track has been matched to static things STATIC_RUN times in a row."""
+        return self.track is not None and self.track.static_run >= STATIC_RUN
+
     def _startable(self, c, z, static, moving, pose, time_s):
         if static or not (c.strong or moving):
             return False
         r, b = math.hypot(c.x_m, c.y_m), math.atan2(c.y_m, c.x_m)
-        if abs(wrap_angle(b)) <= self.acquire_bearing_rad and r <= self.acquire_range_m:
+        if r <= self.acquire_range_m and (abs(wrap_angle(b)) <= self.acquire_bearing_rad or
+                                          self._on_furniture()):
             return True
         lost = self.lost
         return lost is not None and time_s - lost[2] <= REACQUIRE_S and \
@@ -409,7 +433,7 @@ class PersonTracker(object):
             self.tentative.append(_Track(z, time_s, c.kind, c.strong, moving))
             used.add(i)
         ready = [t for t in self.tentative if t.matches >= self.confirm_scans
-                 and t.strong_matches >= CONFIRM_STRONG]
+                 and (t.strong_matches >= CONFIRM_STRONG or t.matches >= STEADY_MATCHES)]
         for t in ready:
             if t.ready_s is None:
                 t.ready_s = time_s
@@ -418,30 +442,47 @@ class PersonTracker(object):
             if front not in ready:
                 ready = [t for t in ready if time_s - t.ready_s >= HOLD_S]
         if self.track is not None:
-            # only a track on something static gives way, and only to a person not much
-            # less in front than it (a person standing still in front is as still as
-            # furniture, and a passer-by further off is not taken for them), or to one
-            # further off in the window once both have stayed so for GIVE_WAY_HOLD_S
-            if self.track.static_run >= STATIC_RUN:
-                held = self._front_cost(self.track, pose) + GIVE_WAY_MARGIN_M
-                ready = [t for t in ready if t.person and (
-                    self._front_cost(t, pose) <= held or (
-                        self._in_window(t, pose) and time_s - max(
-                            t.ready_s, self.track.static_since_s) >= GIVE_WAY_HOLD_S))]
-            else:
-                ready = []
+            ready = [t for t in ready if self._takes_over(t, pose, time_s)]
         if ready:
+            first = self.track is None
             self.track = min(ready, key=lambda t: self._front_cost(t, pose))
+            if first:
+                self.track.confirmed_s = time_s
             self.tentative = [t for t in self.tentative if t is not self.track]
             if self.track.person:
                 self.tentative = []
             self.lost = None
 
-    def _in_window(self, track, pose):
-        """True when track lies in the acquisition window."""
+    def _takes_over(self, t, pose, time_s):
+        """True when the ready tentative track t takes the track's place:
+          - the track is on furniture (_on_furniture) and t is a person: in the window and at
+            most GIVE_WAY_MARGIN_M less in front (a person standing still in front is as still
+            as furniture, and a passer-by further off is not taken for them), or further off
+            or out of the window (within range) once both have stayed so for GIVE_WAY_HOLD_S
+            (a passer-by beside a still person is gone by then), out of the window only once
+            t has moved (a dark chair seen in every other scan looks moving, and stays put);
+          - or the track is a first choice, less than FIRST_CHOICE_S old and still (not a
+            person), and t, as still, in the window, is FIRST_CHOICE_MARGIN_M more in front
+            (the person in front was seen weakly and was ready only after a chair seen well).
+        """
+        track = self.track
+        mine, theirs = self._front_cost(track, pose), self._front_cost(t, pose)
+        inside = self._in_window(t, pose)
+        if self._on_furniture() and t.person:
+            if inside and theirs <= mine + GIVE_WAY_MARGIN_M:
+                return True
+            if (t.moved or inside) and self._in_window(t, pose, all_round=True) and \
+                    time_s - max(t.ready_s, track.static_since_s) >= GIVE_WAY_HOLD_S:
+                return True
+        return track.confirmed_s is not None and not track.person and \
+            time_s - track.confirmed_s <= FIRST_CHOICE_S and not t.person and \
+            t.moving_matches == 0 and inside and theirs < mine - FIRST_CHOICE_MARGIN_M
+
+    def _in_window(self, track, pose, all_round=False):
+        """True when track lies in the acquisition window (all_round: within its range)."""
         x, y = to_local(pose, track.p)
         return math.hypot(x, y) <= self.acquire_range_m and \
-            abs(math.atan2(y, x)) <= self.acquire_bearing_rad
+            (all_round or abs(math.atan2(y, x)) <= self.acquire_bearing_rad)
 
     @staticmethod
     def _front_cost(track, pose):
