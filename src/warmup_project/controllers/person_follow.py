@@ -4,7 +4,8 @@ Each new scan goes to the person estimator (perception.person), with the odometr
 the robot's own motion does not move the person:
   method 'tracker'   PersonTracker: walls out, leg clusters, the person-sized candidate
                      nearest the track's prediction within ~gate_m, coasting ~coast_s
-                     through missing beams; a new track starts in the front window only.
+                     through missing beams; a new track starts in the front window (and
+                     all round within its range while the track is on furniture).
   method 'baseline'  the original's: the centre of mass of the points in the front window.
 control.person_law turns the estimate into (v, w): proportional on distance and bearing, the
 person's forward speed fed forward (tracker only), reversing limited and never with something
