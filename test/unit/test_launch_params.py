@@ -8,6 +8,7 @@ import xml.etree.ElementTree as ET
 
 import pytest
 
+from warmup_project.params import ParamError
 from warmup_project.tools import launch_docs
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
@@ -52,6 +53,32 @@ def test_launch_params_exist_and_take_the_tables_defaults(path):
                         not same(default, params[name].default):
                     problems.append('%s: arg %s defaults to %r, ~%s to %r' % (
                         key[0], arg, default, name, params[name].default))
+    assert problems == []
+
+
+@pytest.mark.parametrize('path', LAUNCHES, ids=os.path.basename)
+def test_launch_defaults_are_values_the_node_takes(path):
+    # a default rounded past its param's bound (1.5708 for a high of pi/2) made the node
+    # refuse its own launch file; only the rostests saw it
+    root = ET.parse(path).getroot()
+    args = {a.get('name'): a.get('default') for a in root.iter('arg')}
+    problems = []
+    for node in root.iter('node'):
+        params = TABLES.get(node.get('type'))
+        if node.get('pkg') != 'warmup_project' or params is None:
+            continue
+        for param in node.iter('param'):
+            name, value = param.get('name'), param.get('value') or ''
+            if name not in params:
+                continue
+            if value.startswith('$(arg ') and value.endswith(')'):
+                value = args.get(value[len('$(arg '):-1].strip())
+            if value is None or '$(' in value:
+                continue
+            try:
+                params[name].convert(value, prefix='~')
+            except ParamError as e:
+                problems.append('%s: %s' % (os.path.basename(path), e))
     assert problems == []
 
 

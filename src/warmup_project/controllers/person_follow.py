@@ -111,7 +111,7 @@ class PersonFollow(Controller):
         Param('detour_rad', detour.MAX_OFFSET_RAD, 'tracker: with something on the straight '
               "way to the person, steer at the nearest heading this near the person's bearing "
               'whose way is free for %.1f m (0: never, wait behind it), rad' % detour.REACH_M,
-              low=0.0, high=math.pi / 2.0),
+              low=0.0, high=math.pi),
         Param('memory_s', MEMORY_S, "the laser's points are remembered this long for "
               'stop_ahead_m (at most %d scans), s' % MEMORY_SCANS, low=0.0, high=2.0),
         Param('rear_memory_s', REAR_MEMORY_S, 'the points behind the body are remembered this '
