@@ -31,7 +31,7 @@
   <arg name="coast_s" default="1.0" doc="tracker: keep the track this long unseen, s"/>
   <arg name="max_reverse_mps" default="0.3" doc="fastest backing off, m/s"/>
   <arg name="stop_ahead_m" default="0.32" doc="no driving on with something this near ahead in the body's way (from the centre), m; slower before it (0: off)"/>
-  <arg name="detour_rad" default="1.5708" doc="tracker: with something on the straight way to the person, steer at the nearest heading this near the person's bearing whose way is free for 0.8 m (0: never, wait behind it), rad"/>
+  <arg name="detour_rad" default="1.5707963" doc="tracker: with something on the straight way to the person, steer at the nearest heading, in 10 deg steps, at most this far off the person's bearing, whose way is free for 0.8 m (0: never, wait behind it), rad"/>
 
   <include if="$(arg sim)" file="$(find warmup_project)/launch/sim.launch">
     <arg name="world" value="$(arg world)"/>

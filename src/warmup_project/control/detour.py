@@ -12,15 +12,18 @@ the person follower steers at the heading nearest the person's bearing whose way
            leaves the points near them out of its memory anyway);
   free     a heading is free when a disc of the body's radius plus margin_m, driven
            straight along it, meets no point before reach (clearance.sweep_ahead_m, told
-           as the x at which a point dead ahead would be met);
+           as the x at which a point dead ahead would be met; a point beside the body that
+           driving on brings no nearer is passed, as the clearance limit passes it);
   choose   the person's bearing itself when it is free (nearly always: then nothing
            changes), else the nearest heading to it, in steps of step_rad up to
            max_offset_rad either way, that is free; of two as near, the side of the last
            detour (the robot does not swing from one side of a chair to the other); None
            when none is (the follower then steers at the person and waits, as before).
 
-The heading goes to the person law in place of the bearing: the robot turns toward the
-free way and drives round what is in the way, and back at the person once their way is free.
+The heading goes to the person law in place of the bearing while the law drives forward
+(backing off from a person too near, the robot faces them): the robot turns toward the free
+way and drives round what is in the way, and back at the person once their way is free.
+Headings are tried in whole steps: a max_offset_rad under step_rad tries none.
 
     detour = Detour(body_radius_m=0.165)
     heading_rad = detour.compute(points_xy, bearing_rad, range_m)   # None: no free way
@@ -29,7 +32,8 @@ import math
 
 import numpy as np
 
-from warmup_project.control.clearance import DEFAULT_SWEEP_MARGIN_M, sweep_ahead_m
+from warmup_project.control.clearance import (DEFAULT_GRAZE_M, DEFAULT_SWEEP_MARGIN_M,
+                                              sweep_ahead_m)
 from warmup_project.geometry import rotate_array, wrap_angle
 
 REACH_M = 0.8                   # the way must be free this far at most (the robot re-plans
@@ -46,7 +50,7 @@ class Detour(object):
         if not (reach_m > 0.0 and step_rad > 0.0 and max_offset_rad >= 0.0):
             raise ValueError('reach_m and step_rad must be > 0 and max_offset_rad >= 0, got '
                              '%r, %r, %r' % (reach_m, step_rad, max_offset_rad))
-        self.radius_m = body_radius_m + margin_m
+        self.body_radius_m, self.radius_m = body_radius_m, body_radius_m + margin_m
         self.reach_m, self.person_clear_m = reach_m, person_clear_m
         steps = int(math.floor(max_offset_rad / step_rad + 1e-9))
         self.offsets = [k * step_rad for k in range(1, steps + 1)]
@@ -57,7 +61,8 @@ class Detour(object):
 
     def free(self, points_xy, heading_rad, reach_m):
         """True when the body's way along heading_rad is free for reach_m."""
-        return sweep_ahead_m(rotate_array(-heading_rad, points_xy), self.radius_m) >= reach_m
+        return sweep_ahead_m(rotate_array(-heading_rad, points_xy), self.radius_m,
+                             DEFAULT_GRAZE_M, self.body_radius_m) >= reach_m
 
     def compute(self, points_xy, bearing_rad, range_m):
         """The heading (rad, base_link) to steer at for a person at (range_m, bearing_rad),

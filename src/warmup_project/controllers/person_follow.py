@@ -109,9 +109,10 @@ class PersonFollow(Controller):
               'ahead in the body\'s way (from the centre), m; slower before it (0: off)',
               low=0.0, high=2.0),
         Param('detour_rad', detour.MAX_OFFSET_RAD, 'tracker: with something on the straight '
-              "way to the person, steer at the nearest heading this near the person's bearing "
-              'whose way is free for %.1f m (0: never, wait behind it), rad' % detour.REACH_M,
-              low=0.0, high=math.pi),
+              "way to the person, steer at the nearest heading, in %.0f deg steps, at most this "
+              "far off the person's bearing, whose way is free for %.1f m (0: never, wait "
+              'behind it), rad' % (math.degrees(detour.STEP_RAD), detour.REACH_M),
+              low=0.0, high=math.pi / 2.0),
         Param('memory_s', MEMORY_S, "the laser's points are remembered this long for "
               'stop_ahead_m (at most %d scans), s' % MEMORY_SCANS, low=0.0, high=2.0),
         Param('rear_memory_s', REAR_MEMORY_S, 'the points behind the body are remembered this '
@@ -233,17 +234,19 @@ class PersonFollow(Controller):
             rospy.loginfo_throttle(WARN_PERIOD_S, '%s: %s; waiting' % (
                 self.NAME, 'person lost' if self._ever_locked else 'no person in the window'))
             return 0.0, 0.0
-        heading = self.person.bearing_rad
+        behind = self.behind_m(now_s)
+        linear, angular = self.law.compute(self.person.range_m, self.person.bearing_rad,
+                                           self.person.vx_mps, behind)
         guarded = self.params.stop_ahead_m > 0.0 and self.params.method == TRACKER
         ahead = self.memory.points(now_s, self.pose) if guarded else None
-        if guarded and self.params.detour_rad > 0.0:
-            # round a chair between the robot and the person, not wait behind it (no free
-            # way: steer at the person, and the clearance limit below holds the robot)
-            heading = self.detour.compute(ahead, heading, self.person.range_m)
-            if heading is None:
-                heading = self.person.bearing_rad
-        linear, angular = self.law.compute(self.person.range_m, heading,
-                                           self.person.vx_mps, self.behind_m(now_s))
+        if linear > 0.0 and guarded and self.params.detour_rad > 0.0:
+            # driving on: round a chair between the robot and the person, not wait behind
+            # it (no free way: steer at the person, and the clearance limit below holds the
+            # robot); backing off from a person too near, it faces them
+            heading = self.detour.compute(ahead, self.person.bearing_rad, self.person.range_m)
+            if heading is not None and heading != self.person.bearing_rad:
+                linear, angular = self.law.compute(self.person.range_m, heading,
+                                                   self.person.vx_mps, behind)
         if linear > 0.0 and guarded:
             limit, blocked = self.clearance.compute(ahead, linear)
             if blocked:

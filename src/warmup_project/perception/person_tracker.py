@@ -34,17 +34,19 @@ to stand still). The estimate is in base_link.
      radian of bearing counting FRONT_M_PER_RAD further), and none for up to HOLD_S while
      another more in front is not ready yet (the person standing in front, hidden by missing
      beams for a scan or two, was lost to a passer-by seen well). For FIRST_CHOICE_S after a
-     first track is confirmed, while neither it nor a tentative track more in front by
-     FIRST_CHOICE_MARGIN_M has moved, that one takes its place once ready (the person
-     standing in front was seen weakly, and was ready only after a chair seen well). While
+     track is confirmed with none before, while it has not shown itself a person, a
+     tentative track in the window never matched to a moving candidate and more in front by
+     FIRST_CHOICE_MARGIN_M takes its place once ready (the person standing in front was seen
+     weakly, and was ready only after a chair seen well). While
      the track has not shown itself a person, tentative tracks are still followed, and once
      the track has been matched to static things STATIC_RUN times in a row (it is on
      furniture), they start all round the robot within the window's range (the robot faces
      the furniture, and the person beside or behind it walks off unseen), and a person
-     confirmed among them takes its place (furniture loses to a person) if they are in the
-     window at most GIVE_WAY_MARGIN_M less in front (a person standing still in front is as
-     still as furniture, and a passer-by further off does not take their place), or, further
-     off or out of the window, only once both have stayed so for GIVE_WAY_HOLD_S (a
+     confirmed among them takes its place (furniture loses to a person) if they are within
+     the window's bearing at most GIVE_WAY_MARGIN_M less in front (a person standing still in
+     front is as still as furniture, and a passer-by further off does not take their place),
+     or, further off or to the side, within range, only once both have stayed so for
+     GIVE_WAY_HOLD_S (a
      passer-by walking past a person who stands still beside the robot is gone by then).
      Outside the window, only a tentative track that has moved MOVED_M is such a person: a
      dark chair beside the robot, seen in every other scan, looks moving in the memory, and
@@ -412,12 +414,13 @@ class PersonTracker(object):
 
     def _acquire(self, cands, pose, time_s, dt, used):
         """Carry the tentative tracks on; start one on each new candidate that may start one,
-        nearest first; confirm one seen in confirm_scans scans, CONFIRM_STRONG times strong
-        or moving: the one most in front (_front_cost). With no track (at the start, or after
-        a loss), one that is ready waits up to HOLD_S for a tentative track more in front to
-        be ready too (a weak one that never is costs that second): the missing
-        beams hide a person standing in front for a scan or two, and a passer-by seen well
-        was taken for them. A confirmed person replaces a track on something static."""
+        nearest first (all round while the track is on furniture); confirm one seen in
+        confirm_scans scans, CONFIRM_STRONG times strong or moving (or in STEADY_MATCHES): the
+        one most in front (_front_cost). With no track (at the start, or after a loss), one
+        that is ready waits up to HOLD_S for a tentative track more in front to be ready too
+        (a weak one that never is costs that second): the missing beams hide a person
+        standing in front for a scan or two, and a passer-by seen well was taken for them.
+        A ready one replaces the track as _takes_over says."""
         self.tentative = [t for t in self.tentative if self._step(t, cands, time_s, dt, used)]
         order = sorted(range(len(cands)), key=lambda i: math.hypot(cands[i][0].x_m,
                                                                    cands[i][0].y_m))
@@ -455,21 +458,25 @@ class PersonTracker(object):
 
     def _takes_over(self, t, pose, time_s):
         """True when the ready tentative track t takes the track's place:
-          - the track is on furniture (_on_furniture) and t is a person: in the window and at
-            most GIVE_WAY_MARGIN_M less in front (a person standing still in front is as still
-            as furniture, and a passer-by further off is not taken for them), or further off
-            or out of the window (within range) once both have stayed so for GIVE_WAY_HOLD_S
-            (a passer-by beside a still person is gone by then), out of the window only once
-            t has moved (a dark chair seen in every other scan looks moving, and stays put);
-          - or the track is a first choice, less than FIRST_CHOICE_S old and still (not a
-            person), and t, as still, in the window, is FIRST_CHOICE_MARGIN_M more in front
+          - the track is on furniture (_on_furniture) and t is a person: within the window's
+            bearing and at most GIVE_WAY_MARGIN_M less in front (a person standing still in
+            front is as still as furniture, and a passer-by further off is not taken for
+            them), or further off or to the side, within the window's range, once both have
+            stayed so for GIVE_WAY_HOLD_S (a passer-by beside a still person is gone by
+            then), out of the window only once t has moved (a dark chair seen in every other
+            scan looks moving, and stays put);
+          - or the track was confirmed with none before (at the start, or after a loss) less
+            than FIRST_CHOICE_S ago and has not shown itself a person, and t, never matched
+            to a moving candidate, in the window, is FIRST_CHOICE_MARGIN_M more in front
             (the person in front was seen weakly and was ready only after a chair seen well).
         """
         track = self.track
         mine, theirs = self._front_cost(track, pose), self._front_cost(t, pose)
         inside = self._in_window(t, pose)
         if self._on_furniture() and t.person:
-            if inside and theirs <= mine + GIVE_WAY_MARGIN_M:
+            x, y = to_local(pose, t.p)
+            if abs(math.atan2(y, x)) <= self.acquire_bearing_rad and \
+                    theirs <= mine + GIVE_WAY_MARGIN_M:
                 return True
             if (t.moved or inside) and self._in_window(t, pose, all_round=True) and \
                     time_s - max(t.ready_s, track.static_since_s) >= GIVE_WAY_HOLD_S:
