@@ -30,29 +30,37 @@ def same(a, b):
         return str(a).lower() == str(b).lower()
 
 
-@pytest.mark.parametrize('path', LAUNCHES, ids=os.path.basename)
-def test_launch_params_exist_and_take_the_tables_defaults(path):
+def node_params(path):
+    """(node type, its Param table, param name, value, arg) for each <param> of a
+    warmup_project node in the launch file; a value `$(arg X)` is read as X's default (None
+    when X has none), and arg is X (None for a literal value)."""
     root = ET.parse(path).getroot()
     args = {a.get('name'): a.get('default') for a in root.iter('arg')}
-    problems = []
     for node in root.iter('node'):
         params = TABLES.get(node.get('type'))
         if node.get('pkg') != 'warmup_project' or params is None:
             continue
         for param in node.iter('param'):
-            name, value = param.get('name'), param.get('value') or ''
-            if name not in params:
-                problems.append('%s sets ~%s, which %s does not have' % (
-                    os.path.basename(path), name, node.get('type')))
-                continue
+            name, value, arg = param.get('name'), param.get('value') or '', None
             if value.startswith('$(arg ') and value.endswith(')'):
                 arg = value[len('$(arg '):-1].strip()
-                default = args.get(arg)
-                key = (os.path.basename(path), name)
-                if default is not None and key not in ALLOWED_DIFFERENCES and \
-                        not same(default, params[name].default):
-                    problems.append('%s: arg %s defaults to %r, ~%s to %r' % (
-                        key[0], arg, default, name, params[name].default))
+                value = args.get(arg)
+            yield node.get('type'), params, name, value, arg
+
+
+@pytest.mark.parametrize('path', LAUNCHES, ids=os.path.basename)
+def test_launch_params_exist_and_take_the_tables_defaults(path):
+    problems = []
+    for node_type, params, name, default, arg in node_params(path):
+        if name not in params:
+            problems.append('%s sets ~%s, which %s does not have' % (
+                os.path.basename(path), name, node_type))
+            continue
+        key = (os.path.basename(path), name)
+        if arg is not None and default is not None and key not in ALLOWED_DIFFERENCES and \
+                not same(default, params[name].default):
+            problems.append('%s: arg %s defaults to %r, ~%s to %r' % (
+                key[0], arg, default, name, params[name].default))
     assert problems == []
 
 
@@ -60,25 +68,14 @@ def test_launch_params_exist_and_take_the_tables_defaults(path):
 def test_launch_defaults_are_values_the_node_takes(path):
     # a default rounded past its param's bound (1.5708 for a high of pi/2) made the node
     # refuse its own launch file; only the rostests saw it
-    root = ET.parse(path).getroot()
-    args = {a.get('name'): a.get('default') for a in root.iter('arg')}
     problems = []
-    for node in root.iter('node'):
-        params = TABLES.get(node.get('type'))
-        if node.get('pkg') != 'warmup_project' or params is None:
+    for _, params, name, value, _ in node_params(path):
+        if name not in params or value is None or '$(' in value:
             continue
-        for param in node.iter('param'):
-            name, value = param.get('name'), param.get('value') or ''
-            if name not in params:
-                continue
-            if value.startswith('$(arg ') and value.endswith(')'):
-                value = args.get(value[len('$(arg '):-1].strip())
-            if value is None or '$(' in value:
-                continue
-            try:
-                params[name].convert(value, prefix='~')
-            except ParamError as e:
-                problems.append('%s: %s' % (os.path.basename(path), e))
+        try:
+            params[name].convert(value, prefix='~')
+        except ParamError as e:
+            problems.append('%s: %s' % (os.path.basename(path), e))
     assert problems == []
 
 

@@ -54,10 +54,10 @@ class Detour(object):
         self.reach_m, self.person_clear_m = reach_m, person_clear_m
         steps = int(math.floor(max_offset_rad / step_rad + 1e-9))
         self.offsets = [k * step_rad for k in range(1, steps + 1)]
-        self.side = 1.0                 # the side of the last detour: +1 left, -1 right
+        self.reset()
 
     def reset(self):
-        self.side = 1.0
+        self.side = 1.0                 # the side of the last detour: +1 left, -1 right
 
     def free(self, points_xy, heading_rad, reach_m):
         """True when the body's way along heading_rad is free for reach_m."""

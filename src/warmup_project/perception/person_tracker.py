@@ -472,24 +472,25 @@ class PersonTracker(object):
         """
         track = self.track
         mine, theirs = self._front_cost(track, pose), self._front_cost(t, pose)
-        inside = self._in_window(t, pose)
+        range_m, bearing_rad = self._polar(t, pose)
+        ahead = bearing_rad <= self.acquire_bearing_rad
+        near = range_m <= self.acquire_range_m
+        inside = ahead and near                 # in the window
         if self._on_furniture() and t.person:
-            x, y = to_local(pose, t.p)
-            if abs(math.atan2(y, x)) <= self.acquire_bearing_rad and \
-                    theirs <= mine + GIVE_WAY_MARGIN_M:
+            if ahead and theirs <= mine + GIVE_WAY_MARGIN_M:
                 return True
-            if (t.moved or inside) and self._in_window(t, pose, all_round=True) and \
+            if (t.moved or inside) and near and \
                     time_s - max(t.ready_s, track.static_since_s) >= GIVE_WAY_HOLD_S:
                 return True
         return track.confirmed_s is not None and not track.person and \
             time_s - track.confirmed_s <= FIRST_CHOICE_S and not t.person and \
             t.moving_matches == 0 and inside and theirs < mine - FIRST_CHOICE_MARGIN_M
 
-    def _in_window(self, track, pose, all_round=False):
-        """True when track lies in the acquisition window (all_round: within its range)."""
+    @staticmethod
+    def _polar(track, pose):
+        """(range, |bearing|) of track from the robot at pose."""
         x, y = to_local(pose, track.p)
-        return math.hypot(x, y) <= self.acquire_range_m and \
-            (all_round or abs(math.atan2(y, x)) <= self.acquire_bearing_rad)
+        return math.hypot(x, y), abs(math.atan2(y, x))
 
     @staticmethod
     def _front_cost(track, pose):
