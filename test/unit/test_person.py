@@ -611,6 +611,33 @@ def test_a_tentative_track_that_moved_claims_its_candidates_but_not_one_on_the_p
     assert tracker._claimed(cands, 0.2) == set()
 
 
+@pytest.mark.parametrize('seed', range(1, 6))
+def test_a_person_unseen_for_two_scans_is_not_swapped_for_a_passer_by_who_stopped_beside(seed):
+    # the person walks away seen side on (one leg hides the other); a passer-by walks up and
+    # stops 0.65 m beside their way just before missing beams hide the person for two scans:
+    # the grown gate reached the passer-by's leg and the track walked off with them
+    # (person_distractor_011, seed 13)
+    def passer(t):
+        start, end, speed_mps, leave_s = (2.1, 1.65), (1.6, 0.65), 0.3, 1.1
+        length = math.hypot(end[0] - start[0], end[1] - start[1])
+        s = min(speed_mps * max(0.0, t - leave_s), length)
+        heading = math.atan2(end[1] - start[1], end[0] - start[0])
+        return start[0] + math.cos(heading) * s, start[1] + math.sin(heading) * s, heading
+    rng = np.random.default_rng(seed)
+    tracker = P.PersonTracker()
+    hidden = {24, 25}
+    for k in range(40):
+        t = k * SCAN_DT
+        person = (0.9 + 0.15 * t, 0.0)
+        qx, qy, heading = passer(t)
+        circles = ([] if k in hidden else legs_of(person[0], person[1], math.pi / 2)) + \
+            legs_of(qx, qy, heading)
+        est = tracker.update(scan_xy(render(ORIGIN, circles, room(), rng)), t, ORIGIN)
+        if k >= 10:
+            assert est is not None and \
+                math.hypot(est.x_m - person[0], est.y_m - person[1]) < 0.3, (k, est)
+
+
 def test_a_track_on_furniture_gives_way_to_a_person_walking_off_beside_the_robot():
     # the person stands 0.9 m off at 75 deg, outside the 45 deg window where a track may
     # start, and a chair stands 0.8 m dead ahead: the chair is taken. From 2 s the person

@@ -9,6 +9,7 @@ This module gathers the public names of the modules that hold them:
   - perception.legs: clusters, leg and leg-pair candidates (detect), PersonEstimate;
   - perception.wall_runs: walls (straight runs) taken out before the legs are looked for;
   - perception.background: what stays put, from the scans before (StaticBackground);
+  - perception.other_walkers: the walkers beside the track, not to be taken (OtherWalkers);
   - perception.person_tracker: PersonTracker, the tracker the follower runs;
   - perception.centroid_baseline: CentroidBaseline, the 2017 project's centre of mass.
 """

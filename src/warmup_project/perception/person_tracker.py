@@ -21,6 +21,10 @@ to stand still). The estimate is in base_link.
      has been matched to moving candidates MOVING_MATCHES times, or has moved MOVED_M in odom
      on candidates that were not static, is a *person*: from then on
      a static candidate does not continue it, and its points are kept out of the memory.
+     A candidate within reach of another walker (perception.other_walkers: a passer-by seen
+     moving about the track, followed loosely, who has walked a little) and nearer to them
+     than to the track's prediction does not continue the track (the person unseen for a
+     scan or two, the grown gate reached the leg of a passer-by stopped beside them).
      Unmatched, it coasts on its prediction for coast_s, keeping its velocity COAST_HOLD_S,
      then fading it, and never further from where it was last seen than a walk
      (COAST_WALK_MPS for the time unseen); then it is lost (None). Time with no scan at all
@@ -71,6 +75,7 @@ import numpy as np
 
 from warmup_project.geometry import rotate, to_local, to_parent, to_parent_array, wrap_angle
 from warmup_project.perception.background import StaticBackground
+from warmup_project.perception.other_walkers import OtherWalkers
 from warmup_project.perception.legs import (COAST, CLUSTER_GAP_M, LEG, MAX_PERSON_SPEED_MPS,
                                             MIN_RANGE_M, PAIR_MAX_M, PersonEstimate, detect)
 from warmup_project.perception.wall_runs import SENSOR_XY
@@ -216,6 +221,7 @@ class PersonTracker(object):
         self.min_range_m, self.alpha, self.beta = min_range_m, alpha, beta
         self.cluster_gap_m = cluster_gap_m
         self.background = StaticBackground()
+        self.others = OtherWalkers()
         self.reset()
 
     def reset(self):
@@ -231,11 +237,13 @@ class PersonTracker(object):
         self.walls = []
         self.estimate = None
         self.background.reset()
+        self.others.reset()
 
     def reset_track(self):
         self.track = None
         self.tentative = []
         self.lost = None
+        self.others.reset()
 
     @property
     def track_odom(self):
@@ -273,6 +281,9 @@ class PersonTracker(object):
         else:
             self.tentative = []     # a person is tracked: nothing else is looked for
         self._remember(xy, pose, time_s)
+        t = self.track
+        self.others.update(time_s, [(z, moving) for _, z, _, moving in odom],
+                           None if t is None else t.p, None if t is None else t.matched)
         if self.track is None:
             self.estimate = None
             return None
@@ -364,6 +375,9 @@ class PersonTracker(object):
             # gate_m of their centre: a static candidate continues a track from within gate_m
             if d > (self.gate_m if static else gate):
                 continue
+            # another walker's: nearer to one of them than to the prediction
+            if track is self.track and self.others.claims(z, time_s, d):
+                continue
             cost = d + (LEG_ONLY_PENALTY_M if c.kind == LEG else 0.0) + \
                 (STATIC_PENALTY_M if static else 0.0)
             if best_cost is None or cost < best_cost:
@@ -449,6 +463,7 @@ class PersonTracker(object):
         if ready:
             first = self.track is None
             self.track = min(ready, key=lambda t: self._front_cost(t, pose))
+            self.others.reset()     # placed about the old track: the new one may be among them
             if first:
                 self.track.confirmed_s = time_s
             self.tentative = [t for t in self.tentative if t is not self.track]
