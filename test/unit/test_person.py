@@ -570,25 +570,30 @@ def test_a_still_track_in_front_does_not_give_way_to_a_passer_by_further_off():
             assert est is not None and math.hypot(est.x_m - 0.9, est.y_m) < 0.3, (k, est)
 
 
-@pytest.mark.parametrize('beyond_m, by_s', [(1.3, 6.0), (2.2, 9.0)])
-def test_a_track_on_furniture_gives_way_to_a_person_walking_past_beyond_it(beyond_m, by_s):
+@pytest.mark.parametrize('start, speed_mps, by_s', [
+    ((1.1, -0.3), -0.25, 6.0),      # beside the chair, walking off: at once
+    ((1.3, -1.0), 0.25, 9.0),       # across, just beyond it, from afar: after the hold
+    ((2.2, -1.0), 0.25, 9.0)])      # across, further off: after the hold
+def test_a_track_on_furniture_gives_way_to_a_person_walking_past(start, speed_mps, by_s):
     # the track starts on a chair-like pair of posts 0.8 m ahead; from 3 s a person walks
-    # across beyond it: near (1.3 m, within GIVE_WAY_MARGIN_M of the chair) they take over at
-    # once; further off (2.2 m) once they have been ready for GIVE_WAY_HOLD_S (a margin
-    # alone kept the chair for good: found in review)
+    # by: one first seen within FROM_AFAR_M of being as much in front as the chair, walking
+    # off from beside it, takes over at once; one who walks in from further off once they
+    # have been ready for GIVE_WAY_HOLD_S (a passer-by walking in from afar took the place
+    # of a person standing still: person_distractor_067, seed 13; a margin alone kept the
+    # chair for good: found in review)
     tracker = P.PersonTracker()
     chair = [(0.8, -0.12, 0.03), (0.8, 0.12, 0.03)]
     for seed in range(5):
         rng = np.random.default_rng(10 + seed)
         tracker.reset()
-        est = None
+        est = truth = None
         for k in range(int(by_s / SCAN_DT) + 1):
             t = k * SCAN_DT
             circles = list(chair)
             if t >= 3.0:
-                circles += legs_of(beyond_m, -1.0 + 0.25 * (t - 3.0), math.pi / 2.0)
+                truth = (start[0], start[1] + speed_mps * (t - 3.0))
+                circles += legs_of(truth[0], truth[1], math.pi / 2.0)
             est = tracker.update(scan_xy(render(ORIGIN, circles, room(), rng, 0.2)), t, ORIGIN)
-        truth = (beyond_m, -1.0 + 0.25 * (k * SCAN_DT - 3.0))
         assert est is not None and \
             math.hypot(est.x_m - truth[0], est.y_m - truth[1]) < 0.3, (seed, est)
 
@@ -636,6 +641,27 @@ def test_a_person_unseen_for_two_scans_is_not_swapped_for_a_passer_by_who_stoppe
         if k >= 10:
             assert est is not None and \
                 math.hypot(est.x_m - person[0], est.y_m - person[1]) < 0.3, (k, est)
+
+
+def test_a_passer_by_walking_in_from_afar_does_not_at_once_take_a_still_persons_place():
+    # the person stands 0.8 m ahead from the start, tracked like furniture; a passer-by
+    # walked in from 2.5 m off, came within GIVE_WAY_MARGIN_M of them and took their place
+    # at once (person_distractor_067, seed 13). A person first seen beside the still track,
+    # walking off from it, still takes its place at once; one from afar after the hold.
+    from warmup_project.perception.person_tracker import (FROM_AFAR_M, GIVE_WAY_HOLD_S,
+                                                          STATIC_RUN, _Track)
+    tracker = P.PersonTracker()
+    tracker.track = _Track((0.8, 0.0), 0.0, P.PAIR, True)
+    tracker.track.static_run, tracker.track.static_since_s = STATIC_RUN, 0.0
+
+    def walker(first_cost_m):
+        t = _Track((1.5, 0.3), 1.0, P.PAIR, True, moving=True, first_cost=first_cost_m)
+        t.moved, t.ready_s = True, 1.0
+        return t
+    from_beside, from_afar = walker(0.8 + 0.2), walker(0.8 + FROM_AFAR_M + 0.5)
+    assert tracker._takes_over(from_beside, ORIGIN, 1.2)
+    assert not tracker._takes_over(from_afar, ORIGIN, 1.2)
+    assert tracker._takes_over(from_afar, ORIGIN, 1.0 + GIVE_WAY_HOLD_S)
 
 
 def test_a_track_on_furniture_gives_way_to_a_person_walking_off_beside_the_robot():

@@ -47,11 +47,12 @@ to stand still). The estimate is in base_link.
      furniture), they start all round the robot within the window's range (the robot faces
      the furniture, and the person beside or behind it walks off unseen), and a person
      confirmed among them takes its place (furniture loses to a person) if they are within
-     the window's bearing at most GIVE_WAY_MARGIN_M less in front (a person standing still in
-     front is as still as furniture, and a passer-by further off does not take their place),
-     or, further off or to the side, within range, only once both have stayed so for
-     GIVE_WAY_HOLD_S (a
-     passer-by walking past a person who stands still beside the robot is gone by then).
+     the window's bearing at most GIVE_WAY_MARGIN_M less in front, and were first seen at
+     most FROM_AFAR_M less in front (a person standing still in front is as still as
+     furniture, and a passer-by further off, or one who walked in from further off, does not
+     take their place), or, further off, to the side or from afar, within range, only once
+     both have stayed so for GIVE_WAY_HOLD_S (a passer-by walking past a person who stands
+     still beside the robot is gone by then, or the person has started walking).
      Outside the window, only a tentative track that has moved MOVED_M is such a person: a
      dark chair beside the robot, seen in every other scan, looks moving in the memory, and
      does not move. A tentative track matched to a moving candidate, seen in confirm_scans
@@ -67,7 +68,9 @@ to stand still). The estimate is in base_link.
 Known limit: a person standing still from before the robot first sees them is as still as
 the furniture; they are taken by shape (a pair of legs) until they move, and a walker who
 stays within the window's range of the robot for GIVE_WAY_HOLD_S meanwhile (out of the
-window, once they have moved MOVED_M) takes their place, as they would a chair's.
+window, once they have moved MOVED_M) takes their place, as they would a chair's. The other
+way round, a person who walks in from afar past a chair the track is on takes its place only
+after GIVE_WAY_HOLD_S, as a passer-by would a still person's.
 """
 import math
 
@@ -121,7 +124,9 @@ PERSON_RADIUS_M = 0.3              # a person's legs lie this near their centre 
 LEG_GATE_M = PAIR_MAX_M / 2.0       # a track last seen on a lone leg: its gate grows by this
 STATIC_RUN = 3                      # a track matched to static things this many times in a row
                                     # is on furniture, and gives way to a person
-GIVE_WAY_MARGIN_M = 1.0             # ...to a person at most this much less in front, or
+GIVE_WAY_MARGIN_M = 1.0             # ...to a person at most this much less in front (and
+FROM_AFAR_M = 0.5                   # first seen at most this much less: one who walked in from
+                                    # further off is a passer-by), or
 GIVE_WAY_HOLD_S = 3.0               # one further off, ready this long while the track stayed
                                     # on static things (a passer-by is gone by then; a chair
                                     # near the robot must not hold it from a person for good)
@@ -146,7 +151,7 @@ ACQUIRE_RANGE_M = 2.5               # ...and this near
 class _Track(object):
     """One track in odom: an alpha-beta filter on position and velocity."""
 
-    def __init__(self, z, time_s, kind, strong, moving=False):
+    def __init__(self, z, time_s, kind, strong, moving=False, first_cost=0.0):
         self.p = np.array(z, dtype=float)
         self.v = np.zeros(2)
         self.seen_p = self.p.copy()  # where it was last matched
@@ -162,6 +167,8 @@ class _Track(object):
         self.anchor = self.p.copy()  # where its run of matches to non-background things began
         self.moved = False          # it has moved MOVED_M from there
         self.ready_s = None         # tentative: when it was first ready to be confirmed
+        self.first_cost = first_cost  # how far from the robot's front it was first seen
+                                    # (PersonTracker._front_cost)
         self.confirmed_s = None     # when it became the first track (after none)
 
     @property
@@ -447,7 +454,8 @@ class PersonTracker(object):
                 continue
             if any(float(np.hypot(*(z - t.p))) <= self.gate_m for t in self.tentative):
                 continue
-            self.tentative.append(_Track(z, time_s, c.kind, c.strong, moving))
+            self.tentative.append(_Track(z, time_s, c.kind, c.strong, moving,
+                                         self._front_cost(z, pose)))
             used.add(i)
         ready = [t for t in self.tentative if t.matches >= self.confirm_scans
                  and (t.strong_matches >= CONFIRM_STRONG or t.matches >= STEADY_MATCHES)]
@@ -455,14 +463,14 @@ class PersonTracker(object):
             if t.ready_s is None:
                 t.ready_s = time_s
         if self.track is None and ready:
-            front = min(self.tentative, key=lambda t: self._front_cost(t, pose))
+            front = min(self.tentative, key=lambda t: self._front_cost(t.p, pose))
             if front not in ready:
                 ready = [t for t in ready if time_s - t.ready_s >= HOLD_S]
         if self.track is not None:
             ready = [t for t in ready if self._takes_over(t, pose, time_s)]
         if ready:
             first = self.track is None
-            self.track = min(ready, key=lambda t: self._front_cost(t, pose))
+            self.track = min(ready, key=lambda t: self._front_cost(t.p, pose))
             self.others.reset()     # placed about the old track: the new one may be among them
             if first:
                 self.track.confirmed_s = time_s
@@ -474,25 +482,27 @@ class PersonTracker(object):
     def _takes_over(self, t, pose, time_s):
         """True when the ready tentative track t takes the track's place:
           - the track is on furniture (_on_furniture) and t is a person: within the window's
-            bearing and at most GIVE_WAY_MARGIN_M less in front (a person standing still in
-            front is as still as furniture, and a passer-by further off is not taken for
-            them), or further off or to the side, within the window's range, once both have
-            stayed so for GIVE_WAY_HOLD_S (a passer-by beside a still person is gone by
-            then), out of the window only once t has moved (a dark chair seen in every other
-            scan looks moving, and stays put);
+            bearing and at most GIVE_WAY_MARGIN_M less in front, first seen at most
+            FROM_AFAR_M less in front (a person standing still in front is as still as
+            furniture, and a passer-by further off, or walking in from further off, is not
+            taken for them), or else, within the window's range, once both have stayed so
+            for GIVE_WAY_HOLD_S (a passer-by beside a still person is gone by then), out of
+            the window only once t has moved (a dark chair seen in every other scan looks
+            moving, and stays put);
           - or the track was confirmed with none before (at the start, or after a loss) less
             than FIRST_CHOICE_S ago and has not shown itself a person, and t, never matched
             to a moving candidate, in the window, is FIRST_CHOICE_MARGIN_M more in front
             (the person in front was seen weakly and was ready only after a chair seen well).
         """
         track = self.track
-        mine, theirs = self._front_cost(track, pose), self._front_cost(t, pose)
+        mine, theirs = self._front_cost(track.p, pose), self._front_cost(t.p, pose)
         range_m, bearing_rad = self._polar(t, pose)
         ahead = bearing_rad <= self.acquire_bearing_rad
         near = range_m <= self.acquire_range_m
         inside = ahead and near                 # in the window
         if self._on_furniture() and t.person:
-            if ahead and theirs <= mine + GIVE_WAY_MARGIN_M:
+            if ahead and theirs <= mine + GIVE_WAY_MARGIN_M and \
+                    t.first_cost <= mine + FROM_AFAR_M:
                 return True
             if (t.moved or inside) and near and \
                     time_s - max(t.ready_s, track.static_since_s) >= GIVE_WAY_HOLD_S:
@@ -508,10 +518,10 @@ class PersonTracker(object):
         return math.hypot(x, y), abs(math.atan2(y, x))
 
     @staticmethod
-    def _front_cost(track, pose):
-        """How far from the robot's front a track is: its range, plus FRONT_M_PER_RAD for
-        each radian of bearing."""
-        x, y = to_local(pose, track.p)
+    def _front_cost(p_odom, pose):
+        """How far from the robot's front a point in odom (a track's) is: its range, plus
+        FRONT_M_PER_RAD for each radian of bearing."""
+        x, y = to_local(pose, p_odom)
         return math.hypot(x, y) + FRONT_M_PER_RAD * abs(math.atan2(y, x))
 
     def _local(self, p_odom, pose, time_s):
