@@ -570,16 +570,17 @@ def test_a_still_track_in_front_does_not_give_way_to_a_passer_by_further_off():
             assert est is not None and math.hypot(est.x_m - 0.9, est.y_m) < 0.3, (k, est)
 
 
-@pytest.mark.parametrize('start, speed_mps, by_s', [
-    ((1.1, -0.3), -0.25, 6.0),      # beside the chair, walking off: at once
-    ((1.3, -1.0), 0.25, 9.0),       # across, just beyond it, from afar: after the hold
-    ((2.2, -1.0), 0.25, 9.0)])      # across, further off: after the hold
-def test_a_track_on_furniture_gives_way_to_a_person_walking_past(start, speed_mps, by_s):
+@pytest.mark.parametrize('start, speed_mps, chair_until_s, by_s', [
+    ((1.0, -0.25), -0.25, None, 4.6),   # beside the chair, walking off: at once
+    ((1.3, -1.0), 0.25, 5.0, 9.0),      # across, just beyond it, from afar: after the hold
+    ((2.2, -1.0), 0.25, 5.0, 9.0)])     # across, further off: after the hold
+def test_a_track_on_furniture_gives_way_to_a_person_walking_past(start, speed_mps,
+                                                                  chair_until_s, by_s):
     # the track starts on a chair-like pair of posts 0.8 m ahead; from 3 s a person walks
     # by: one first seen within FROM_AFAR_M of being as much in front as the chair, walking
     # off from beside it, takes over at once; one who walks in from further off once they
     # have been ready for GIVE_WAY_HOLD_S (a passer-by walking in from afar took the place
-    # of a person standing still: person_distractor_067, seed 13; a margin alone kept the
+    # of a person standing still: person_distractor_074, seed 13; a margin alone kept the
     # chair for good: found in review)
     tracker = P.PersonTracker()
     chair = [(0.8, -0.12, 0.03), (0.8, 0.12, 0.03)]
@@ -594,6 +595,8 @@ def test_a_track_on_furniture_gives_way_to_a_person_walking_past(start, speed_mp
                 truth = (start[0], start[1] + speed_mps * (t - 3.0))
                 circles += legs_of(truth[0], truth[1], math.pi / 2.0)
             est = tracker.update(scan_xy(render(ORIGIN, circles, room(), rng, 0.2)), t, ORIGIN)
+            if chair_until_s is not None and t <= chair_until_s and k >= 10:
+                assert est is not None and math.hypot(est.x_m - 0.8, est.y_m) < 0.3, (seed, t)
         assert est is not None and \
             math.hypot(est.x_m - truth[0], est.y_m - truth[1]) < 0.3, (seed, est)
 
@@ -645,8 +648,8 @@ def test_a_person_unseen_for_two_scans_is_not_swapped_for_a_passer_by_who_stoppe
 
 def test_a_passer_by_walking_in_from_afar_does_not_at_once_take_a_still_persons_place():
     # the person stands 0.8 m ahead from the start, tracked like furniture; a passer-by
-    # walked in from 2.5 m off, came within GIVE_WAY_MARGIN_M of them and took their place
-    # at once (person_distractor_067, seed 13). A person first seen beside the still track,
+    # walked in from 2.4 m off, came within GIVE_WAY_MARGIN_M of them and took their place
+    # at once (person_distractor_074, seed 13). A person first seen beside the still track,
     # walking off from it, still takes its place at once; one from afar after the hold.
     from warmup_project.perception.person_tracker import (FROM_AFAR_M, GIVE_WAY_HOLD_S,
                                                           STATIC_RUN, _Track)

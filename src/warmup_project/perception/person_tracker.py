@@ -48,11 +48,12 @@ to stand still). The estimate is in base_link.
      the furniture, and the person beside or behind it walks off unseen), and a person
      confirmed among them takes its place (furniture loses to a person) if they are within
      the window's bearing at most GIVE_WAY_MARGIN_M less in front, and were first seen at
-     most FROM_AFAR_M less in front (a person standing still in front is as still as
-     furniture, and a passer-by further off, or one who walked in from further off, does not
-     take their place), or, further off, to the side or from afar, within range, only once
-     both have stayed so for GIVE_WAY_HOLD_S (a passer-by walking past a person who stands
-     still beside the robot is gone by then, or the person has started walking).
+     most FROM_AFAR_M further from the front than the track is now (a person standing still
+     in front is as still as furniture, and a passer-by further off, or one who walked in
+     from further off or from the side, does not take their place), or else, within range,
+     only once they have been ready and the track static for GIVE_WAY_HOLD_S (a passer-by
+     walking past a person who stands still beside the robot is gone by then; and once
+     that person walks, their track is no longer static, and is a person).
      Outside the window, only a tentative track that has moved MOVED_M is such a person: a
      dark chair beside the robot, seen in every other scan, looks moving in the memory, and
      does not move. A tentative track matched to a moving candidate, seen in confirm_scans
@@ -69,8 +70,10 @@ Known limit: a person standing still from before the robot first sees them is as
 the furniture; they are taken by shape (a pair of legs) until they move, and a walker who
 stays within the window's range of the robot for GIVE_WAY_HOLD_S meanwhile (out of the
 window, once they have moved MOVED_M) takes their place, as they would a chair's. The other
-way round, a person who walks in from afar past a chair the track is on takes its place only
-after GIVE_WAY_HOLD_S, as a passer-by would a still person's.
+way round, a person who walks in from afar, or from far to the side, past a chair the track
+is on takes its place only after GIVE_WAY_HOLD_S, as a passer-by would a still person's. And
+a passer-by hidden behind a still person for coast_s is seen anew as near as they then are,
+and may take that person's place at once.
 """
 import math
 
@@ -124,10 +127,12 @@ PERSON_RADIUS_M = 0.3              # a person's legs lie this near their centre 
 LEG_GATE_M = PAIR_MAX_M / 2.0       # a track last seen on a lone leg: its gate grows by this
 STATIC_RUN = 3                      # a track matched to static things this many times in a row
                                     # is on furniture, and gives way to a person
-GIVE_WAY_MARGIN_M = 1.0             # ...to a person at most this much less in front (and
-FROM_AFAR_M = 0.5                   # first seen at most this much less: one who walked in from
-                                    # further off is a passer-by), or
-GIVE_WAY_HOLD_S = 3.0               # one further off, ready this long while the track stayed
+GIVE_WAY_MARGIN_M = 1.0             # ...to a person at once if at most this much less in front
+FROM_AFAR_M = 0.5                   # and first seen at most this much further from the front
+                                    # (_front_cost, range and bearing, from where the robot was
+                                    # then) than the track is now: one who walked in from
+                                    # further off, or from the side, is a passer-by; or to any
+GIVE_WAY_HOLD_S = 3.0               # person within range, ready this long while the track stayed
                                     # on static things (a passer-by is gone by then; a chair
                                     # near the robot must not hold it from a person for good)
 FIRST_CHOICE_S = 3.0                # for this long after a first track is confirmed, while it
@@ -168,7 +173,8 @@ class _Track(object):
         self.moved = False          # it has moved MOVED_M from there
         self.ready_s = None         # tentative: when it was first ready to be confirmed
         self.first_cost = first_cost  # how far from the robot's front it was first seen
-                                    # (PersonTracker._front_cost)
+                                    # (PersonTracker._front_cost; 0: at the front, for a
+                                    # track built by hand)
         self.confirmed_s = None     # when it became the first track (after none)
 
     @property
@@ -483,12 +489,12 @@ class PersonTracker(object):
         """True when the ready tentative track t takes the track's place:
           - the track is on furniture (_on_furniture) and t is a person: within the window's
             bearing and at most GIVE_WAY_MARGIN_M less in front, first seen at most
-            FROM_AFAR_M less in front (a person standing still in front is as still as
-            furniture, and a passer-by further off, or walking in from further off, is not
-            taken for them), or else, within the window's range, once both have stayed so
-            for GIVE_WAY_HOLD_S (a passer-by beside a still person is gone by then), out of
-            the window only once t has moved (a dark chair seen in every other scan looks
-            moving, and stays put);
+            FROM_AFAR_M further from the front than the track is now (a person standing
+            still in front is as still as furniture, and a passer-by further off, or walking
+            in from further off, is not taken for them), or else, within the window's range,
+            once t has been ready and the track static for GIVE_WAY_HOLD_S (a passer-by
+            beside a still person is gone by then), out of the window only once t has moved
+            (a dark chair seen in every other scan looks moving, and stays put);
           - or the track was confirmed with none before (at the start, or after a loss) less
             than FIRST_CHOICE_S ago and has not shown itself a person, and t, never matched
             to a moving candidate, in the window, is FIRST_CHOICE_MARGIN_M more in front
