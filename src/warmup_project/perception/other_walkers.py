@@ -30,8 +30,7 @@ about a track that may have been on the wrong thing), and MEMORY_S after they we
 in scans, so also during a laser outage. After either, a passer-by counts again only once
 seen moving and walking WALKED_M.
 """
-import math
-
+from warmup_project.geometry import distance
 from warmup_project.perception.legs import PAIR_MAX_M
 
 APART_M = 0.8           # a walker starts this far from the track at least (a stride spans up
@@ -58,7 +57,7 @@ class _Walker(object):
 
     def seen(self, xy, time_s):
         self.xy, self.last_s = xy, time_s
-        self.counts = self.counts or _dist(xy, self.start_xy) >= WALKED_M
+        self.counts = self.counts or distance(xy, self.start_xy) >= WALKED_M
 
 
 class OtherWalkers(object):
@@ -75,7 +74,7 @@ class OtherWalkers(object):
         """True when the point xy (odom) at time_s is a walker's that counts: within its reach
         and nearer to it than than_m (the point's distance to the track's prediction)."""
         for w in self.walkers:
-            d = _dist(xy, w.xy)
+            d = distance(xy, w.xy)
             if w.counts and d <= w.reach_m(time_s) and d < than_m:
                 return True
         return False
@@ -87,10 +86,10 @@ class OtherWalkers(object):
             self.reset()
             return
         walkers = [w for w in self.walkers if time_s - w.last_s <= MEMORY_S]
-        apart = [_dist(xy, track_xy) for xy, _ in candidates]
+        apart = [distance(xy, track_xy) for xy, _ in candidates]
         free = set(i for i in range(len(candidates)) if i != matched and apart[i] > PAIR_MAX_M)
         for w in walkers:
-            near = [(_dist(candidates[i][0], w.xy), i) for i in free]
+            near = [(distance(candidates[i][0], w.xy), i) for i in free]
             near = [(d, i) for d, i in near if d <= w.reach_m(time_s) and d < apart[i]]
             if near:
                 _, i = min(near)
@@ -102,6 +101,3 @@ class OtherWalkers(object):
                 walkers.append(_Walker(xy, time_s))
         self.walkers = walkers
 
-
-def _dist(a, b):
-    return math.hypot(a[0] - b[0], a[1] - b[1])

@@ -502,7 +502,7 @@ class PersonTracker(object):
         """
         track = self.track
         mine, theirs = self._front_cost(track.p, pose), self._front_cost(t.p, pose)
-        range_m, bearing_rad = self._polar(t, pose)
+        range_m, bearing_rad = self._polar(t.p, pose)
         ahead = bearing_rad <= self.acquire_bearing_rad
         near = range_m <= self.acquire_range_m
         inside = ahead and near                 # in the window
@@ -518,17 +518,17 @@ class PersonTracker(object):
             t.moving_matches == 0 and inside and theirs < mine - FIRST_CHOICE_MARGIN_M
 
     @staticmethod
-    def _polar(track, pose):
-        """(range, |bearing|) of track from the robot at pose."""
-        x, y = to_local(pose, track.p)
+    def _polar(p_odom, pose):
+        """(range, |bearing|) of a point in odom (a track's) from the robot at pose."""
+        x, y = to_local(pose, p_odom)
         return math.hypot(x, y), abs(math.atan2(y, x))
 
     @staticmethod
     def _front_cost(p_odom, pose):
         """How far from the robot's front a point in odom (a track's) is: its range, plus
         FRONT_M_PER_RAD for each radian of bearing."""
-        x, y = to_local(pose, p_odom)
-        return math.hypot(x, y) + FRONT_M_PER_RAD * abs(math.atan2(y, x))
+        range_m, bearing_rad = PersonTracker._polar(p_odom, pose)
+        return range_m + FRONT_M_PER_RAD * bearing_rad
 
     def _local(self, p_odom, pose, time_s):
         t = self.track
