@@ -113,14 +113,12 @@ class StaticBackground(object):
         reach = np.minimum(MAX_SIDE_BINS, np.ceil(
             (REGISTRATION_RAD + blur + np.arctan2(REGISTRATION_M, np.maximum(r, 1e-6)))
             / BIN_RAD))
-        near = np.zeros(r.shape, dtype=bool)       # a return at the point's range beside
-        short = np.zeros(r.shape, dtype=bool)      # a return short of seeing through, beside
-        widest = int(np.max(reach))
-        for k in range(-widest, widest + 1):
-            side = ranges[rows, (b + k) % BINS]
-            beside = (abs(k) <= reach) & (side > 0.0)
-            near |= beside & (np.abs(side - r) <= OCCUPIED_MARGIN_M)
-            short |= beside & (side <= r + FREE_MARGIN_M)
+        # every beam beside at once, (K, N, 2W+1): a loop over them costs numpy's calls
+        offsets = np.arange(-int(np.max(reach)), int(np.max(reach)) + 1)
+        side = ranges[rows[:, :, None], (b[:, :, None] + offsets) % BINS]
+        beside = (np.abs(offsets) <= reach[:, :, None]) & (side > 0.0)
+        near = np.any(beside & (np.abs(side - r[:, :, None]) <= OCCUPIED_MARGIN_M), axis=2)
+        short = np.any(beside & (side <= (r + FREE_MARGIN_M)[:, :, None]), axis=2)
         # seen through: every return on the beams around went well beyond the point (a beam
         # grazing a wall, or passing an edge, has neighbours that do not)
         through = (centre > r + FREE_MARGIN_M) & ~short

@@ -33,7 +33,6 @@ PIECE_MAX_M = 0.20                  # ...and a run of LEGS_IN_LINE pieces no lon
 LEGS_IN_LINE = 2                    # (a leg, seen obliquely) is a person's two legs in line
                                     # (a stride spans up to 0.7 m), not a wall
 WALL_REFITS = 6                     # of those that pass the cheap test, at most this many refitted
-TEST_CHUNK = 12                     # the cheap test runs on this many hypotheses at a time
 SPAN_SLACK_M = 0.05                 # a hypothesis whose inliers span less than a wall's length
                                     # by more than this is not checked
 # Where the beams start, in base_link: points are ordered by their bearing from here, so that
@@ -105,25 +104,25 @@ def find_walls(xy, tol_m=WALL_TOL_M, min_length_m=WALL_MIN_LENGTH_M,
 
 def _first_wall(pts, inlier, d, length, best, tol_m, min_length_m, min_points, max_gap_m):
     """The wall of the first hypothesis (in the order of best) that holds one, refitted, or
-    None: each passes the cheap test first (_may_hold_run), WALL_REFITS at most are refitted,
-    and one whose inliers a hypothesis before it had is not tried again. The cheap test runs
-    on TEST_CHUNK hypotheses at a time: a wall is most often the first or second."""
+    None: all pass the cheap test first (_may_hold_run, at once: small arrays cost numpy's
+    call more than their size), WALL_REFITS at most are refitted, and one whose inliers a
+    hypothesis before it had is not tried again."""
+    if len(best) == 0:
+        return None
+    along = pts @ (d[best] / length[best, None]).T                # (m, len(best))
+    possible = _may_hold_run(pts, inlier[:, best], along, min_length_m - SPAN_SLACK_M,
+                             min_points, max_gap_m)
     tried = set()
-    for first in range(0, len(best), TEST_CHUNK):
-        chunk = best[first:first + TEST_CHUNK]
-        along = pts @ (d[chunk] / length[chunk, None]).T          # (m, chunk)
-        possible = _may_hold_run(pts, inlier[:, chunk], along, min_length_m - SPAN_SLACK_M,
-                                 min_points, max_gap_m)
-        for h in chunk[possible]:
-            key = inlier[:, h].tobytes()
-            if key in tried:
-                continue            # the same inliers as a line already tried
-            if len(tried) >= WALL_REFITS:
-                return None
-            tried.add(key)
-            found = _wall_run(pts, inlier[:, h], tol_m, min_length_m, min_points, max_gap_m)
-            if found is not None:
-                return found
+    for h in best[possible]:
+        key = inlier[:, h].tobytes()
+        if key in tried:
+            continue                # the same inliers as a line already tried
+        if len(tried) >= WALL_REFITS:
+            return None
+        tried.add(key)
+        found = _wall_run(pts, inlier[:, h], tol_m, min_length_m, min_points, max_gap_m)
+        if found is not None:
+            return found
     return None
 
 
@@ -137,16 +136,17 @@ def _may_hold_run(pts, inlier, along, min_length_m, min_points, max_gap_m,
     if m < 2 or h == 0:
         return np.zeros(h, dtype=bool)
     order = np.argsort(np.where(inlier, along, np.inf), axis=0, kind='stable')
-    t = np.take_along_axis(along, order, axis=0)
-    ok = np.take_along_axis(inlier, order, axis=0)          # inliers first, in order
+    cols = np.arange(h)[None, :]
+    t = along[order, cols]                      # (plain indexing: take_along_axis's own
+    ok = inlier[order, cols]                    # cost is more than these arrays')
     bearing = np.arctan2(pts[:, 1] - origin[1], pts[:, 0] - origin[0])[order]
-    step_rad = np.abs((np.diff(bearing, axis=0) + math.pi) % (2.0 * math.pi) - math.pi)
-    joined = ok[1:] & ((np.diff(t, axis=0) <= max_gap_m) | (step_rad <= max_gap_rad))
+    step_rad = np.abs((bearing[1:] - bearing[:-1] + math.pi) % (2.0 * math.pi) - math.pi)
+    joined = ok[1:] & ((t[1:] - t[:-1] <= max_gap_m) | (step_rad <= max_gap_rad))
     # the index where each point's run starts: the last break at or before it
-    idx = np.arange(m)[:, None] * np.ones((1, h), dtype=int)
+    idx = np.broadcast_to(np.arange(m)[:, None], (m, h))
     start = np.where(np.vstack((np.ones((1, h), dtype=bool), ~joined)), idx, 0)
     start = np.maximum.accumulate(start, axis=0)
-    t_start = np.take_along_axis(t, start, axis=0)
+    t_start = t[start, cols]
     count = idx - start + 1
     span = np.where(ok, t - t_start, 0.0)
     return np.any(ok & (count >= min_points) & (span >= min_length_m), axis=0)
@@ -158,8 +158,8 @@ def _wall_runs(pts, t, max_gap_m, max_gap_rad=WALL_MAX_GAP_RAD, origin=SENSOR_XY
     if len(t) == 0:
         return []
     b = np.arctan2(pts[:, 1] - origin[1], pts[:, 0] - origin[0])
-    step_rad = np.abs((np.diff(b) + math.pi) % (2.0 * math.pi) - math.pi)
-    joined = (np.diff(t) <= max_gap_m) | (step_rad <= max_gap_rad)
+    step_rad = np.abs((b[1:] - b[:-1] + math.pi) % (2.0 * math.pi) - math.pi)
+    joined = (t[1:] - t[:-1] <= max_gap_m) | (step_rad <= max_gap_rad)
     breaks = np.nonzero(~joined)[0]
     starts = np.concatenate(([0], breaks + 1))
     ends = np.concatenate((breaks + 1, [len(t)]))
@@ -169,7 +169,7 @@ def _wall_runs(pts, t, max_gap_m, max_gap_rad=WALL_MAX_GAP_RAD, origin=SENSOR_XY
 def _legs_in_line(t):
     """True for a run (sorted positions t along its line) made of at most LEGS_IN_LINE
     pieces each no longer than a leg: two legs mid-stride, not a wall."""
-    breaks = np.nonzero(np.diff(t) > PIECE_GAP_M)[0]
+    breaks = np.nonzero(t[1:] - t[:-1] > PIECE_GAP_M)[0]
     starts = np.concatenate(([0], breaks + 1))
     ends = np.concatenate((breaks, [len(t) - 1]))
     return len(starts) <= LEGS_IN_LINE and bool(np.all(t[ends] - t[starts] <= PIECE_MAX_M))
