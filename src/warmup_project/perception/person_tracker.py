@@ -56,7 +56,8 @@ to stand still). The estimate is in base_link.
      that person walks, their track is no longer static, and is a person).
      Outside the window, only a tentative track that has moved MOVED_M is such a person: a
      dark chair beside the robot, seen in every other scan, looks moving in the memory, and
-     does not move. A tentative track matched to a moving candidate, seen in confirm_scans
+     does not move. A tentative track matched to a moving candidate or moved MOVED_M (a
+     passer-by walking straight at the robot is seldom seen through), seen in confirm_scans
      scans and more than PAIR_MAX_M from the track claims the candidates nearer its
      prediction than the track's (within gate_m): the track does not take them (the person
      unseen for a scan, it took a passer-by followed as a tentative track). For REACQUIRE_S
@@ -350,15 +351,15 @@ class PersonTracker(object):
     def _claimed(self, cands, dt):
         """The candidates a tentative track claims from the track: within gate_m of the
         tentative's prediction and nearer to it than to the track's, for a tentative track
-        matched to a moving candidate, seen in confirm_scans scans and more than PAIR_MAX_M
-        from the track (a passer-by followed as a tentative track is not the person when
-        the person goes unseen for a scan)."""
+        matched to a moving candidate or moved (_Track.moved), seen in confirm_scans scans
+        and more than PAIR_MAX_M from the track (a passer-by followed as a tentative track
+        is not the person when the person goes unseen for a scan)."""
         if not self.tentative or self.track is None:
             return set()
         pred = self.track.predicted(dt)
         # a tentative track on the person's own other leg (a long stride) is no claimer
         claimers = [t.predicted(dt) for t in self.tentative
-                    if t.moving_matches >= 1 and t.matches >= self.confirm_scans]
+                    if (t.moving_matches >= 1 or t.moved) and t.matches >= self.confirm_scans]
         claimers = [q for q in claimers if float(np.hypot(*(q - pred))) > PAIR_MAX_M]
         claimed = set()
         for i, (c, z, static, moving) in enumerate(cands):
