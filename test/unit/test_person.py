@@ -619,7 +619,7 @@ def test_a_tentative_track_that_moved_claims_its_candidates_but_not_one_on_the_p
     assert tracker._claimed(cands, 0.2) == set()
     # ...unless it has walked: a passer-by walking straight at the robot is seldom seen
     # through, the beams beside hitting where they were a moment before
-    # (person_distractor_026_seed53)
+    # (person_distractor_026, seed 53)
     passer.moved = True
     assert tracker._claimed(cands, 0.2) == {0}
 

@@ -104,9 +104,9 @@ def find_walls(xy, tol_m=WALL_TOL_M, min_length_m=WALL_MIN_LENGTH_M,
 
 def _first_wall(pts, inlier, d, length, best, tol_m, min_length_m, min_points, max_gap_m):
     """The wall of the first hypothesis (in the order of best) that holds one, refitted, or
-    None: all pass the cheap test first (_may_hold_run, at once: small arrays cost numpy's
-    call more than their size), WALL_REFITS at most are refitted, and one whose inliers a
-    hypothesis before it had is not tried again."""
+    None: all are put to the cheap test first (_may_hold_run, all at once: small arrays
+    cost numpy's call more than their size), WALL_REFITS at most are refitted, and one
+    whose inliers a hypothesis before it had is not tried again."""
     if len(best) == 0:
         return None
     along = pts @ (d[best] / length[best, None]).T                # (m, len(best))
