@@ -16,7 +16,8 @@
    it goes: the real-time factor achieved and the square's figures at each (they should not
    change with the speed).
 5. lockstep: the evaluator's lockstep runner (no ROS): one episode of each behaviour's first
-   family on one core (real-time factor), and a family's scenes with 2 jobs (s per 200).
+   family on one core (real-time factor, the fastest of EPISODE_REPEATS runs), and a family's
+   scenes with 2 jobs (s per 200).
 6. control: the compute time of each controller's control step (step(): what the control
    loop does before each command) and of its scan callback (on_scan(): with obstacles'
    planner the grid, the scan match and the plan, on the subscriber thread) in lockstep, on
@@ -41,6 +42,8 @@ sys.path.insert(0, os.path.join(ROOT, 'src'))
 BAGS = os.environ.get('WARMUP_BAGS') or os.path.join(ROOT, '..', 'shared', 'bags')
 SEEDS = (1, 2, 3, 4, 5)
 LOCKSTEP_SCENES = 20
+EPISODE_REPEATS = 3      # a lockstep episode is timed this often and the fastest counts: the
+                         # least disturbed by the machine (a VM's single runs vary by a third)
 CONTROL_SCENES = 3
 START_WALL_S = 60.0
 
@@ -341,12 +344,15 @@ def bench_sim():
 def bench_lockstep():
     from warmup_project.evaluate.episode import run_scene
     from warmup_project.evaluate.families import FAMILIES, generate
-    lines = ['| behaviour, family | episode sim s | real-time factor, one core | '
-             '%d scenes with 2 jobs, wall s | projected for 200, s |' % LOCKSTEP_SCENES,
+    lines = ['| behaviour, family | episode sim s | real-time factor, one core (best of %d) | '
+             '%d scenes with 2 jobs, wall s | projected for 200, s |'
+             % (EPISODE_REPEATS, LOCKSTEP_SCENES),
              '|---|---|---|---|---|']
     for behaviour in ('square', 'wall', 'person', 'obstacles', 'fsm'):
         family = sorted(FAMILIES[behaviour])[0]
-        r = run_scene(generate(behaviour, family, 1, 1)[0], seed=1)
+        scene = generate(behaviour, family, 1, 1)[0]
+        r = min((run_scene(scene, seed=1) for _ in range(EPISODE_REPEATS)),
+                key=lambda run: run['wall_s'])
         t0 = time.time()
         out = subprocess.run([sys.executable, os.path.join(ROOT, 'scripts', 'evaluate'),
                               behaviour, '--family', family, '--n', str(LOCKSTEP_SCENES),
