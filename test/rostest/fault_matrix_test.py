@@ -117,6 +117,13 @@ KNOWN_FAILURES = {
                                       "'done' 0.336 m from its goal by ground truth (its "
                                       'odometry said within 0.1 m); 1 fresh-clone run of 3 on '
                                       '2026-12-15, with four rostests running beside it',
+    ('obstacle_avoid', 'odom_jump'): FLAKY + "the node ended 'done' 0.373 m from its goal by "
+                                     'ground truth (0.3 allowed; 0.09 to 0.13 m in the 4 runs '
+                                     'before) after 70 wall s (about 10 in those runs); the '
+                                     '0.3 m jump was held back and confirmed, as logged; 1 '
+                                     'fresh-clone run of 2 on 2026-12-24 (the other and 2 '
+                                     'reruns of the row passed), no obstacle code changed '
+                                     'since the runs that passed',
     ('obstacle_avoid', 'bump_chatter'): FLAKY + 'a true contact at 0.150 m/s (0.05 allowed) '
                                         'within the window after 3 s of a chattering bumper '
                                         '(the reflex retriggered at every press); 1 fresh-'
