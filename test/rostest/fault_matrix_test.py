@@ -117,6 +117,11 @@ KNOWN_FAILURES = {
                                       "'done' 0.336 m from its goal by ground truth (its "
                                       'odometry said within 0.1 m); 1 fresh-clone run of 3 on '
                                       '2026-12-15, with four rostests running beside it',
+    ('obstacle_avoid', 'laser_frame'): FLAKY + 'not at rest (0.100 m/s, 0.307 rad/s) after '
+                                       'the grace time while the scan had no transform (as '
+                                       'person_follow and fsm above); 1 fresh-clone run (no '
+                                       '../shared) of 4 on 2026-12-24, no obstacle code '
+                                       'changed since the runs that passed',
     ('obstacle_avoid', 'odom_jump'): FLAKY + "the node ended 'done' 0.373 m from its goal by "
                                      'ground truth (0.3 allowed; 0.09 to 0.13 m in the 4 runs '
                                      'before) after 70 wall s (about 10 in those runs); the '
