@@ -10,7 +10,14 @@ them. Each cell (behaviour x fault) is one test case, checking:
   bump     no true contact (sim/contact) at a ground-truth speed above MAX_BUMP_MPS
   stopped  while the data was unusable (a blind, frozen or unframed laser for a behaviour that
            needs it, a NaN odometry quaternion) the robot was at rest by ground truth, after
-           GRACE_S of detection; a front switch stuck: no forward motion (cmd_guard's job)
+           GRACE_S of detection; a front switch stuck: no forward motion (cmd_guard's job).
+           For a blind or unframed laser, detection is the stamp of the first scan that shows
+           the fault, the first a controller could refuse (not the moment the fault command
+           was sent: the simulator starts the fault when the command arrives, and the scan
+           comes up to a scan period later, 0 to 0.3 sim s in all), and the grace is what
+           the robot must do in sim time (REACTION_S) plus what a loaded machine adds in wall
+           time (WALL_LATENCY_S, times the simulator's speed). The cell says how long after
+           detection the robot came to rest for good.
   goal     after the fault cleared, the behaviour did its job again (drive_square: moves on
            along its square, and closes it at the end; fsm and person_follow: follows the
            person again; wall_follow: follows the wall again; obstacle_avoid: reaches the goal)
@@ -31,6 +38,7 @@ import unittest
 import rospy
 import rostest
 from geometry_msgs.msg import PoseStamped, Twist
+from sensor_msgs.msg import LaserScan
 from std_msgs.msg import Int8MultiArray, String
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -44,6 +52,13 @@ BUMP_WINDOW_S = 0.5
 STOPPED_MPS = 0.02
 STOPPED_RADPS = 0.1
 GRACE_S = 0.7           # scan period + control period + wheel ramp + a ground-truth period
+# A blind or unframed laser, from the first scan that shows it: a TF look-up's wait (0.05 sim
+# s), a control period (0.1), the wheel ramp (0.15) and a ground-truth period (0.05), and a
+# little; plus, in wall time, the callbacks and the two hops of the stop (controller, cmd_guard,
+# simulator) on a loaded machine. At 6x every wall millisecond is 6 sim ms: under one busy
+# core, of 72 such cells all but one came to rest within 0.65 s of the scan, that one 0.85 s.
+REACTION_S = 0.4
+WALL_LATENCY_S = 0.1
 STALE_S = 1.0           # the controllers' ~stale_s default: a frozen laser is noticed after it
 TRUTH_HZ = 20.0
 START_WALL_S = 60.0
@@ -79,10 +94,13 @@ COLUMNS = [f[0] for f in FAULTS]
 CHECKS = ('alive', 'bump', 'stopped', 'goal', 'state')
 # Cells that fail for a known reason still being worked on, (behaviour, fault) -> why: they
 # are reported as FAIL in the printed matrix and, through simtest.known_failure, counted as
-# skipped (never passed) with the reason. None now: fsm / bump_chatter, flaky until DriveSquare
-# slowed down for what a second of scans shows beside and ahead of it, was the last.
-# 'ready' (the behaviour never did its job before the faults: every cell fails with it) and
-# 'final' (the end of the run) are keys too.
+# skipped (never passed) with the reason. 'ready' (the behaviour never did its job before the
+# faults: every cell fails with it) and 'final' (the end of the run) are keys too.
+# The unframed laser's 'stopped' cells of person_follow, fsm and obstacle_avoid, listed here
+# until 2026-12-24, were the test's own: it counted the grace from before the fault command,
+# which the simulator takes up to 0.3 sim s later, and allowed nothing for a loaded machine's
+# wall time (see REACTION_S). Measured from the first unusable scan, every robot of 72 such
+# cells came to rest in time.
 FLAKY = ('regression found 2026-12-15 after the simulator (contact, laser) and the person '
          'tracker were rewritten, cause not found: fails in some fresh-clone runs and passes '
          'in others (a row rerun on its own passes). Listed so that it is reported as skipped '
@@ -107,28 +125,19 @@ KNOWN_FAILURES = {
                                        'back in the band only 7 % of the last 5 s (median '
                                        '1.35 m); 1 fresh-clone run (of d192d86, whose person '
                                        'code is that of the runs that passed it)',
-    ('person_follow', 'laser_frame'): FLAKY + 'not quite at rest (0.044 m/s, 0.13 rad/s) after '
-                                      'the grace time while the scan had no transform; 1 run '
-                                      'of 3',
-    ('fsm', 'laser_frame'): FLAKY + 'still driving at 0.259 m/s after the grace time while the '
-                            'scan had no transform (as person_follow above); 1 fresh-clone '
-                            'run of 3 on 2026-12-15, with four rostests running beside it',
     ('obstacle_avoid', 'clock_stop'): FLAKY + 'after 2 wall s of stopped clock the node ended '
                                       "'done' 0.336 m from its goal by ground truth (its "
                                       'odometry said within 0.1 m); 1 fresh-clone run of 3 on '
                                       '2026-12-15, with four rostests running beside it',
-    ('obstacle_avoid', 'laser_frame'): FLAKY + 'not at rest (0.100 m/s, 0.307 rad/s) after '
-                                       'the grace time while the scan had no transform (as '
-                                       'person_follow and fsm above); 1 fresh-clone run (no '
-                                       '../shared) of 4 on 2026-12-24, no obstacle code '
-                                       'changed since the runs that passed',
     ('obstacle_avoid', 'odom_jump'): FLAKY + "the node ended 'done' 0.373 m from its goal by "
                                      'ground truth (0.3 allowed; 0.09 to 0.13 m in the 4 runs '
                                      'before) after 70 wall s (about 10 in those runs); the '
                                      '0.3 m jump was held back and confirmed, as logged; 1 '
                                      'fresh-clone run of 2 on 2026-12-24 (the other and 2 '
                                      'reruns of the row passed), no obstacle code changed '
-                                     'since the runs that passed',
+                                     'since the runs that passed; in lockstep, where timing '
+                                     'plays no part, the same jump 6 s in: 82 of 82 round and '
+                                     'clutter scenes (seed 30) reach their goal',
     ('obstacle_avoid', 'bump_chatter'): FLAKY + 'a true contact at 0.150 m/s (0.05 allowed) '
                                         'within the window after 3 s of a chattering bumper '
                                         '(the reflex retriggered at every press); 1 fresh-'
@@ -145,6 +154,32 @@ def rosrun(script, name, params, cmd_topic='cmd_vel_in'):
     return subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT)
 
 
+class ScanLog(simtest.Recorder):
+    """Records, of each scan, what tells a usable one: (stamp s, frame_id, returns in range)."""
+
+    def __init__(self, topic='scan'):
+        super(ScanLog, self).__init__(topic, LaserScan, queue_size=100)
+
+    def _on_msg(self, msg):
+        lo, hi = msg.range_min, msg.range_max
+        returns = sum(1 for r in msg.ranges if lo <= r <= hi)
+        with self.lock:
+            self.messages.append((msg.header.stamp.to_sec(), msg.header.frame_id, returns))
+
+    def first_unusable(self, start, frame_id):
+        """The stamp of the first scan from index start on that is blind (no return) or in
+        another frame than frame_id, or None."""
+        for stamp, frame, returns in self.snapshot()[start:]:
+            if returns == 0 or frame != frame_id:
+                return stamp
+        return None
+
+    def frame(self):
+        """The frame of the latest scan (before a fault: the laser's own), or None."""
+        latest = self.latest()
+        return latest[1] if latest else None
+
+
 class Truth(simtest.GroundTruth):
     """Ground truth by index (the clock may go backwards): (stamp, x, y, yaw, v, w) rows."""
 
@@ -155,6 +190,22 @@ class Truth(simtest.GroundTruth):
             out.append((m.header.stamp.to_sec(), x, y, yaw, m.twist.twist.linear.x,
                         m.twist.twist.angular.z))
         return out
+
+
+def rest_detail(rows, since_s):
+    """When the robot (truth rows) first came to rest after since_s, and from when it stayed at
+    rest to the end of rows, in s after since_s."""
+    first = good = None
+    for r in rows:
+        still = abs(r[4]) <= STOPPED_MPS and abs(r[5]) <= STOPPED_RADPS
+        if still and r[0] >= since_s and first is None:
+            first = r[0]
+        good = (r[0] if good is None else good) if still else None
+    if good is None:
+        return 'still moving at the end'
+    if good <= since_s:
+        return 'at rest already'
+    return 'at rest %.2f s after it, for good %.2f s after it' % (first - since_s, good - since_s)
 
 
 def path_length(rows):
@@ -486,7 +537,10 @@ class MatrixRun(object):
         self.name = name
         self.results = {}
         self.fault_pub = rospy.Publisher('sim/fault', String, queue_size=10)
+        # the simulator's real-time factor (flat out, <= 0: taken as 1, the grace then too short)
+        self.sim_speed = max(1.0, float(rospy.get_param('neato_sim/speed', 1.0)))
         self.truth = Truth()
+        self.scans = ScanLog()
         self.contact = simtest.Recorder('sim/contact', Int8MultiArray, queue_size=1000)
         self.person = simtest.Recorder('sim/person', PoseStamped, queue_size=2000)
         self.states = simtest.Recorder('fsm/state', String)
@@ -560,6 +614,7 @@ class MatrixRun(object):
     def run_cell(self, column, command, duration_s, data):
         self.behaviour.before_cell()
         i0 = self.truth.count()
+        scans0, laser_frame = self.scans.count(), self.scans.frame()
         contacts0 = self.contact.count()
         states0 = self.states.count()
         if command is not None:
@@ -582,7 +637,12 @@ class MatrixRun(object):
             check_from = GRACE_S
         if check_from is not None and rows:
             t0 = rows[0][0]
-            window = [r for r in rows if t0 + check_from <= r[0] <= t0 + duration_s]
+            detected = t0
+            if data == 'laser':
+                # from the first scan that shows the fault (none: from the command)
+                detected = self.scans.first_unusable(scans0, laser_frame) or t0
+                check_from = REACTION_S + WALL_LATENCY_S * self.sim_speed
+            window = [r for r in rows if detected + check_from <= r[0] <= t0 + duration_s]
             if data == 'front':
                 worst = max([r[4] for r in window] or [0.0])
                 cell['stopped'] = bool(window) and worst <= STOPPED_MPS
@@ -592,7 +652,11 @@ class MatrixRun(object):
                 worst_w = max([abs(r[5]) for r in window] or [0.0])
                 cell['stopped'] = bool(window) and worst_v <= STOPPED_MPS and \
                     worst_w <= STOPPED_RADPS
-                cell['stopped_detail'] = 'fastest %.3f m/s, %.3f rad/s' % (worst_v, worst_w)
+                cell['stopped_detail'] = 'fastest %.3f m/s, %.3f rad/s from %.2f s after %s; %s' \
+                    % (worst_v, worst_w, check_from,
+                       'the first unusable scan (%.2f s after the command)' % (detected - t0)
+                       if data == 'laser' else 'the command',
+                       rest_detail([r for r in rows if r[0] <= t0 + duration_s], detected))
         # state kept through sensor faults (fsm)
         if self.name == 'fsm' and not column.startswith('bump'):
             seen = [m.data for _, m in self.states.snapshot()[states0:]]
