@@ -41,6 +41,8 @@ from geometry_msgs.msg import PoseStamped, Twist
 from sensor_msgs.msg import LaserScan
 from std_msgs.msg import Int8MultiArray, String
 
+from warmup_project import neato
+
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import simtest  # noqa: E402
 
@@ -55,8 +57,9 @@ GRACE_S = 0.7           # scan period + control period + wheel ramp + a ground-t
 # A blind or unframed laser, from the first scan that shows it: a TF look-up's wait (0.05 sim
 # s), a control period (0.1), the wheel ramp (0.15) and a ground-truth period (0.05), and a
 # little; plus, in wall time, the callbacks and the two hops of the stop (controller, cmd_guard,
-# simulator) on a loaded machine. At 6x every wall millisecond is 6 sim ms: under one busy
-# core, of 72 such cells all but one came to rest within 0.65 s of the scan, that one 0.85 s.
+# simulator) on a loaded machine. At 6x every wall millisecond is 6 sim ms. Under one busy
+# core, 36 such cells (3 runs of each row) were at rest for good 0.10 to 0.50 s after that
+# scan, which came 0.00 to 0.35 s after the fault was sent.
 REACTION_S = 0.4
 WALL_LATENCY_S = 0.1
 STALE_S = 1.0           # the controllers' ~stale_s default: a frozen laser is noticed after it
@@ -97,10 +100,9 @@ CHECKS = ('alive', 'bump', 'stopped', 'goal', 'state')
 # skipped (never passed) with the reason. 'ready' (the behaviour never did its job before the
 # faults: every cell fails with it) and 'final' (the end of the run) are keys too.
 # The unframed laser's 'stopped' cells of person_follow, fsm and obstacle_avoid, listed here
-# until 2026-12-24, were the test's own: it counted the grace from before the fault command,
-# which the simulator takes up to 0.3 sim s later, and allowed nothing for a loaded machine's
-# wall time (see REACTION_S). Measured from the first unusable scan, every robot of 72 such
-# cells came to rest in time.
+# until 2026-12-24, were the test's own: it counted its 0.7 s grace from before the fault was
+# sent, and the first scan that shows a fault comes up to 0.35 sim s later (measured), after
+# which the robot takes up to 0.5 s more to come to rest (see REACTION_S).
 FLAKY = ('regression found 2026-12-15 after the simulator (contact, laser) and the person '
          'tracker were rewritten, cause not found: fails in some fresh-clone runs and passes '
          'in others (a row rerun on its own passes). Listed so that it is reported as skipped '
@@ -175,9 +177,10 @@ class ScanLog(simtest.Recorder):
         return None
 
     def frame(self):
-        """The frame of the latest scan (before a fault: the laser's own), or None."""
-        latest = self.latest()
-        return latest[1] if latest else None
+        """The frame of the latest scan (before a fault: the laser's own); the Neato's laser
+        frame before any scan."""
+        with self.lock:
+            return self.messages[-1][1] if self.messages else neato.LASER_FRAME
 
 
 class Truth(simtest.GroundTruth):
@@ -193,8 +196,8 @@ class Truth(simtest.GroundTruth):
 
 
 def rest_detail(rows, since_s):
-    """When the robot (truth rows) first came to rest after since_s, and from when it stayed at
-    rest to the end of rows, in s after since_s."""
+    """When the robot (truth rows) was first still after since_s, and from when it stayed
+    still to the end of rows (the fault's), in s after since_s."""
     first = good = None
     for r in rows:
         still = abs(r[4]) <= STOPPED_MPS and abs(r[5]) <= STOPPED_RADPS
@@ -205,7 +208,8 @@ def rest_detail(rows, since_s):
         return 'still moving at the end'
     if good <= since_s:
         return 'at rest already'
-    return 'at rest %.2f s after it, for good %.2f s after it' % (first - since_s, good - since_s)
+    return 'first still %.2f s after it, at rest for good %.2f s after it' % (
+        first - since_s, good - since_s)
 
 
 def path_length(rows):
@@ -538,6 +542,8 @@ class MatrixRun(object):
         self.results = {}
         self.fault_pub = rospy.Publisher('sim/fault', String, queue_size=10)
         # the simulator's real-time factor (flat out, <= 0: taken as 1, the grace then too short)
+        if not rospy.has_param('neato_sim/speed'):
+            rospy.logwarn('fault matrix: no neato_sim/speed param: the grace is that of 1x')
         self.sim_speed = max(1.0, float(rospy.get_param('neato_sim/speed', 1.0)))
         self.truth = Truth()
         self.scans = ScanLog()
@@ -637,11 +643,16 @@ class MatrixRun(object):
             check_from = GRACE_S
         if check_from is not None and rows:
             t0 = rows[0][0]
-            detected = t0
+            detected, since = t0, 'the fault was sent'
             if data == 'laser':
-                # from the first scan that shows the fault (none: from the command)
-                detected = self.scans.first_unusable(scans0, laser_frame) or t0
-                check_from = REACTION_S + WALL_LATENCY_S * self.sim_speed
+                # from the first scan that shows the fault (none: from the command, as before)
+                seen = self.scans.first_unusable(scans0, laser_frame)
+                if seen is None:
+                    since = 'the fault was sent (no scan showed it)'
+                else:
+                    detected, check_from = seen, REACTION_S + WALL_LATENCY_S * self.sim_speed
+                    since = 'the first scan that showed it (%+.2f s from the fault sent)' % (
+                        seen - t0)
             window = [r for r in rows if detected + check_from <= r[0] <= t0 + duration_s]
             if data == 'front':
                 worst = max([r[4] for r in window] or [0.0])
@@ -653,9 +664,7 @@ class MatrixRun(object):
                 cell['stopped'] = bool(window) and worst_v <= STOPPED_MPS and \
                     worst_w <= STOPPED_RADPS
                 cell['stopped_detail'] = 'fastest %.3f m/s, %.3f rad/s from %.2f s after %s; %s' \
-                    % (worst_v, worst_w, check_from,
-                       'the first unusable scan (%.2f s after the command)' % (detected - t0)
-                       if data == 'laser' else 'the command',
+                    % (worst_v, worst_w, check_from, since,
                        rest_detail([r for r in rows if r[0] <= t0 + duration_s], detected))
         # state kept through sensor faults (fsm)
         if self.name == 'fsm' and not column.startswith('bump'):
