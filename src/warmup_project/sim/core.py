@@ -374,7 +374,7 @@ class SimCore(object):
             bump = sim_faults.corrupt_bump(self.faults, self.now_s, r.bump)
             out.append(('bump', Int8MultiArray(data=[int(s) for s in bump])))
         if want('accel'):
-            out.append(('accel', Float32MultiArray(data=list(r.accel_g))))
+            out.append(('accel', Float32MultiArray(data=list(r.accel_reading()))))
         if want('encoders'):
             out.append(('encoders', Float32MultiArray(data=list(r.encoders_m))))
         if self.person is not None and want('sim/person'):

@@ -27,6 +27,7 @@ ODOM_WHEEL_SCALE_SIGMA = 0.0005
 ODOM_WALK_SIGMA_M = 0.001       # random walk of a wheel's distance, m per sqrt(m) travelled
 ODOM_WALK_STEP_M = 0.01         # ...drawn once per this much rolled, linear in between
 WALK_SEED_BITS = 63             # each wheel's walk has its own stream, seeded from the robot's
+WALK_DRAWS = 256                # ...drawn this many knots at a time (the same values as one by one)
 WHEELS = 2                      # left, right
 
 
@@ -38,6 +39,7 @@ class DistanceWalk(object):
         self.rng = rng
         self.knot_sigma_m = sigma_m_per_sqrt_m * math.sqrt(step_m)
         self.step_m = step_m
+        self._draws, self._next_draw = [], 0
         self.rolled_m = 0.0
         self.knot = 0                   # index of the knot at or before rolled_m
         self.w_knot = 0.0               # W there...
@@ -45,7 +47,11 @@ class DistanceWalk(object):
         self.w = 0.0                    # W at rolled_m
 
     def _draw(self, w):
-        return w + float(self.rng.normal(0.0, self.knot_sigma_m))
+        if self._next_draw >= len(self._draws):
+            self._draws = self.rng.normal(0.0, self.knot_sigma_m, size=WALK_DRAWS).tolist()
+            self._next_draw = 0
+        self._next_draw += 1
+        return w + self._draws[self._next_draw - 1]
 
     def advance(self, d_m):
         self.rolled_m += abs(d_m)

@@ -94,7 +94,9 @@ class Robot(object):
     Read after step(): pose (Pose2D, world), twist_mps_radps (true v along the heading, w),
     odom_pose (Pose2D, odom frame), odom_twist_mps_radps, encoders_m (left, right),
     wheels_mps (what the wheels roll), drive_mps (the motors' speeds), bump (neato.Bump),
-    accel_g (x, y, z), blocked (a contact stopped or slowed part of the last step),
+    accel_g (x, y, z: the true acceleration; accel_reading() is what the accelerometer reads,
+    with its noise, drawn per reading), blocked (a contact stopped or slowed part of the last
+    step),
     contacts (bearings of every touch, rear included), contact_points (Contact of each).
 
     bump_model: 'neato' (switches by bearing, none at the rear) or 'gazebo' (any contact
@@ -162,8 +164,9 @@ class Robot(object):
             legs = legs.tolist()    # rows of floats: the contact loops below walk them
         self.time_s += dt_s
         v_before = self.twist_mps_radps[0]
-        self.drive_mps = tuple(_ramp(w, t, self.wheel_accel_mps2 * dt_s)
-                               for w, t in zip(self.drive_mps, self.target_wheels_mps))
+        ramp_mps = self.wheel_accel_mps2 * dt_s
+        self.drive_mps = (_ramp(self.drive_mps[0], self.target_wheels_mps[0], ramp_mps),
+                          _ramp(self.drive_mps[1], self.target_wheels_mps[1], ramp_mps))
         v, w = body_twist(*self.drive_mps)
         old = self.pose
         new = _arc(old, v, w, dt_s)
@@ -281,11 +284,16 @@ class Robot(object):
     def _update_accel(self, v_before, v, w, dt_s):
         ax = (v - v_before) / dt_s if dt_s > 0 else 0.0
         ay = v * w      # centripetal
-        accel = (ax / GRAVITY_MPS2, ay / GRAVITY_MPS2, 1.0)
-        if self.noise:
-            noise = self.rng.normal(0.0, ACCEL_NOISE_SIGMA_G, size=3).tolist()
-            accel = tuple(a + n for a, n in zip(accel, noise))
-        self.accel_g = accel
+        self.accel_g = (ax / GRAVITY_MPS2, ay / GRAVITY_MPS2, 1.0)
+
+    def accel_reading(self):
+        """What the accelerometer reads now (x, y, z in g): accel_g with its noise, drawn for
+        each reading (not each step: nothing else draws from the robot's stream after its
+        encoder errors, so a run that reads no accelerometer, as the evaluator's, draws none)."""
+        if not self.noise:
+            return self.accel_g
+        noise = self.rng.normal(0.0, ACCEL_NOISE_SIGMA_G, size=3).tolist()
+        return tuple(a + n for a, n in zip(self.accel_g, noise))
 
     def _update_bump(self, legs):
         """Close the switches on the sides where the body touches something."""
@@ -304,6 +312,10 @@ class Robot(object):
                     # the leg's surface point nearest the body's centre
                     k = (centre_d - lr) / centre_d if centre_d > 0.0 else 0.0
                     touches.append((x + (lx - x) * k, y + (ly - y) * k))
+        pressed = self.time_s < self._pressed_until_s
+        if not touches and not pressed:
+            self.contact_points, self.contacts, self.bump = [], [], NO_BUMP  # the usual step
+            return
         self.contact_points = [Contact(wrap_angle(math.atan2(py - y, px - x) - yaw),
                                        float(px), float(py)) for px, py in touches]
         self.contacts = [c.bearing_rad for c in self.contact_points]
@@ -314,7 +326,7 @@ class Robot(object):
             for b in self.contacts:
                 for i, closed in enumerate(switches_for_bearing(b)):
                     switches[i] = switches[i] or closed
-        if self.time_s < self._pressed_until_s:
+        if pressed:
             switches[0] = switches[2] = True
         self.bump = Bump(*switches)
 
