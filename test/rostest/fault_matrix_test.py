@@ -122,7 +122,11 @@ KNOWN_FAILURES = {
     ('obstacle_avoid', 'odom_reset'): FLAKY + 'the node ended at its goal by odometry 2.76 m '
                                       '(in another run 0.40 m) '
                                       'from it by ground truth (the reset taken as motion); '
-                                      '1 run of 3',
+                                      '1 run of 3. A cause, found and fixed on 2026-12-24: '
+                                      'OdomContinuity swallowed a reset as motion when the '
+                                      'messages it got were over 5 cm apart (a busy node '
+                                      'given every 4th of them; the Noetic driver at 5 Hz); '
+                                      'listed until fresh-clone runs show it gone',
     ('person_follow', 'laser_frozen'): FLAKY + 'after the 3 s frozen laser the follower was '
                                        'back in the band only 7 % of the last 5 s (median '
                                        '1.35 m); 1 fresh-clone run (of d192d86, whose person '

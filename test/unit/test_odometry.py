@@ -50,6 +50,23 @@ def test_a_reset_is_absorbed_and_the_pose_carries_on():
     assert abs(step - 0.015 * (len(resumed) - 1)) < 1e-9
 
 
+@pytest.mark.parametrize('every', [1, 3, 4, 8])
+def test_a_reset_is_absorbed_when_few_messages_come(every):
+    # the Noetic driver's odometry at 5 Hz, or a busy node given every 4th 20 Hz message: a
+    # robot driving at 0.3 m/s moves 6 cm between two, more than AGREE_M; the reset (1.5 m
+    # back) must still be absorbed, not swallowed as motion once enough time has passed
+    odom = OdomContinuity()
+    worst = 0.0
+    for i in range(0, 300, every):
+        t = DT * i
+        true_x = 0.3 * t
+        out = odom.update(t, Pose2D(true_x - (1.5 if t >= 5.0 else 0.0), 0.0, 0.0))
+        if out is not None:
+            worst = max(worst, abs(out.x - true_x))
+    assert odom.resets == 1 and odom.spikes == 0
+    assert worst < 0.02
+
+
 def test_time_going_backwards_starts_afresh():
     odom = OdomContinuity()
     drive(odom, 5.0, straight(0.0, 5))

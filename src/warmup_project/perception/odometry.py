@@ -10,11 +10,16 @@ OdomContinuity takes raw poses and gives a continuous pose:
     since the last accepted one is a *jump*: it is held back;
   - a jump that is not confirmed by the next messages (the pose comes back) was a spike,
     and is dropped;
-  - a jump confirmed by `confirm` consecutive messages that agree with each other is a
-    *reset*: it is accepted, and an offset is kept so that the pose handed out carries on
+  - a jump confirmed by `confirm` consecutive messages that agree with each other (each
+    where the one before, moved on by the robot's last velocity, puts it) is a *reset*: it is
+    accepted, and an offset is kept so that the pose handed out carries on
     from where it was, moved on by the robot's last velocity over the gap (the motion between
     the last good message and the first jumped one is not measured, only predicted). The
-    controllers never see the discontinuity.
+    controllers never see the discontinuity. Agreement is judged before plausibility: the
+    messages after a jump are held to the jump first, so that a jump still being judged never
+    turns plausible only because time has passed since the last good pose (with odometry at
+    5 Hz, as the Noetic driver sends it, or every fourth 20 Hz message reaching a busy node,
+    a driving robot's messages are 6 cm apart, and a reset used to be swallowed as motion).
 
     odom = OdomContinuity()
     pose = odom.update(t_s, raw_pose)   # Pose2D, or None while a jump is being judged
@@ -28,7 +33,9 @@ MAX_TURN_RADPS = 6.0       # the robot turns at 2.4 rad/s at most
 SLACK_M = 0.02             # position change always allowed between two messages
 SLACK_RAD = 0.05           # heading change always allowed
 CONFIRM = 3                # messages that must agree before a jump counts as a reset
-AGREE_M = 0.05             # ...agreeing within this
+AGREE_M = 0.05             # ...agreeing within this (each where the one before, moved on by
+MAX_ACCEL_MPS2 = 2.0       # the last velocity, puts it; plus what a change of speed at up to
+                           # this, the wheels' ramp, moves the robot in the time between)
 
 
 class OdomContinuity(object):
@@ -62,17 +69,18 @@ class OdomContinuity(object):
             self.last_raw, self.last_t, self.pending = raw, t_s, []
             self.rate = Pose2D(0.0, 0.0, 0.0)
             return compose(self.offset, raw)
-        if self._plausible(self.last_raw, raw, t_s - self.last_t):
+        if self.pending and self._agrees(self.pending[-1], t_s, raw):
+            self.pending.append((t_s, raw))     # one more message where the jump put it
+        elif self._plausible(self.last_raw, raw, t_s - self.last_t):
             if self.pending:
                 self.spikes += 1      # the pose came back: what jumped was a spike
             self.pending = []
             self._remember(t_s, raw)
             return compose(self.offset, raw)
-        # a jump: hold it until it is confirmed or denied
-        if self.pending and \
-                math.hypot(raw[0] - self.pending[-1][1][0], raw[1] - self.pending[-1][1][1]) > AGREE_M:
-            self.pending = []         # jumping about: start judging again from this one
-        self.pending.append((t_s, raw))
+        else:
+            # a jump (or, while judging one, a message that fits neither it nor the pose
+            # before it: jumping about): hold it, and judge again from this one
+            self.pending = [(t_s, raw)]
         if len(self.pending) < self.confirm:
             return None
         # confirmed: the odometry frame moved. The continuous pose carries on from where it
@@ -87,6 +95,15 @@ class OdomContinuity(object):
         self.pending = []
         self.last_raw, self.last_t = raw, t_s
         return compose(self.offset, raw)
+
+    def _agrees(self, earlier, t_s, raw):
+        """Whether raw (at t_s) is where the pending message earlier (t, pose), moved on by the
+        robot's last velocity, puts it."""
+        dt_s = max(t_s - earlier[0], 0.0)
+        there = compose(earlier[1], Pose2D(self.rate.x * dt_s, self.rate.y * dt_s,
+                                           self.rate.yaw * dt_s))
+        return math.hypot(raw[0] - there.x, raw[1] - there.y) <= \
+            AGREE_M + 0.5 * MAX_ACCEL_MPS2 * dt_s * dt_s
 
     def _remember(self, t_s, raw):
         """Accept raw as the latest good pose, and the motion per second that led to it."""
