@@ -67,6 +67,34 @@ def test_a_reset_is_absorbed_when_few_messages_come(every):
     assert worst < 0.02
 
 
+@pytest.mark.parametrize('dt_s, off_rad', [(0.05, 1.0), (0.2, 2.0)])
+def test_a_heading_spike_is_dropped_not_taken_as_a_reset(dt_s, off_rad):
+    odom = OdomContinuity()
+    poses = [Pose2D(0.3 * dt_s * i, 0.0, 0.0) for i in range(10)]
+    poses[5] = Pose2D(poses[5].x, 0.0, off_rad)   # the heading alone off, once (faster than
+                                                  # MAX_TURN_RADPS could turn it)
+    out = [odom.update(dt_s * i, p) for i, p in enumerate(poses)]
+    assert odom.spikes == 1 and odom.resets == 0
+    assert out[-1].yaw == 0.0
+
+
+def test_a_spike_then_a_silence_is_no_reset():
+    odom = OdomContinuity()
+    drive(odom, 0.0, straight(0.0, 10))
+    assert odom.update(0.5, Pose2D(1.35, 0.0, 0.0)) is None        # 1.2 m off, once
+    out = drive(odom, 1.7, straight(0.51, 5))                      # 1.2 s later, on course
+    assert odom.resets == 0 and abs(out[-1].x - (0.51 + 4 * 0.3 * DT)) < 1e-9
+
+
+def test_a_spike_repeated_with_its_stamp_is_no_reset():
+    odom = OdomContinuity()
+    drive(odom, 0.0, straight(0.0, 10))
+    for _ in range(3):                  # a driver repeating the same message
+        assert odom.update(0.5, Pose2D(0.5, 0.3, 0.0)) is None
+    out = drive(odom, 0.55, straight(0.165, 5))
+    assert odom.resets == 0 and abs(out[-1].x - (0.165 + 4 * 0.3 * DT)) < 1e-9
+
+
 def test_time_going_backwards_starts_afresh():
     odom = OdomContinuity()
     drive(odom, 5.0, straight(0.0, 5))

@@ -10,16 +10,19 @@ OdomContinuity takes raw poses and gives a continuous pose:
     since the last accepted one is a *jump*: it is held back;
   - a jump that is not confirmed by the next messages (the pose comes back) was a spike,
     and is dropped;
-  - a jump confirmed by `confirm` consecutive messages that agree with each other (each
-    where the one before, moved on by the robot's last velocity, puts it) is a *reset*: it is
-    accepted, and an offset is kept so that the pose handed out carries on
-    from where it was, moved on by the robot's last velocity over the gap (the motion between
-    the last good message and the first jumped one is not measured, only predicted). The
-    controllers never see the discontinuity. Agreement is judged before plausibility: the
-    messages after a jump are held to the jump first, so that a jump still being judged never
-    turns plausible only because time has passed since the last good pose (with odometry at
-    5 Hz, as the Noetic driver sends it, or every fourth 20 Hz message reaching a busy node,
-    a driving robot's messages are 6 cm apart, and a reset used to be swallowed as motion).
+  - a jump confirmed by `confirm` consecutive messages that agree with each other (each,
+    position and heading, where the one before puts it, moved on by the robot's velocity:
+    the last one before the jump, then the jumped messages' own; at most AGREE_GAP_S apart)
+    is a *reset*: it is accepted, and an offset is kept so that the pose handed out carries
+    on from where it was, moved on by the robot's last velocity over the gap (the motion
+    between the last good message and the first jumped one is not measured, only
+    predicted). The controllers never see the discontinuity.
+Agreement with a pending jump is judged before plausibility against the last good pose:
+otherwise a jump still being judged turns plausible once enough time has passed since that
+pose. With odometry at 5 Hz, as the Noetic driver sends it, or every fourth 20 Hz message
+reaching a busy node, a driving robot's messages are 6 cm apart, and a reset used to be
+swallowed as motion that way. A message repeating the last pending one's stamp is no
+second look, and is not counted.
 
     odom = OdomContinuity()
     pose = odom.update(t_s, raw_pose)   # Pose2D, or None while a jump is being judged
@@ -33,9 +36,13 @@ MAX_TURN_RADPS = 6.0       # the robot turns at 2.4 rad/s at most
 SLACK_M = 0.02             # position change always allowed between two messages
 SLACK_RAD = 0.05           # heading change always allowed
 CONFIRM = 3                # messages that must agree before a jump counts as a reset
-AGREE_M = 0.05             # ...agreeing within this (each where the one before, moved on by
-MAX_ACCEL_MPS2 = 2.0       # the last velocity, puts it; plus what a change of speed at up to
-                           # this, the wheels' ramp, moves the robot in the time between)
+AGREE_SHARE = 0.7          # ...agreeing within this share of a jump's own bounds (SLACK +
+                           # max speed * dt) of where the one before, moved on by the velocity,
+                           # puts it: at 20 Hz 4.9 cm (a velocity the prediction missed has room:
+                           # a turn that began in the gap), never as much as a jump, so that a
+                           # spike never agrees with the messages after it
+AGREE_GAP_S = 0.5          # ...and at most this far apart (a long silence says nothing)
+MIN_RATE_DT_S = 0.02       # a velocity is measured over at least this long
 
 
 class OdomContinuity(object):
@@ -69,7 +76,9 @@ class OdomContinuity(object):
             self.last_raw, self.last_t, self.pending = raw, t_s, []
             self.rate = Pose2D(0.0, 0.0, 0.0)
             return compose(self.offset, raw)
-        if self.pending and self._agrees(self.pending[-1], t_s, raw):
+        if self.pending and t_s <= self.pending[-1][0]:
+            return None               # the last pending message again: no second look
+        if self.pending and self._agrees(t_s, raw):
             self.pending.append((t_s, raw))     # one more message where the jump put it
         elif self._plausible(self.last_raw, raw, t_s - self.last_t):
             if self.pending:
@@ -84,7 +93,8 @@ class OdomContinuity(object):
         if len(self.pending) < self.confirm:
             return None
         # confirmed: the odometry frame moved. The continuous pose carries on from where it
-        # was, moved by the last velocity over the unmeasured gap to the first jumped pose.
+        # was, moved by the last velocity over the unmeasured gap to the first jumped pose
+        # (at 5 Hz a turn that starts in the gap leaves the heading off by a few degrees)
         first_t, first = self.pending[0]
         gap_s = max(first_t - self.last_t, 0.0)
         predicted = compose(compose(self.offset, self.last_raw),
@@ -96,22 +106,37 @@ class OdomContinuity(object):
         self.last_raw, self.last_t = raw, t_s
         return compose(self.offset, raw)
 
-    def _agrees(self, earlier, t_s, raw):
-        """Whether raw (at t_s) is where the pending message earlier (t, pose), moved on by the
-        robot's last velocity, puts it."""
-        dt_s = max(t_s - earlier[0], 0.0)
-        there = compose(earlier[1], Pose2D(self.rate.x * dt_s, self.rate.y * dt_s,
-                                           self.rate.yaw * dt_s))
-        return math.hypot(raw[0] - there.x, raw[1] - there.y) <= \
-            AGREE_M + 0.5 * MAX_ACCEL_MPS2 * dt_s * dt_s
+    def _agrees(self, t_s, raw):
+        """Whether raw (at t_s) is where the last pending message puts it, moved on by the
+        velocity of the pending messages (with one, the last before the jump)."""
+        t_last, last = self.pending[-1]
+        dt_s = t_s - t_last
+        if not 0.0 < dt_s <= AGREE_GAP_S:
+            return False
+        rate = self.rate
+        if len(self.pending) > 1:
+            rate = self._rate_between(self.pending[-2][0], self.pending[-2][1], t_last, last) \
+                or rate
+        there = compose(last, Pose2D(rate.x * dt_s, rate.y * dt_s, rate.yaw * dt_s))
+        return (math.hypot(raw[0] - there.x, raw[1] - there.y) <=
+                AGREE_SHARE * (SLACK_M + self.max_speed_mps * dt_s) and
+                abs(angle_diff(raw[2], there.yaw)) <=
+                AGREE_SHARE * (SLACK_RAD + self.max_turn_radps * dt_s))
 
     def _remember(self, t_s, raw):
         """Accept raw as the latest good pose, and the motion per second that led to it."""
-        dt_s = t_s - self.last_t
-        if dt_s > 0.0:
-            step = compose(inverse(self.last_raw), raw)
-            self.rate = Pose2D(step.x / dt_s, step.y / dt_s, step.yaw / dt_s)
+        self.rate = self._rate_between(self.last_t, self.last_raw, t_s, raw) or self.rate
         self.last_raw, self.last_t = raw, t_s
+
+    @staticmethod
+    def _rate_between(t0_s, pose0, t1_s, pose1):
+        """The motion per second from pose0 to pose1, in pose0's frame; None if they are less
+        than MIN_RATE_DT_S apart."""
+        dt_s = t1_s - t0_s
+        if not dt_s >= MIN_RATE_DT_S:
+            return None
+        step = compose(inverse(pose0), pose1)
+        return Pose2D(step.x / dt_s, step.y / dt_s, step.yaw / dt_s)
 
 
 HISTORY_S = 2.0            # PoseHistory keeps this much of the past
