@@ -14,7 +14,7 @@ them. Each cell (behaviour x fault) is one test case, checking:
            For a blind or unframed laser, detection is the stamp of the first scan that shows
            the fault, the first a controller could refuse (not the moment the fault command
            was sent: the simulator starts the fault when the command arrives, and the scan
-           comes up to a scan period later, 0 to 0.3 sim s in all), and the grace is what
+           comes up to a scan period later: 0 to 0.35 sim s in all, measured), and the grace is what
            the robot must do in sim time (REACTION_S) plus what a loaded machine adds in wall
            time (WALL_LATENCY_S, times the simulator's speed). The cell says how long after
            detection the robot came to rest for good.
@@ -161,14 +161,17 @@ def rosrun(script, name, params, cmd_topic='cmd_vel_in'):
 
 
 class ScanLog(simtest.Recorder):
-    """Records, of each scan, what tells a usable one: (stamp s, frame_id, returns in range)."""
+    """Records, of each scan, what tells a usable one: (stamp s, frame_id, returns), the
+    returns counted by the controllers' own reader (neato.scan_from_msg; 0 if it refuses)."""
 
     def __init__(self, topic='scan'):
         super(ScanLog, self).__init__(topic, LaserScan, queue_size=100)
 
     def _on_msg(self, msg):
-        lo, hi = msg.range_min, msg.range_max
-        returns = sum(1 for r in msg.ranges if lo <= r <= hi)
+        try:
+            returns = len(neato.scan_from_msg(msg))
+        except (neato.ScanError, ValueError, TypeError):
+            returns = 0
         with self.lock:
             self.messages.append((msg.header.stamp.to_sec(), msg.header.frame_id, returns))
 

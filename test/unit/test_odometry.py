@@ -53,8 +53,9 @@ def test_a_reset_is_absorbed_and_the_pose_carries_on():
 @pytest.mark.parametrize('every', [1, 3, 4, 8])
 def test_a_reset_is_absorbed_when_few_messages_come(every):
     # the Noetic driver's odometry at 5 Hz, or a busy node given every 4th 20 Hz message: a
-    # robot driving at 0.3 m/s moves 6 cm between two, more than AGREE_M; the reset (1.5 m
-    # back) must still be absorbed, not swallowed as motion once enough time has passed
+    # robot driving at 0.3 m/s moves 6 cm between two (more than the fixed 5 cm agreement of
+    # before); the reset (1.5 m back) must still be absorbed, not swallowed as motion once
+    # enough time has passed
     odom = OdomContinuity()
     worst = 0.0
     for i in range(0, 300, every):
