@@ -135,3 +135,26 @@ def test_two_legs_mid_stride_in_line_are_no_wall():
     c = np.column_stack((np.full(6, 0.7), np.linspace(0.5, 0.62, 6)))
     mask, walls = W.find_walls(L.sort_by_bearing(np.vstack((a, b, c))))
     assert len(walls) == 1 and np.all(mask)
+
+
+def test_walls_are_the_same_whatever_the_cheap_test_chunk(monkeypatch):
+    # the cheap test is put to the hypotheses a chunk at a time; each hypothesis's test is its
+    # own, so the walls found are those of one test of them all (rooms with clutter, noise)
+    rng = np.random.RandomState(3)
+    scans = []
+    for _ in range(40):
+        pts = []
+        for _ in range(rng.randint(1, 5)):                 # walls at random
+            p0, angle = rng.uniform(-3, 3, 2), rng.uniform(0, math.pi)
+            t = np.sort(rng.uniform(0, rng.uniform(0.3, 3.0), rng.randint(3, 40)))
+            pts.append(p0 + np.outer(t, (math.cos(angle), math.sin(angle))))
+        for _ in range(rng.randint(0, 8)):                 # legs and clutter
+            pts.append(rng.uniform(-2, 2, 2) + rng.normal(0, 0.04, (rng.randint(1, 6), 2)))
+        xy = np.vstack(pts) + rng.normal(0, 0.01, (sum(len(p) for p in pts), 2))
+        scans.append(L.sort_by_bearing(xy))
+    chunked = [W.find_walls(xy) for xy in scans]
+    monkeypatch.setattr(W, 'CHEAP_TEST_CHUNK', W.WALL_TRIES)
+    for xy, (mask, walls) in zip(scans, chunked):
+        all_mask, all_walls = W.find_walls(xy)
+        assert np.array_equal(mask, all_mask) and walls == all_walls
+    assert sum(len(w) for _, w in chunked) > 40            # the scans do hold walls

@@ -103,18 +103,19 @@ def clusters(xy, gap_m=CLUSTER_GAP_M, split=None, wrap=True):
     xy = np.asarray(xy, dtype=float).reshape(-1, 2)
     split = np.zeros(len(xy), dtype=bool) if split is None else np.asarray(split, dtype=bool)
     groups, current, prev = [], [], None
-    for i in range(len(xy)):
-        if split[i]:
+    points, masked = xy.tolist(), split.tolist()     # plain floats: a loop over numpy
+    for i, (x, y) in enumerate(points):               # scalars costs more than the work
+        if masked[i]:
             prev = None
             if current:
                 groups.append(current)
             current = []
             continue
-        if prev is not None and math.hypot(*(xy[i] - xy[prev])) > gap_m:
+        if prev is not None and math.hypot(x - prev[0], y - prev[1]) > gap_m:
             groups.append(current)
             current = []
         current.append(i)
-        prev = i
+        prev = (x, y)
     if current:
         groups.append(current)
     if wrap and len(groups) > 1 and groups[0][0] == 0 and groups[-1][-1] == len(xy) - 1 and \
@@ -198,16 +199,17 @@ def person_candidates(groups, leg_max_width_m=LEG_MAX_WIDTH_M, pair_min_m=PAIR_M
         w = _width(g)
         if w > wide_max_m:
             continue                                   # too big for a person
-        flat = w >= wide_min_m and is_straight(g)
+        straight = is_straight(g)
+        flat = w >= wide_min_m and straight
         centre = _centre_behind_surface(g.mean(axis=0))
         if w <= leg_max_width_m and not (flat and w > LEG_FLAT_MAX_M):
-            legs.append((centre, w, g))
+            legs.append((centre, w, g, straight))
         if wide_min_m <= w and not flat and not is_big_round(g):
             out.append(Candidate(centre[0], centre[1], WIDE, w, len(g),
                                  len(g) >= STRONG_WIDE_POINTS, g))
     for i in range(len(legs)):
         for j in range(i + 1, len(legs)):
-            (a, wa, ga), (b, wb, gb) = legs[i], legs[j]
+            (a, wa, ga, _), (b, wb, gb, _) = legs[i], legs[j]
             sep = math.hypot(a[0] - b[0], a[1] - b[1])
             if not pair_min_m <= sep <= pair_max_m:
                 continue
@@ -215,13 +217,12 @@ def person_candidates(groups, leg_max_width_m=LEG_MAX_WIDTH_M, pair_min_m=PAIR_M
                                  sep + wa / 2.0 + wb / 2.0, len(ga) + len(gb),
                                  min(len(ga), len(gb)) >= STRONG_LEG_POINTS,
                                  np.vstack((ga, gb))))
-    for c, w, g in legs:
+    for c, w, g, straight in legs:
         # a lone leg well seen and round (its other leg lost in missing beams, or behind it)
         # may start a track too: its arc is no straight line
         seen_from = math.hypot(c[0] - SENSOR_XY[0], c[1] - SENSOR_XY[1])
         out.append(Candidate(c[0], c[1], LEG, w, len(g),
-                             len(g) >= strong_leg_alone_points(seen_from) and not is_straight(g),
-                             g))
+                             len(g) >= strong_leg_alone_points(seen_from) and not straight, g))
     return out
 
 

@@ -74,9 +74,10 @@ class OtherWalkers(object):
         """True when the point xy (odom) at time_s is a walker's that counts: within its reach
         and nearer to it than than_m (the point's distance to the track's prediction)."""
         for w in self.walkers:
-            d = distance(xy, w.xy)
-            if w.counts and d <= w.reach_m(time_s) and d < than_m:
-                return True
+            if w.counts:
+                d = distance(xy, w.xy)
+                if d <= w.reach_m(time_s) and d < than_m:
+                    return True
         return False
 
     def update(self, time_s, candidates, track_xy, matched=None):
@@ -86,11 +87,13 @@ class OtherWalkers(object):
             self.reset()
             return
         walkers = [w for w in self.walkers if time_s - w.last_s <= MEMORY_S]
-        apart = [distance(xy, track_xy) for xy, _ in candidates]
+        points = [(float(xy[0]), float(xy[1])) for xy, _ in candidates]
+        apart = [distance(xy, track_xy) for xy in points]
         free = set(i for i in range(len(candidates)) if i != matched and apart[i] > PAIR_MAX_M)
         for w in walkers:
-            near = [(distance(candidates[i][0], w.xy), i) for i in free]
-            near = [(d, i) for d, i in near if d <= w.reach_m(time_s) and d < apart[i]]
+            reach = w.reach_m(time_s)
+            near = [(distance(points[i], w.xy), i) for i in free]
+            near = [(d, i) for d, i in near if d <= reach and d < apart[i]]
             if near:
                 _, i = min(near)
                 free.discard(i)

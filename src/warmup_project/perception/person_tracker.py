@@ -325,13 +325,15 @@ class PersonTracker(object):
             return
         pts = np.vstack([c.xy for c in cands])
         static, moving = self.background.evidence(time_s, to_parent_array(pose, pts))
-        i = 0
-        for c in cands:
-            k = len(c.xy)
-            s, m = float(np.mean(static[i:i + k])), float(np.mean(moving[i:i + k]))
+        # each candidate's share of static and of moving points, all at once (every
+        # candidate has a point at least: reduceat needs each slice to be non-empty)
+        sizes = np.array([len(c.xy) for c in cands])
+        starts = np.concatenate(([0], np.cumsum(sizes)[:-1]))
+        static_share = (np.add.reduceat(static.astype(float), starts) / sizes).tolist()
+        moving_share = (np.add.reduceat(moving.astype(float), starts) / sizes).tolist()
+        for s, m in zip(static_share, moving_share):
             self.moving.append(m >= MOVING_SHARE)
             self.static.append(s >= STATIC_SHARE and m < MOVING_SHARE)
-            i += k
 
     def _remember(self, xy, pose, time_s):
         """Add this scan to the background, without the points of a person being tracked,

@@ -33,6 +33,8 @@ PIECE_MAX_M = 0.20                  # ...and a run of LEGS_IN_LINE pieces no lon
 LEGS_IN_LINE = 2                    # (a leg, seen obliquely) is a person's two legs in line
                                     # (a stride spans up to 0.7 m), not a wall
 WALL_REFITS = 6                     # of those that pass the cheap test, at most this many refitted
+CHEAP_TEST_CHUNK = 12               # hypotheses put to the cheap test at once, in order: the
+                                    # first few usually hold the wall (all 60 cost twice as much)
 SPAN_SLACK_M = 0.05                 # a hypothesis whose inliers span less than a wall's length
                                     # by more than this is not checked
 # Where the beams start, in base_link: points are ordered by their bearing from here, so that
@@ -104,25 +106,29 @@ def find_walls(xy, tol_m=WALL_TOL_M, min_length_m=WALL_MIN_LENGTH_M,
 
 def _first_wall(pts, inlier, d, length, best, tol_m, min_length_m, min_points, max_gap_m):
     """The wall of the first hypothesis (in the order of best) that holds one, refitted, or
-    None: all are put to the cheap test first (_may_hold_run, all at once: small arrays
-    cost numpy's call more than their size), WALL_REFITS at most are refitted, and one
-    whose inliers a hypothesis before it had is not tried again."""
+    None: they are put to the cheap test (_may_hold_run) CHEAP_TEST_CHUNK at a time, in
+    order (a test of one hypothesis does not depend on the others; small arrays cost numpy's
+    call more than their size, so not one at a time either), WALL_REFITS at most of those
+    that pass are refitted, and one whose inliers a hypothesis before it had is not tried
+    again."""
     if len(best) == 0:
         return None
-    along = pts @ (d[best] / length[best, None]).T                # (m, len(best))
-    possible = _may_hold_run(pts, inlier[:, best], along, min_length_m - SPAN_SLACK_M,
-                             min_points, max_gap_m)
     tried = set()
-    for h in best[possible]:
-        key = inlier[:, h].tobytes()
-        if key in tried:
-            continue                # the same inliers as a line already tried
-        if len(tried) >= WALL_REFITS:
-            return None
-        tried.add(key)
-        found = _wall_run(pts, inlier[:, h], tol_m, min_length_m, min_points, max_gap_m)
-        if found is not None:
-            return found
+    for lo in range(0, len(best), CHEAP_TEST_CHUNK):
+        chunk = best[lo:lo + CHEAP_TEST_CHUNK]
+        along = pts @ (d[chunk] / length[chunk, None]).T          # (m, len(chunk))
+        possible = _may_hold_run(pts, inlier[:, chunk], along, min_length_m - SPAN_SLACK_M,
+                                 min_points, max_gap_m)
+        for h in chunk[possible]:
+            key = inlier[:, h].tobytes()
+            if key in tried:
+                continue            # the same inliers as a line already tried
+            if len(tried) >= WALL_REFITS:
+                return None
+            tried.add(key)
+            found = _wall_run(pts, inlier[:, h], tol_m, min_length_m, min_points, max_gap_m)
+            if found is not None:
+                return found
     return None
 
 
