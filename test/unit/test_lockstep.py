@@ -166,6 +166,34 @@ def test_a_laser_that_stops_pauses_the_square_which_then_closes(fault):
     assert runner.scorer.figures()['closure_error_m'] < 0.05
 
 
+def test_a_square_in_open_space_where_one_scan_comes_runs_on_and_closes():
+    """The Neato's driver publishes no scan identical to the one before: in open space (the
+    empty world) one empty scan comes, and then none. That silence is not a laser that
+    stopped: the square drives on without a pause and closes. An unframed scan after it is a
+    fault again, and pauses the square as in a room."""
+    from warmup_project.sim import faults
+    for fault, paused_from_s in ((None, None), ('laser_frame', 4.5)):
+        runner = Lockstep(load_world('empty'), {'seed': 1, 'faults': [
+            faults.make_fault(fault, 4.0, 3.0)] if fault else []}, duration_s=60.0,
+            score_config=score.ScoreConfig(task='square', side_m=1.0))
+        scans, speeds = [], []
+        runner.subscribers.setdefault('scan', []).append(scans.append)
+        runner.probes.append(lambda r: speeds.append((r.core.now_s, r.core.robot.twist_mps_radps)))
+        square = DriveSquare(io=runner.io)
+        assert runner.run(square.run) == DONE
+        runner.advance_to(runner.now_s() + 1.0)
+        assert runner.scorer.figures()['closure_error_m'] < 0.05
+        if fault is None:
+            assert len(scans) == 1                  # the first sweep only
+            moving = [t for t, (v, w) in speeds if max(abs(v), abs(w)) > 0.01]
+            gaps = [b - a for a, b in zip(moving, moving[1:])]
+            assert max(gaps) < 0.5, 'paused %.1f s' % max(gaps)   # only the corners' stops
+        else:
+            assert len(scans) == 3                  # empty, unframed, empty again
+            paused = [max(abs(v), abs(w)) for t, (v, w) in speeds if paused_from_s <= t <= 7.0]
+            assert paused and max(paused) < 1e-6
+
+
 def test_a_square_with_no_laser_at_all_runs_on_odometry():
     from warmup_project.sim import faults
     runner = Lockstep(load_world('room'), {'seed': 1, 'faults': [

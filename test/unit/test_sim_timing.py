@@ -57,3 +57,35 @@ def test_a_press_shows_on_a_bump_message_at_any_sensor_period():
                 for topic, msg in core.step():
                     seen = seen or (topic == 'bump' and msg.data[0] == 1 and msg.data[2] == 1)
             assert seen, (period_s, start)
+
+
+def scan_times(world, ticks=300, **params):
+    """The times (s) at which `scan` goes out over ticks, and whether each has a return."""
+    core = SimCore(dict({'seed': 1}, **params), load_world(world))
+    out = []
+    for _ in range(ticks):
+        for topic, msg in core.step():
+            if topic == 'scan':
+                out.append((round(core.published_s(), 3), any(r > 0.0 for r in msg.ranges)))
+    return out
+
+
+def test_the_neato_does_not_repeat_an_empty_scan_and_gazebo_does():
+    # NEATO.md: a scan identical to the one before is not published. In open space (the empty
+    # world: nothing within 5 m) that is every scan after the first; the course's Gazebo sends
+    # them all
+    assert scan_times('empty') == [(0.2, False)]
+    assert len(scan_times('empty', profile='gazebo')) == 15
+    # with returns, scans differ and all go out, also with noise off and the robot still
+    for noise in (True, False):
+        got = scan_times('room', noise=noise)
+        assert len(got) == 15 and all(seen for _, seen in got)
+
+
+def test_a_blind_laser_sends_one_empty_scan_then_none_until_it_sees_again():
+    from warmup_project.sim import faults
+    got = scan_times('room', ticks=500, faults=[faults.make_fault('laser_blind', 1.0, 2.0)])
+    blind = [t for t, seen in got if not seen]
+    assert blind == [1.2]                                   # the first blind sweep only
+    assert [t for t, seen in got if seen and 1.0 < t < 3.0] == []
+    assert [t for t, _ in got if t > 3.0] == [3.2, 3.4, 3.6, 3.8, 4.0, 4.2, 4.4, 4.6, 4.8, 5.0]

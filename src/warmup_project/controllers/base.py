@@ -209,6 +209,11 @@ class Controller(object):
 
     # --- what a behaviour reads ----------------------------------------------------------
 
+    def input_fault(self, need):
+        """Why the latest message of an input ('odom', 'scan') was unusable, or None: a fault
+        stays until a usable message comes (staleness is not one: see unusable())."""
+        return self._fault.get(need)
+
     def seen_from(self):
         """The odom pose the latest scan was seen from (the pose now until one is known)."""
         return self.scan_pose or self.pose

@@ -67,6 +67,7 @@ _D = square.SquareConfig()
 ARROW_M = 0.3           # length of the target-heading arrow
 TARGET_DIAMETER_M = 0.12
 CLEAR_S = 1.0           # the way counts as clear again after this long with nothing ahead
+OPEN_SPACE_LOG_S = 10.0  # the square running on odometry in open space: said this often
 FIT_WAIT_S = 0.6        # fit_square: the scans of this long after a reset are looked at (the
                         # Neato misses half of its beams, in runs) before the square is planned
 SMEARED_RAD = 0.1       # a scan seen this much turned from the one before (0.5 rad/s at the
@@ -146,10 +147,28 @@ class DriveSquare(Controller):
         laser that stops (frozen, gone) or sends scans that cannot be read or placed (no
         transform) pauses the square, with a warning, until it is back (the robot does not
         drive on blind to what it was watching for); a robot that never had a laser drives
-        the square on odometry alone, as the 2017 robot did."""
-        if self.laser_seen and self.params.stop_ahead_m > 0.0:
+        the square on odometry alone, as the 2017 robot did. In open space (in_open_space)
+        the scan is not needed: no new one is coming."""
+        if self.laser_seen and self.params.stop_ahead_m > 0.0 and not self.in_open_space():
             return ('odom', 'scan')
         return self.NEEDS
+
+    def in_open_space(self):
+        """True while the latest scan was readable with no return in range and nothing
+        unusable has come since. The Neato's driver publishes no scan identical to the one
+        before: in open space (nothing within the laser's range) one empty scan comes, then
+        none until something is in range. That silence is the same empty scan, not a laser
+        that stopped, and there is nothing to stop for in it. (A laser that dies right after
+        an empty scan cannot be told from it; the square then runs on odometry, as it does
+        with no laser at all.)"""
+        if self.scan is None or len(self.scan) or self.input_fault('scan') is not None:
+            return False
+        if self.scan_time_s is not None and self.io.now_s() - self.scan_time_s > \
+                self.params.stale_s:
+            rospy.loginfo_throttle(OPEN_SPACE_LOG_S, '%s: no scan since one with no return in '
+                                   'range: open space (the Neato does not repeat a scan); the '
+                                   'square runs on odometry' % self.NAME)
+        return True
 
     def stopped_for(self, now_s, waited_s, why):
         """A square under way that has stood blocked_timeout_s for unusable data (a laser

@@ -136,6 +136,7 @@ class SimCore(object):
         self.scan_every = every(SCAN_PERIOD_S, self.tick_s)
         self.scan_latency_ticks = latency_ticks(p['scan_latency_s'], self.tick_s)
         self.late_scans = []            # [(tick due, topic, message)] on their way out
+        self.last_empty_scan = None     # the shape of the last scan, if it had no return
         self.wheels_cmd = (0.0, 0.0)
         self.last_cmd_s = 0.0
         self.world_to_odom = world.robot_start
@@ -393,7 +394,8 @@ class SimCore(object):
                                                neato.SCAN_ANGLE_MIN_RAD, neato.SCAN_INCREMENT_RAD,
                                                self.laser_frame, self.laser.no_return,
                                                self.fault_rng)
-            if scan_out is not None:        # None: laser_frozen, nothing goes out
+            # None: laser_frozen, nothing goes out; held back: an empty scan repeated
+            if scan_out is not None and not self.held_back(scan_out):
                 scan = LaserScan()
                 scan.header.stamp, scan.header.frame_id = stamp, scan_out.frame_id
                 scan.angle_min, scan.angle_max = scan_out.angle_min, scan_out.angle_max
@@ -408,6 +410,21 @@ class SimCore(object):
                     out.append(('projected_stable_scan', self.projected(stamp, scan_out)))
         if self.person is not None and want('sim/person_marker'):
             out.append(('sim/person_marker', self.person_marker(stamp, self.legs)))
+
+    def held_back(self, scan_out):
+        """True for a scan the Neato's driver does not publish: one identical to the one it
+        published before (NEATO.md). With range noise on, only a scan with no return at all
+        repeats exactly (open space: nothing within 5 m; or a blind laser), so only such a
+        scan is held back, never one with returns (with noise off, every scan of a robot
+        standing still would be). The course's Gazebo publishes every scan."""
+        if self.profile.repeats_empty_scans:
+            return False
+        shape = None
+        if np.all(scan_out.ranges == self.laser.no_return):
+            shape = (scan_out.frame_id, len(scan_out.ranges), scan_out.angle_min,
+                     scan_out.angle_increment)
+        last, self.last_empty_scan = self.last_empty_scan, shape
+        return shape is not None and shape == last
 
     def projected(self, stamp, scan_out):
         """The scan's returns (a faults.ScanOut) as a PointCloud2 in odom, through odometry."""

@@ -72,7 +72,10 @@ Published:
                          and world -> odom (the robot's start; re-sent on a reset)
   scan, stable_scan      sensor_msgs/LaserScan ~5 Hz, 361 beams, frame base_laser_link, scan_time
                          0.2, intensities 10.0; the same scan (taken in one instant, so the stamp
-                         already matches the odometry)
+                         already matches the odometry). As the Neato's driver, a scan with no
+                         return that repeats the one before is not sent (open space, a blind
+                         laser: one empty scan, then none until there is a return; the gazebo
+                         profile sends every scan)
   projected_stable_scan  sensor_msgs/PointCloud2  the scan's returns as x, y, z float32 in odom
   bump                   std_msgs/Int8MultiArray  [leftFront, leftSide, rightFront, rightSide]
   accel                  std_msgs/Float32MultiArray [x, y, z] g;  encoders: [left, right] m

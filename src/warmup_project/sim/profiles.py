@@ -16,6 +16,11 @@ documents them:
                              m/s (neato.wheel_speeds)
   bump                       the switch of the touched sector;      any contact closes all four
                              nothing at the rear
+  a scan identical to the    not published (the driver); with       published
+  one before                 range noise only a scan with no
+                             return repeats exactly, so only that
+                             one is held back (noise off, every
+                             still robot's scan would be)
 
 The laser's pose on the robot, its 361 beams and its 0.20 m blind zone are the
 same in both (NEATO.md names only the frame as different).
@@ -40,19 +45,22 @@ GAZEBO_LASER_FRAME = 'laser_link'
 GAZEBO_ODOM_CHILD_FRAME = 'base_footprint'
 
 Profile = namedtuple('Profile', 'name no_return dropouts range_noise_sigma_m range_resolution_m '
-                                'laser_frame odom_child_frame max_wheel_mps bump_model')
+                                'laser_frame odom_child_frame max_wheel_mps bump_model '
+                                'repeats_empty_scans')
 Profile.__doc__ = """What one kind of Neato looks like from outside: no_return (a missing beam's
 value), dropouts (sim/laser.py's model), range noise and resolution (m), laser_frame,
-odom_child_frame, max_wheel_mps (inf: no limit), bump_model (sim/robot.py's)."""
+odom_child_frame, max_wheel_mps (inf: no limit), bump_model (sim/robot.py's),
+repeats_empty_scans (False: a scan with no return, the same as the one published before, is
+not published, as the Neato's driver publishes no scan identical to the one before)."""
 
 PROFILES = {
     # dropouts per_scan, not the laser's own 'surface' (persistent, as on the robot): a whole
     # wall may stay dark in it, which the wall follower and the obstacle avoider do not cope
     # with yet (~dropouts:=surface asks for it)
     'neato': Profile('neato', neato.NO_RETURN, 'per_scan', RANGE_NOISE_SIGMA_M, RANGE_RESOLUTION_M,
-                     neato.LASER_FRAME, neato.BASE_FRAME, neato.MAX_WHEEL_MPS, 'neato'),
+                     neato.LASER_FRAME, neato.BASE_FRAME, neato.MAX_WHEEL_MPS, 'neato', False),
     'gazebo': Profile('gazebo', math.inf, 'none', GAZEBO_RANGE_NOISE_SIGMA_M, 0.0,
-                      GAZEBO_LASER_FRAME, GAZEBO_ODOM_CHILD_FRAME, math.inf, 'gazebo'),
+                      GAZEBO_LASER_FRAME, GAZEBO_ODOM_CHILD_FRAME, math.inf, 'gazebo', True),
 }
 
 
