@@ -194,6 +194,26 @@ def test_a_square_in_open_space_where_one_scan_comes_runs_on_and_closes():
             assert paused and max(paused) < 1e-6
 
 
+def test_a_laser_gone_blind_in_a_room_pauses_the_square_though_no_scan_comes():
+    """A blind laser sends one empty scan, then (as the Neato's driver) none: in a room, an
+    empty scan right after returns within 4 m is no open space, and the square pauses as for
+    a laser that stopped, then closes once the laser sees again."""
+    from warmup_project.sim import faults
+    at_s, for_s = 4.0, 3.0
+    runner = Lockstep(load_world('room'), {'seed': 1, 'faults': [
+        faults.make_fault('laser_blind', at_s, for_s)]}, duration_s=60.0,
+        score_config=score.ScoreConfig(task='square', side_m=1.0))
+    speeds = []
+    runner.probes.append(lambda r: speeds.append((r.core.now_s, r.core.robot.twist_mps_radps)))
+    square = DriveSquare(io=runner.io)
+    assert runner.run(square.run) == DONE
+    runner.advance_to(runner.now_s() + 1.0)
+    paused = [max(abs(v), abs(w)) for t, (v, w) in speeds if at_s + 0.7 <= t <= at_s + for_s]
+    assert paused and max(paused) < 1e-6
+    assert any(abs(v) > 0.05 for t, (v, w) in speeds if t > at_s + for_s + 0.5)
+    assert runner.scorer.figures()['closure_error_m'] < 0.05
+
+
 def test_a_square_with_no_laser_at_all_runs_on_odometry():
     from warmup_project.sim import faults
     runner = Lockstep(load_world('room'), {'seed': 1, 'faults': [

@@ -89,3 +89,21 @@ def test_a_blind_laser_sends_one_empty_scan_then_none_until_it_sees_again():
     assert blind == [1.2]                                   # the first blind sweep only
     assert [t for t, seen in got if seen and 1.0 < t < 3.0] == []
     assert [t for t, _ in got if t > 3.0] == [3.2, 3.4, 3.6, 3.8, 4.0, 4.2, 4.4, 4.6, 4.8, 5.0]
+
+
+def test_each_blind_spell_and_a_reset_send_their_first_empty_scan():
+    # the held-back state ends with a scan with returns, and with sim/reset (whose scans still
+    # on their way out are dropped: the empty one they held back may never have gone out)
+    from warmup_project.sim import faults
+    got = scan_times('room', ticks=700, faults=[faults.make_fault('laser_blind', 1.0, 1.0),
+                                                faults.make_fault('laser_blind', 4.0, 1.0)])
+    assert [t for t, seen in got if not seen] == [1.2, 4.2]
+    # with scan_latency_s 0.3 the sweep at 0.2 s goes out at 0.5 s: a reset at 0.3 s drops it,
+    # and the sweep after the reset (0.4 s, out at 0.7 s) goes out in its place
+    core = SimCore({'seed': 1, 'scan_latency_s': 0.3}, load_world('empty'))
+    sent = []
+    for tick in range(300):
+        if tick == 30:
+            core.reset()
+        sent += [round(core.published_s(), 2) for topic, _ in core.step() if topic == 'scan']
+    assert sent == [0.7]

@@ -209,6 +209,12 @@ class Controller(object):
 
     # --- what a behaviour reads ----------------------------------------------------------
 
+    def refuse_scan(self, why):
+        """Take the latest scan as unusable, for a reason of the behaviour's own (call it from
+        on_scan, after the base's): the robot stops as for a scan that cannot be read, until
+        a scan comes that the behaviour does not refuse."""
+        self._fault['scan'] = why
+
     def input_fault(self, need):
         """Why the latest message of an input ('odom', 'scan') was unusable, or None: a fault
         stays until a usable message comes (staleness is not one: see unusable())."""

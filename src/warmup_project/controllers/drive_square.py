@@ -51,6 +51,8 @@ Markers on drive_square/markers (odom): the current target (sphere), the planned
 """
 import math
 
+import numpy as np
+
 import rospy
 
 from warmup_project import markers, neato
@@ -68,6 +70,9 @@ ARROW_M = 0.3           # length of the target-heading arrow
 TARGET_DIAMETER_M = 0.12
 CLEAR_S = 1.0           # the way counts as clear again after this long with nothing ahead
 OPEN_SPACE_LOG_S = 10.0  # the square running on odometry in open space: said this often
+OPEN_SPACE_M = 4.0      # an empty scan is open space only after one whose returns all lay at
+                        # least this far (or none): in one sweep nothing nearer leaves the
+                        # laser's 5 m; an empty scan right after a nearer return is a blind laser
 FIT_WAIT_S = 0.6        # fit_square: the scans of this long after a reset are looked at (the
                         # Neato misses half of its beams, in runs) before the square is planned
 SMEARED_RAD = 0.1       # a scan seen this much turned from the one before (0.5 rad/s at the
@@ -135,6 +140,28 @@ class DriveSquare(Controller):
         self.blocked_since_s = None
         self.clear_since_s = None
         self._fit_from_s = None     # when the first step after reset() looked for room
+        self._nearest_m = None      # the nearest return of the latest scan that had one
+        self._blind = False         # an empty scan came right after a near return
+
+    def on_scan(self, msg):
+        """The base's, then: a scan with no return right after one with a return nearer than
+        OPEN_SPACE_M is a laser gone blind, not open space, and is refused (the square
+        pauses, and is given up after blocked_timeout_s) until a scan with a return comes."""
+        before = self.scan
+        super(DriveSquare, self).on_scan(msg)
+        scan = self.scan
+        if scan is None or scan is before:
+            return                  # refused by the base (its fault stands), or none yet
+        if len(scan):
+            self._nearest_m = float(np.min(np.hypot(scan.xy[:, 0], scan.xy[:, 1])))
+            self._blind = False
+            return
+        if self._nearest_m is not None and self._nearest_m < OPEN_SPACE_M:
+            self._blind = True
+        self._nearest_m = None
+        if self._blind:
+            self.refuse_scan('the laser went blind: no return at all right after a scan with '
+                             'returns within %.0f m' % OPEN_SPACE_M)
 
     @property
     def laser_seen(self):
@@ -154,13 +181,14 @@ class DriveSquare(Controller):
         return self.NEEDS
 
     def in_open_space(self):
-        """True while the latest scan was readable with no return in range and nothing
-        unusable has come since. The Neato's driver publishes no scan identical to the one
-        before: in open space (nothing within the laser's range) one empty scan comes, then
-        none until something is in range. That silence is the same empty scan, not a laser
-        that stopped, and there is nothing to stop for in it. (A laser that dies right after
-        an empty scan cannot be told from it; the square then runs on odometry, as it does
-        with no laser at all.)"""
+        """True while the latest scan was readable with no return in range, came after an
+        empty one or one with no return nearer than OPEN_SPACE_M (else it is a blind laser:
+        on_scan), and nothing unusable has come since. The Neato's driver publishes no scan
+        identical to the one before: in open space (nothing within the laser's range) one
+        empty scan comes, then none until something is in range. That silence is the same
+        empty scan, not a laser that stopped, and there is nothing to stop for in it. (A
+        laser that dies right after an empty scan cannot be told from it; the square then
+        runs on odometry, as it does with no laser at all.)"""
         if self.scan is None or len(self.scan) or self.input_fault('scan') is not None:
             return False
         if self.scan_time_s is not None and self.io.now_s() - self.scan_time_s > \

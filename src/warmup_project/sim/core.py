@@ -218,6 +218,7 @@ class SimCore(object):
     def reset(self):
         self.robot.reset()
         self.late_scans = []
+        self.last_empty_scan = None     # the held-back scans' original may not have gone out
         self.wheels_cmd = (0.0, 0.0)
         for walker in ([self.person] if self.person is not None else []) + self.others:
             walker.reset()
