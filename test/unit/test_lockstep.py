@@ -142,11 +142,12 @@ def test_a_stuck_side_switch_does_not_back_the_wall_follower_off_for_good():
     assert sum(1 for v in later if v < -0.01) == 0      # no more backing off
 
 
-@pytest.mark.parametrize('fault', ['laser_frozen', 'laser_frame'])
+@pytest.mark.parametrize('fault', ['laser_frozen', 'laser_frame', 'laser_blind'])
 def test_a_laser_that_stops_pauses_the_square_which_then_closes(fault):
     """The square runs on odometry, but its laser keeps it off things: a laser that worked
-    and then stops (frozen: no scan; no transform for its frame) pauses it, and it goes on
-    once the laser is back, closing as it would have."""
+    and then stops (frozen: no scan; no transform for its frame; blind: one empty scan, then
+    none, as the Neato's driver sends it, right after returns within 4 m: no open space)
+    pauses it, and it goes on once the laser is back, closing as it would have."""
     from warmup_project.sim import faults
     at_s, for_s = 4.0, 3.0          # shorter than blocked_timeout_s (4 s)
     runner = Lockstep(load_world('room'), {'seed': 1, 'faults': [
@@ -157,7 +158,7 @@ def test_a_laser_that_stops_pauses_the_square_which_then_closes(fault):
     square = DriveSquare(io=runner.io)
     assert runner.run(square.run) == DONE
     runner.advance_to(runner.now_s() + 1.0)
-    # frozen: noticed after stale_s without a scan; unframed: at the first scan in that frame
+    # frozen: noticed after stale_s without a scan; unframed, blind: at the first such scan
     noticed_s = at_s + (square.params.stale_s if fault == 'laser_frozen' else 0.2) + 0.5
     paused = [max(abs(v), abs(w)) for t, (v, w) in speeds if noticed_s <= t <= at_s + for_s]
     assert paused and max(paused) < 1e-6
@@ -192,26 +193,6 @@ def test_a_square_in_open_space_where_one_scan_comes_runs_on_and_closes():
             assert len(scans) == 3                  # empty, unframed, empty again
             paused = [max(abs(v), abs(w)) for t, (v, w) in speeds if paused_from_s <= t <= 7.0]
             assert paused and max(paused) < 1e-6
-
-
-def test_a_laser_gone_blind_in_a_room_pauses_the_square_though_no_scan_comes():
-    """A blind laser sends one empty scan, then (as the Neato's driver) none: in a room, an
-    empty scan right after returns within 4 m is no open space, and the square pauses as for
-    a laser that stopped, then closes once the laser sees again."""
-    from warmup_project.sim import faults
-    at_s, for_s = 4.0, 3.0
-    runner = Lockstep(load_world('room'), {'seed': 1, 'faults': [
-        faults.make_fault('laser_blind', at_s, for_s)]}, duration_s=60.0,
-        score_config=score.ScoreConfig(task='square', side_m=1.0))
-    speeds = []
-    runner.probes.append(lambda r: speeds.append((r.core.now_s, r.core.robot.twist_mps_radps)))
-    square = DriveSquare(io=runner.io)
-    assert runner.run(square.run) == DONE
-    runner.advance_to(runner.now_s() + 1.0)
-    paused = [max(abs(v), abs(w)) for t, (v, w) in speeds if at_s + 0.7 <= t <= at_s + for_s]
-    assert paused and max(paused) < 1e-6
-    assert any(abs(v) > 0.05 for t, (v, w) in speeds if t > at_s + for_s + 0.5)
-    assert runner.scorer.figures()['closure_error_m'] < 0.05
 
 
 def test_a_square_with_no_laser_at_all_runs_on_odometry():
