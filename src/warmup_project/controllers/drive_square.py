@@ -83,8 +83,9 @@ class DriveSquare(Controller):
     NAME = 'drive_square'
     NEEDS = ('odom',)           # the square runs on odometry; the laser keeps it off things:
                                 # once a scan has come, scans are needed too (needs())
-    BLIND_IS_UNUSABLE = False   # a scan with no return in range is open space to the square
-                                # (a blind laser looks the same): nothing ahead to stop for
+    BLIND_IS_UNUSABLE = False   # a scan with no return in range is open space to the square,
+                                # nothing ahead to stop for (but one right after returns
+                                # within OPEN_SPACE_M is a blind laser: on_scan refuses it)
     PARAMS = (
         Param('side_m', _D.side_m, 'side length, m', low=0.05, high=20.0),
         Param('sides', _D.sides, 'number of sides', low=1, high=100),
