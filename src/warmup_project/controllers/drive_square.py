@@ -51,8 +51,6 @@ Markers on drive_square/markers (odom): the current target (sphere), the planned
 """
 import math
 
-import numpy as np
-
 import rospy
 
 from warmup_project import markers, neato
@@ -154,7 +152,7 @@ class DriveSquare(Controller):
         if scan is None or scan is before:
             return                  # refused by the base (its fault stands), or none yet
         if len(scan):
-            self._nearest_m = float(np.min(np.hypot(scan.xy[:, 0], scan.xy[:, 1])))
+            self._nearest_m = float(scan.range_m.min())
             self._blind = False
             return
         if self._nearest_m is not None and self._nearest_m < OPEN_SPACE_M:
