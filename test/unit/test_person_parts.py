@@ -102,6 +102,32 @@ def test_a_missing_beam_says_nothing_and_excluded_points_stay_out():
     assert memory.evidence(2.0, np.zeros((0, 2)))[0].shape == (0,)
 
 
+def test_the_beams_beside_a_point_count_as_far_as_registration_may_be_off():
+    # the memory saw one return per scan, on the beam 2 deg to the left of the point's: within
+    # the registration error, so it was seen there (static)...
+    memory = B.StaticBackground()
+    r, off = 1.0, 2.0 * B.BIN_RAD
+    seen_there = np.array([[r * math.cos(off), r * math.sin(off)]])
+    for k in range(10):
+        memory.add(0.2 * k, (0.0, 0.0), seen_there * (1.0 + 0.001 * k))  # no repeated sweep
+    static, moving = memory.evidence(2.0, np.array([[r, 0.0]]))
+    assert static.tolist() == [True] and moving.tolist() == [False]
+    # ...but not from 20 deg away: nothing was seen there
+    far = np.array([[r * math.cos(20 * off), r * math.sin(20 * off)]])
+    assert memory.evidence(2.0, far)[0].tolist() == [False]
+    # a beam that went beyond the point, beside one that stopped at it, did not see through
+    memory = B.StaticBackground()
+    beyond = np.array([[2.0, 0.0], [r * math.cos(off), r * math.sin(off)]])
+    for k in range(10):
+        memory.add(0.2 * k, (0.0, 0.0), beyond * (1.0 + 0.001 * k))
+    assert memory.evidence(2.0, np.array([[r, 0.0]]))[1].tolist() == [False]
+    # with nothing beside it, it did
+    memory = B.StaticBackground()
+    for k in range(10):
+        memory.add(0.2 * k, (0.0, 0.0), beyond[:1] * (1.0 + 0.001 * k))
+    assert memory.evidence(2.0, np.array([[r, 0.0]]))[1].tolist() == [True]
+
+
 def test_the_memory_is_short_and_starts_afresh_when_time_goes_back():
     memory = B.StaticBackground()
     for k in range(40):

@@ -106,23 +106,41 @@ class StaticBackground(object):
         d = pts[None, :, :] - origins[:, None, :]                        # (K, N, 2)
         r = np.hypot(d[..., 0], d[..., 1])
         b = np.round(np.arctan2(d[..., 1], d[..., 0]) / BIN_RAD).astype(int) % BINS
-        rows = np.arange(len(old))[:, None]
-        centre = ranges[rows, b]
+        centre = ranges[np.arange(len(old))[:, None], b]
         # the beams beside, as far as the registration may be off at this range
         blur = np.asarray([self.blurs[k] for k in old])[:, None] + blur_rad
         reach = np.minimum(MAX_SIDE_BINS, np.ceil(
             (REGISTRATION_RAD + blur + np.arctan2(REGISTRATION_M, np.maximum(r, 1e-6)))
             / BIN_RAD))
-        # every beam beside at once, (K, N, 2W+1): a loop over them costs numpy's calls
-        offsets = np.arange(-int(np.max(reach)), int(np.max(reach)) + 1)
-        side = ranges[rows[:, :, None], (b[:, :, None] + offsets) % BINS]
-        beside = (np.abs(offsets) <= reach[:, :, None]) & (side > 0.0)
-        near = np.any(beside & (np.abs(side - r[:, :, None]) <= OCCUPIED_MARGIN_M), axis=2)
-        short = np.any(beside & (side <= (r + FREE_MARGIN_M)[:, :, None]), axis=2)
-        # seen through: every return on the beams around went well beyond the point (a beam
-        # grazing a wall, or passing an edge, has neighbours that do not)
-        through = (centre > r + FREE_MARGIN_M) & ~short
         aged = (np.asarray([self.times[k] for k in old]) <= time_s - self.static_age_s)
+        # at the point on its own beam: the beams beside need not be looked at
+        near = (centre > 0.0) & (np.abs(centre - r) <= OCCUPIED_MARGIN_M)
+        # the rest of (scan, point) pairs, on the beams beside as well: an aged scan's that
+        # was not at the point on its own beam (for near), and every scan's whose own beam
+        # went well beyond it (for through; a beam short of that did not see through)
+        k, i = np.nonzero(aged[:, None] & ~near)
+        if len(k):
+            side, beside, at = self._beside(ranges, b, r, reach, k, i)
+            near[k, i] = np.any(beside & (np.abs(side - at) <= OCCUPIED_MARGIN_M), axis=1)
+        through = centre > r + FREE_MARGIN_M
+        k, i = np.nonzero(through)
+        if len(k):
+            # seen through: every return on the beams around went well beyond the point (a
+            # beam grazing a wall, or passing an edge, has neighbours that do not)
+            side, beside, at = self._beside(ranges, b, r, reach, k, i)
+            through[k, i] = ~np.any(beside & (side <= at + FREE_MARGIN_M), axis=1)
         seen = np.sum(near & aged[:, None], axis=0)
         free = np.sum(through, axis=0)
         return (seen >= self.static_min_scans) & (free == 0), free >= FREE_MIN_SCANS
+
+    @staticmethod
+    def _beside(ranges, b, r, reach, k, i):
+        """For the (scan k, point i) pairs: the ranges of scan k on the beams around point
+        i's, (M, 2W+1); which of them count (within its reach, with a return); the point's
+        range from scan k's laser, (M, 1). Every beam beside at once: a loop over them
+        costs numpy's calls."""
+        reach = reach[k, i][:, None]
+        width = int(np.max(reach))
+        offsets = np.arange(-width, width + 1)[None, :]
+        side = ranges[k[:, None], (b[k, i][:, None] + offsets) % BINS]
+        return side, (np.abs(offsets) <= reach) & (side > 0.0), r[k, i][:, None]
