@@ -733,3 +733,46 @@ def test_a_person_in_front_seen_weakly_takes_the_place_of_a_drum_seen_well():
                               ~np.isin(np.arange(len(full)), keep), 0.0, full)
             est = tracker.update(scan_xy(ranges), k * SCAN_DT, ORIGIN)
         assert est is not None and math.hypot(est.x_m - 1.0, est.y_m) < 0.3, (seed, est)
+
+
+def _across(seed, post=None, stride_m=0.58, period_s=2.0):
+    """A walker crossing 1 m ahead at 0.25 m/s, the legs along the way apart by up to stride_m
+    (a lone leg each beyond PAIR_MAX_M), or with post (x, y), one leg hidden: the errors of
+    the estimate from the person's centre in the scans after 2 s with the legs beyond
+    PAIR_MAX_M apart (or, with the post, with the leg 0.5 to 0.65 m from it)."""
+    rng = np.random.default_rng(seed)
+    tracker = P.PersonTracker()
+    errors = []
+    for k in range(40):
+        t = k * SCAN_DT
+        cy = -0.5 + 0.25 * t
+        apart = stride_m * abs(math.sin(math.pi * t / period_s))
+        if post is None:
+            circles = [(1.0, cy - apart / 2, LEG_R), (1.0, cy + apart / 2, LEG_R)]
+            scored = apart > P.PAIR_MAX_M
+        else:
+            circles = [(1.0, cy, LEG_R), (post[0], post[1], LEG_R)]
+            scored = 0.5 < math.hypot(post[0] - 1.0, post[1] - cy) < 0.65
+        est = tracker.update(scan_xy(render(ORIGIN, circles, room(), rng, 0.0)), t, ORIGIN)
+        if t >= 2.0 and scored:
+            assert est is not None, (seed, k)
+            errors.append(math.hypot(est.x_m - 1.0, est.y_m - cy))
+    return errors
+
+
+def test_a_long_stride_is_reported_at_the_persons_centre_not_on_a_leg():
+    # a long stride puts the legs more than PAIR_MAX_M apart: two lone legs, and the track
+    # keeps to one of them, 0.27 m or more from the person's centre, at the edge of what a
+    # follower (or a reference) calls the person (person_follow_bumps_2018-09-17, 7.25 s
+    # and 19.70 s: legs 0.52 to 0.55 m apart)
+    for seed in range(3):
+        errors = _across(seed)
+        assert len(errors) >= 6 and np.median(errors) < 0.15, (seed, np.round(errors, 2))
+
+
+def test_a_post_a_stride_from_a_walkers_leg_does_not_pull_the_estimate():
+    # the other lone leg must be moving: a post (static) a stride from the walker's one
+    # seen leg is no leg of theirs (pulled halfway, the estimate would be 0.25 m or more off)
+    for seed in range(3):
+        errors = _across(seed, post=(1.55, 0.0))
+        assert len(errors) >= 3 and max(errors) < 0.2, (seed, np.round(errors, 2))

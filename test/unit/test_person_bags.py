@@ -23,14 +23,15 @@ ALONE_RIGHT = 0.94             # person_follow_2017-02-04 stays at least this go
 # Not met yet on these two (see the report of the tracker's rewrite): strict, so that the
 # day they pass the marker has to go.
 NOT_MET = {
-    'person_follow_bumps_2018-09-17': 'close person among furniture: right 88 %, wrong 10 %',
+    'person_follow_bumps_2018-09-17': 'close person among furniture: right 94 %, wrong 6 % '
+                                      '(3 of 50 scans)',
     'person_walk_static_robot_2017-01-30': 'person walking round the robot at 0.4 to 1 m: '
                                            'right 62 %, wrong 10 %',
 }
 # Floors below which a change is a regression (today's figures less about two scans' worth).
 FLOOR = {
     'person_follow_2017-02-04': (0.97, 0.01),
-    'person_follow_bumps_2018-09-17': (0.84, 0.14),
+    'person_follow_bumps_2018-09-17': (0.90, 0.10),
     'person_walk_static_robot_2017-01-30': (0.56, 0.15),
 }
 

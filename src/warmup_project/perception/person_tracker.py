@@ -65,7 +65,11 @@ to stand still). The estimate is in base_link.
      REACQUIRE_WALK_MPS walk since, at most REACQUIRE_MAX_M) may start one outside the
      window too. An odometry jump or time going backwards drops the track. A static
      candidate continues a track only within gate_m of its prediction, however long the
-     track has gone unseen and after a lone leg too: furniture does not walk.
+     track has gone unseen and after a lone leg too: furniture does not walk;
+  5. the estimate: the track's position, or, when it was matched to a lone leg and another
+     lone leg, moving and claimed by no other walker, lies a long stride from that leg
+     (PAIR_MAX_M to STRIDE_MAX_M), halfway between the two: the person's centre (the legs of
+     a long stride are too far apart to pair, and the track keeps to one of them).
 
 Known limit: a person standing still from before the robot first sees them is as still as
 the furniture; they are taken by shape (a pair of legs) until they move, and a walker who
@@ -125,6 +129,7 @@ STATIC_PENALTY_M = 0.30             # a static candidate counts as this much fur
 STATIC_SHARE = 0.5                  # a candidate is static when this share of its points is...
 MOVING_SHARE = 0.25                 # ...and moving when this share was seen through
 PERSON_RADIUS_M = 0.3              # a person's legs lie this near their centre (legs apart)
+STRIDE_MAX_M = 0.65                 # two lone legs this far apart may be one long stride
 LEG_GATE_M = PAIR_MAX_M / 2.0       # a track last seen on a lone leg: its gate grows by this
 STATIC_RUN = 3                      # a track matched to static things this many times in a row
                                     # is on furniture, and gives way to a person
@@ -301,8 +306,26 @@ class PersonTracker(object):
         if self.track is None:
             self.estimate = None
             return None
-        self.estimate = self._local(self.track.p, pose, time_s)
+        self.estimate = self._local(self._centre(odom, used), pose, time_s)
         return self.estimate
+
+    def _centre(self, cands, used):
+        """The person's centre: the track, or, matched to a lone leg with another lone leg
+        moving a long stride from it (PAIR_MAX_M to STRIDE_MAX_M), halfway to that leg
+        (the person's centre lies between their legs; the track keeps to the leg)."""
+        t = self.track
+        if t.matched is None or t.kind != LEG:
+            return t.p
+        z = cands[t.matched][1]
+        best = None
+        for i, (c, other, static, moving) in enumerate(cands):
+            if i == t.matched or i in used or c.kind != LEG or not moving or \
+                    self.others.claims(other, self.last_time_s, float(np.hypot(*(other - t.p)))):
+                continue
+            apart = float(np.hypot(*(other - z)))
+            if PAIR_MAX_M < apart <= STRIDE_MAX_M and (best is None or apart < best[0]):
+                best = (apart, other)
+        return t.p if best is None else t.p + 0.5 * (best[1] - z)
 
     def predict(self, time_s, odom_pose=None):
         """The track between scans: its position predicted to time_s (no later than coast_s
