@@ -738,8 +738,9 @@ def test_a_person_in_front_seen_weakly_takes_the_place_of_a_drum_seen_well():
 def _across(seed, post=None, stride_m=0.58, period_s=2.0):
     """A walker crossing 1 m ahead at 0.25 m/s, the legs along the way apart by up to stride_m
     (a lone leg each beyond PAIR_MAX_M), or with post (x, y), one leg hidden: the errors of
-    the estimate from the person's centre in the scans after 2 s with the legs beyond
-    PAIR_MAX_M apart (or, with the post, with the leg 0.5 to 0.65 m from it)."""
+    the estimate (update's, and predict's half a scan later) from the person's centre in the
+    scans after 2 s with the legs beyond PAIR_MAX_M apart (or, with the post, with the leg
+    0.5 to 0.65 m from it)."""
     rng = np.random.default_rng(seed)
     tracker = P.PersonTracker()
     errors = []
@@ -757,6 +758,10 @@ def _across(seed, post=None, stride_m=0.58, period_s=2.0):
         if t >= 2.0 and scored:
             assert est is not None, (seed, k)
             errors.append(math.hypot(est.x_m - 1.0, est.y_m - cy))
+            # the follower's person between scans (predict) is the same person
+            half = tracker.predict(t + SCAN_DT / 2, ORIGIN)
+            cy_half = cy + 0.25 * SCAN_DT / 2
+            errors.append(math.hypot(half.x_m - 1.0, half.y_m - cy_half))
     return errors
 
 
@@ -767,7 +772,7 @@ def test_a_long_stride_is_reported_at_the_persons_centre_not_on_a_leg():
     # and 19.70 s: legs 0.52 to 0.55 m apart)
     for seed in range(3):
         errors = _across(seed)
-        assert len(errors) >= 6 and np.median(errors) < 0.15, (seed, np.round(errors, 2))
+        assert len(errors) >= 12 and np.median(errors) < 0.15, (seed, np.round(errors, 2))
 
 
 def test_a_post_a_stride_from_a_walkers_leg_does_not_pull_the_estimate():
@@ -775,4 +780,4 @@ def test_a_post_a_stride_from_a_walkers_leg_does_not_pull_the_estimate():
     # seen leg is no leg of theirs (pulled halfway, the estimate would be 0.25 m or more off)
     for seed in range(3):
         errors = _across(seed, post=(1.55, 0.0))
-        assert len(errors) >= 3 and max(errors) < 0.2, (seed, np.round(errors, 2))
+        assert len(errors) >= 6 and max(errors) < 0.2, (seed, np.round(errors, 2))

@@ -69,7 +69,8 @@ to stand still). The estimate is in base_link.
   5. the estimate: the track's position, or, when it was matched to a lone leg and another
      lone leg, moving and claimed by no other walker, lies a long stride from that leg
      (PAIR_MAX_M to STRIDE_MAX_M), halfway between the two: the person's centre (the legs of
-     a long stride are too far apart to pair, and the track keeps to one of them).
+     a long stride are too far apart to pair, and the track keeps to one of them); predict()
+     keeps that offset from the track until the next scan.
 
 Known limit: a person standing still from before the robot first sees them is as still as
 the furniture; they are taken by shape (a pair of legs) until they move, and a walker who
@@ -255,11 +256,13 @@ class PersonTracker(object):
         self.judged = False         # the memory is old enough to tell background (see _judge)
         self.walls = []
         self.estimate = None
+        self.centre_offset = np.zeros(2)    # the estimate's offset from the track (_centre)
         self.background.reset()
         self.others.reset()
 
     def reset_track(self):
         self.track = None
+        self.centre_offset = np.zeros(2)
         self.tentative = []
         self.lost = None
         self.others.reset()
@@ -305,14 +308,17 @@ class PersonTracker(object):
                            None if t is None else t.p, None if t is None else t.matched)
         if self.track is None:
             self.estimate = None
+            self.centre_offset = np.zeros(2)
             return None
-        self.estimate = self._local(self._centre(odom, used), pose, time_s)
+        self.centre_offset = self._centre(odom, used) - self.track.p
+        self.estimate = self._local(self.track.p + self.centre_offset, pose, time_s)
         return self.estimate
 
     def _centre(self, cands, used):
-        """The person's centre: the track, or, matched to a lone leg with another lone leg
-        moving a long stride from it (PAIR_MAX_M to STRIDE_MAX_M), halfway to that leg
-        (the person's centre lies between their legs; the track keeps to the leg)."""
+        """The person's centre (odom): the track, or, matched to a lone leg with another lone
+        leg moving a long stride from it (PAIR_MAX_M to STRIDE_MAX_M), halfway to that leg
+        (the person's centre lies between their legs; the track keeps to the leg). Its offset
+        from the track (centre_offset) is kept until the next scan, for predict()."""
         t = self.track
         if t.matched is None or t.kind != LEG:
             return t.p
@@ -328,13 +334,14 @@ class PersonTracker(object):
         return t.p if best is None else t.p + 0.5 * (best[1] - z)
 
     def predict(self, time_s, odom_pose=None):
-        """The track between scans: its position predicted to time_s (no later than coast_s
-        after the last scan), in the base_link of odom_pose; None when there is no track."""
+        """The person between scans: the track's position predicted to time_s (no later than
+        coast_s after the last scan), moved by the last scan's centre_offset (_centre), in the
+        base_link of odom_pose; None when there is no track."""
         if self.track is None or self.last_time_s is None:
             return None
         pose = odom_pose if odom_pose is not None else (0.0, 0.0, 0.0)
         ahead = min(max(0.0, time_s - self.last_time_s), self.coast_s)
-        return self._local(self.track.predicted(ahead), pose, time_s)
+        return self._local(self.track.predicted(ahead) + self.centre_offset, pose, time_s)
 
     # --- steps ------------------------------------------------------------------------
 
