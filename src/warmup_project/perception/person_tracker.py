@@ -68,8 +68,9 @@ to stand still). The estimate is in base_link.
      track has gone unseen and after a lone leg too: furniture does not walk;
   5. the estimate: the track's position, or, when it was matched to a lone leg and another
      lone leg, moving and claimed by no other walker, lies a long stride from that leg
-     (PAIR_MAX_M to STRIDE_MAX_M), halfway between the two: the person's centre (the legs of
-     a long stride are too far apart to pair, and the track keeps to one of them); predict()
+     (PAIR_MAX_M to STRIDE_MAX_M), the track's position moved by half the way from its leg
+     to the other: the person's centre, as near as the track is to its leg (the legs of a
+     long stride are too far apart to pair, and the track keeps to one of them); predict()
      keeps that offset from the track until the next scan.
 
 Known limit: a person standing still from before the robot first sees them is as still as
@@ -228,9 +229,11 @@ class PersonTracker(object):
 
     update(scan_xy, time_s, odom_pose=None) -> PersonEstimate in base_link, or None before
     a track is confirmed and once it is lost. Give odom_pose always or never.
-    predict(time_s, odom_pose) -> the track between scans, seen from odom_pose.
+    predict(time_s, odom_pose) -> the person between scans (the track, moved by the last
+    scan's centre_offset), seen from odom_pose.
     After update: .candidates (this scan's, base_link), .static and .moving (bool per
-    candidate), .walls, .track_odom (x, y) or None.
+    candidate), .walls, .track_odom (x, y) or None (the track itself, on the leg it follows
+    in a long stride, without centre_offset).
     """
 
     def __init__(self, gate_m=GATE_M, coast_s=COAST_S, confirm_scans=CONFIRM_SCANS,
@@ -316,9 +319,10 @@ class PersonTracker(object):
 
     def _centre(self, cands, used):
         """The person's centre (odom): the track, or, matched to a lone leg with another lone
-        leg moving a long stride from it (PAIR_MAX_M to STRIDE_MAX_M), halfway to that leg
-        (the person's centre lies between their legs; the track keeps to the leg). Its offset
-        from the track (centre_offset) is kept until the next scan, for predict()."""
+        leg moving a long stride from it (PAIR_MAX_M to STRIDE_MAX_M), the track moved by half
+        the way from its leg to the other (the person's centre lies between their legs; the
+        track keeps to the leg, with its filter's lag). Its offset from the track
+        (centre_offset) is kept until the next scan, for predict()."""
         t = self.track
         if t.matched is None or t.kind != LEG:
             return t.p
