@@ -184,6 +184,8 @@ class _Track(object):
                                     # (PersonTracker._front_cost; 0: at the front, for a
                                     # track built by hand)
         self.confirmed_s = None     # when it became the first track (after none)
+        self.centre_offset = np.zeros(2)  # the person's centre from it, in the last scan
+                                    # (PersonTracker._centre_offset: a long stride)
 
     @property
     def person(self):
@@ -229,7 +231,7 @@ class PersonTracker(object):
 
     update(scan_xy, time_s, odom_pose=None) -> PersonEstimate in base_link, or None before
     a track is confirmed and once it is lost. Give odom_pose always or never.
-    predict(time_s, odom_pose) -> the person between scans (the track, moved by the last
+    predict(time_s, odom_pose) -> the person between scans (the track, moved by its last
     scan's centre_offset), seen from odom_pose.
     After update: .candidates (this scan's, base_link), .static and .moving (bool per
     candidate), .walls, .track_odom (x, y) or None (the track itself, on the leg it follows
@@ -259,13 +261,11 @@ class PersonTracker(object):
         self.judged = False         # the memory is old enough to tell background (see _judge)
         self.walls = []
         self.estimate = None
-        self.centre_offset = np.zeros(2)    # the estimate's offset from the track (_centre)
         self.background.reset()
         self.others.reset()
 
     def reset_track(self):
         self.track = None
-        self.centre_offset = np.zeros(2)
         self.tentative = []
         self.lost = None
         self.others.reset()
@@ -311,21 +311,20 @@ class PersonTracker(object):
                            None if t is None else t.p, None if t is None else t.matched)
         if self.track is None:
             self.estimate = None
-            self.centre_offset = np.zeros(2)
             return None
-        self.centre_offset = self._centre(odom, used) - self.track.p
-        self.estimate = self._local(self.track.p + self.centre_offset, pose, time_s)
+        t.centre_offset = self._centre_offset(odom, used)
+        self.estimate = self._local(t.p + t.centre_offset, pose, time_s)
         return self.estimate
 
-    def _centre(self, cands, used):
-        """The person's centre (odom): the track, or, matched to a lone leg with another lone
-        leg moving a long stride from it (PAIR_MAX_M to STRIDE_MAX_M), the track moved by half
-        the way from its leg to the other (the person's centre lies between their legs; the
-        track keeps to the leg, with its filter's lag). Its offset from the track
-        (centre_offset) is kept until the next scan, for predict()."""
+    def _centre_offset(self, cands, used):
+        """The person's centre from the track (odom): none, or, matched to a lone leg with
+        another lone leg moving a long stride from it (PAIR_MAX_M to STRIDE_MAX_M), half the
+        way from its leg to the other (the person's centre lies between their legs; the track
+        keeps to the leg, with its filter's lag). Kept on the track until the next scan, for
+        predict()."""
         t = self.track
         if t.matched is None or t.kind != LEG:
-            return t.p
+            return np.zeros(2)
         z = cands[t.matched][1]
         best = None
         for i, (c, other, static, moving) in enumerate(cands):
@@ -335,17 +334,17 @@ class PersonTracker(object):
             apart = float(np.hypot(*(other - z)))
             if PAIR_MAX_M < apart <= STRIDE_MAX_M and (best is None or apart < best[0]):
                 best = (apart, other)
-        return t.p if best is None else t.p + 0.5 * (best[1] - z)
+        return np.zeros(2) if best is None else 0.5 * (best[1] - z)
 
     def predict(self, time_s, odom_pose=None):
         """The person between scans: the track's position predicted to time_s (no later than
-        coast_s after the last scan), moved by the last scan's centre_offset (_centre), in the
-        base_link of odom_pose; None when there is no track."""
+        coast_s after the last scan), moved by its last scan's centre_offset (_centre_offset),
+        in the base_link of odom_pose; None when there is no track."""
         if self.track is None or self.last_time_s is None:
             return None
         pose = odom_pose if odom_pose is not None else (0.0, 0.0, 0.0)
         ahead = min(max(0.0, time_s - self.last_time_s), self.coast_s)
-        return self._local(self.track.predicted(ahead) + self.centre_offset, pose, time_s)
+        return self._local(self.track.predicted(ahead) + self.track.centre_offset, pose, time_s)
 
     # --- steps ------------------------------------------------------------------------
 
