@@ -710,30 +710,78 @@ def test_furniture_beside_the_robot_does_not_take_a_still_persons_place():
             assert est is not None and abs(est.y_m) < 0.3, (k, est)
 
 
-def test_a_person_in_front_seen_weakly_takes_the_place_of_a_drum_seen_well():
-    # the person stands 1 m ahead, unseen in the first scans, then seen well once, then with
-    # most of their beams missing (3 returns): a drum 1.9 m off, seen well, is ready first
-    # and taken. The
-    # person, seen steadily, becomes ready later and, still and more in front, takes its
-    # place (person_furniture_047, seed 19: the robot drove at the drum and touched the
-    # person beside its way)
+DRUM = (1.9, -0.4, 0.18)            # a round table or a bin, 1.9 m off: seen well
+
+
+def _person_before_drum(rng, keep):
+    """A scan of a person standing 1 m ahead and DRUM, with only the person's beams that
+    keep(their beam indices) returns."""
+    full = render(ORIGIN, legs_of(1.0, 0.0) + [DRUM], room(), rng)
+    bare = render(ORIGIN, [DRUM], room(), rng, noise_m=0.0)
+    person = np.flatnonzero(np.abs(full - bare) > 0.05)
+    ranges = full.copy()
+    ranges[np.setdiff1d(person, keep(person))] = 0.0
+    return scan_xy(ranges)
+
+
+BEARINGS = neato.SCAN_ANGLE_MIN_RAD + neato.SCAN_INCREMENT_RAD * np.arange(neato.SCAN_BEAMS)
+
+
+def _three_after_one_good_scan(rng, k, beams):
+    if k < 3:
+        return beams[:0]                                # unseen at first,
+    if k == 3:
+        return beams                                    # seen well once,
+    return rng.choice(beams, size=min(3, len(beams)), replace=False)   # then 3 returns
+
+
+def _a_point_a_leg(rng, k, beams):
+    lateral = np.tan(BEARINGS[beams]) * 1.0             # across the way, at the legs' 1 m
+    return [rng.choice(beams[np.abs(lateral - leg_y) < LEG_R])
+            for leg_y in (LEG_SEP / 2.0, -LEG_SEP / 2.0)]
+
+
+@pytest.mark.parametrize('shown', [_three_after_one_good_scan, _a_point_a_leg])
+def test_a_person_in_front_seen_weakly_is_taken_not_a_drum_seen_well_further_off(shown):
+    # the person stands 1 m ahead with most of their beams missing; the drum, 1.9 m off, is
+    # seen well, and nothing moves.
+    # _three_after_one_good_scan: the drum is ready first and taken; the person, seen
+    # steadily, becomes ready later and, still and more in front, takes its place
+    # (person_furniture_047, seed 19: the robot drove at the drum and touched the person
+    # beside its way).
+    # _a_point_a_leg: never seen well, from the first scan (dark trousers miss the same beams
+    # scan after scan): a leg of one point is no strong candidate, nor is a pair of them, and
+    # only the drum started a track; the robot drove at it past the person
+    # (person_furniture_159, seed 13: it touched them as they set off)
     tracker = P.PersonTracker()
-    drum = (1.9, -0.4, 0.18)
     for seed in range(5):
         rng = np.random.default_rng(50 + seed)
         tracker.reset()
         est = None
         for k in range(20):
-            full = render(ORIGIN, legs_of(1.0, 0.0) + [drum], room(), rng)
-            bare = render(ORIGIN, [drum], room(), rng, noise_m=0.0)
-            person = np.flatnonzero(np.abs(full - bare) > 0.05)
-            shown = 0 if k < 3 else len(person) if k == 3 else 3   # unseen, well seen once,
-            keep = rng.choice(person, size=min(shown, len(person)), replace=False)  # then weakly
-            ranges = np.where(np.isin(np.arange(len(full)), person) &
-                              ~np.isin(np.arange(len(full)), keep), 0.0, full)
-            est = tracker.update(scan_xy(ranges), k * SCAN_DT, ORIGIN)
+            xy = _person_before_drum(rng, lambda beams: shown(rng, k, beams))
+            est = tracker.update(xy, k * SCAN_DT, ORIGIN)
         assert est is not None and math.hypot(est.x_m - 1.0, est.y_m) < 0.3, (seed, est)
 
+
+
+def test_a_thing_seen_weakly_in_front_does_not_hold_back_a_walker_seen_well():
+    # a thin post 0.75 m off (37 deg) shows a point a scan; the person walks across 1.2 m
+    # ahead, seen well. The post may start a tentative track (more in front than the
+    # walker), but the walker, ready after confirm_scans scans, is reported at once, not
+    # HOLD_S later (after each square of the state machine the person was found a second late)
+    tracker = P.PersonTracker()
+    post = (0.6, 0.45, 0.01)
+    for seed in range(5):
+        rng = np.random.default_rng(90 + seed)
+        tracker.reset()
+        for k in range(15):
+            y = -0.3 + 0.06 * k                         # 0.3 m/s across
+            est = tracker.update(scan_xy(render(ORIGIN, legs_of(1.2, y, math.pi / 2.0) + [post],
+                                                room(), rng)), k * SCAN_DT, ORIGIN)
+            if k >= tracker.confirm_scans:
+                assert est is not None and math.hypot(est.x_m - 1.2, est.y_m - y) < 0.3, \
+                    (seed, k, est)
 
 def _across(seed, post=None, stride_m=0.58, period_s=2.0):
     """A walker crossing 1 m ahead at 0.25 m/s, the legs along the way apart by up to stride_m

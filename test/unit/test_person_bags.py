@@ -77,3 +77,19 @@ def test_tracker_is_no_worse_than_today_on_the_labelled_recordings(bag_path, nam
     figures = R.format_score(score, name)
     assert score.right_share >= right, figures
     assert score.wrong_share <= wrong, figures
+
+
+@pytest.mark.parametrize('name', [
+    'drive_square_2017',
+    'wall_follow_left_2018',
+    'wall_follow_right_2017',
+])
+def test_tracker_reports_no_person_in_recordings_with_nobody_there(bag_path, name):
+    # a person follower started in a room with nobody in it must not drive off at a corner
+    # or a chair leg: in these runs no person is about (the robot drives a square or follows
+    # a wall; its scans show walls and furniture only), so any estimate is a false one
+    pytest.importorskip('rosbag')
+    frames = R.read_run(bag_path(name))
+    reported = [round(t, 2) for t, est in R.run_tracker(frames, PersonTracker())
+                if est is not None]
+    assert frames and not reported, '%s: a person reported at t = %s s' % (name, reported[:10])

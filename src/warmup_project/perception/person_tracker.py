@@ -32,16 +32,21 @@ to stand still). The estimate is in base_link.
      in coast_s, up to OUTAGE_MAX_S of it;
   4. a new track: every candidate in the acquisition window that is not static and either
      well seen (strong) or moving starts a tentative track, the nearest to the robot first
-     (up to MAX_TENTATIVE); one seen in confirm_scans scans, CONFIRM_STRONG of them strong
+     (up to MAX_TENTATIVE); so does, until the background can tell what stands still, a
+     weak one in the window more in front than a tentative track seen well (the person
+     standing in front as the robot starts, a point on each leg, lost to a bin seen well
+     further off; with nothing seen well to weigh it against, a weak thing is more often a
+     corner): it holds none back, and may take the first track's place once ready (see
+     FIRST_CHOICE_S below). One seen in confirm_scans scans, CONFIRM_STRONG of them strong
      or moving (or in STEADY_MATCHES, strong or not: a person close by, most of their beams
      missing, is seldom seen well), becomes the track: the one most in front (nearest, each
      radian of bearing counting FRONT_M_PER_RAD further), and none for up to HOLD_S while
-     another more in front is not ready yet (the person standing in front, hidden by missing
-     beams for a scan or two, was lost to a passer-by seen well). For FIRST_CHOICE_S after a
-     track is confirmed with none before, while it has not shown itself a person, a
-     tentative track in the window never matched to a moving candidate and more in front by
-     FIRST_CHOICE_MARGIN_M takes its place once ready (the person standing in front was seen
-     weakly, and was ready only after a chair seen well). While
+     another more in front, seen well once, is not ready yet (the person standing in front,
+     hidden by missing beams for a scan or two, was lost to a passer-by seen well). For
+     FIRST_CHOICE_S after a track is confirmed with none before, while it has not shown
+     itself a person, a tentative track in the window never matched to a moving candidate
+     and more in front by FIRST_CHOICE_MARGIN_M takes its place once ready (the person
+     standing in front was seen weakly, and was ready only after a chair seen well). While
      the track has not shown itself a person, tentative tracks are still followed, and once
      the track has been matched to static things STATIC_RUN times in a row (it is on
      furniture), they start all round the robot within the window's range (the robot faces
@@ -74,13 +79,15 @@ to stand still). The estimate is in base_link.
      keeps that offset from the track until the next scan.
 
 Known limit: a person standing still from before the robot first sees them is as still as
-the furniture; they are taken by shape (a pair of legs) until they move, and a walker who
-stays within the window's range of the robot for GIVE_WAY_HOLD_S meanwhile (out of the
-window, once they have moved MOVED_M) takes their place, as they would a chair's. The other
-way round, a person who walks in from afar, or from far to the side, past a chair the track
-is on takes its place only after GIVE_WAY_HOLD_S, as a passer-by would a still person's. And
-a passer-by hidden behind a still person for coast_s is seen anew as near as they then are,
-and may take that person's place at once.
+the furniture; they are taken by shape (a pair of legs), or in the first scans by being
+more in front than what is seen well, until they move; seen weakly with nothing seen well
+about, they are not taken until they move (a weak thing alone is more often a corner). A
+walker who stays within the window's range of the robot for GIVE_WAY_HOLD_S meanwhile (out
+of the window, once they have moved MOVED_M) takes their place, as they would a chair's. The
+other way round, a person who walks in from afar, or from far to the side, past a chair the
+track is on takes its place only after GIVE_WAY_HOLD_S, as a passer-by would a still
+person's. And a passer-by hidden behind a still person for coast_s is seen anew as near as
+they then are, and may take that person's place at once.
 """
 import math
 
@@ -475,22 +482,14 @@ class PersonTracker(object):
             float(np.hypot(*(z - lost[0]))) <= min(
                 REACQUIRE_MAX_M, REACQUIRE_M + REACQUIRE_WALK_MPS * (time_s - lost[1]))
 
-    def _acquire(self, cands, pose, time_s, dt, used):
-        """Carry the tentative tracks on; start one on each new candidate that may start one,
-        nearest first (all round while the track is on furniture); confirm one seen in
-        confirm_scans scans, CONFIRM_STRONG times strong or moving (or in STEADY_MATCHES): the
-        one most in front (_front_cost). With no track (at the start, or after a loss), one
-        that is ready waits up to HOLD_S for a tentative track more in front to be ready too
-        (a weak one that never is costs that second): the missing beams hide a person
-        standing in front for a scan or two, and a passer-by seen well was taken for them.
-        A ready one replaces the track as _takes_over says."""
-        self.tentative = [t for t in self.tentative if self._step(t, cands, time_s, dt, used)]
-        order = sorted(range(len(cands)), key=lambda i: math.hypot(cands[i][0].x_m,
-                                                                   cands[i][0].y_m))
+    def _start(self, cands, order, pose, time_s, used, may_start):
+        """Start a tentative track on each candidate (in that order) that may_start(c, z,
+        static, moving, pose, time_s) allows, that no track has within gate_m, while there is
+        room for one (MAX_TENTATIVE)."""
         for i in order:
             c, z, static, moving = cands[i]
             if i in used or len(self.tentative) >= MAX_TENTATIVE or \
-                    not self._startable(c, z, static, moving, pose, time_s):
+                    not may_start(c, z, static, moving, pose, time_s):
                 continue
             if self.track is not None and float(np.hypot(*(z - self.track.p))) <= self.gate_m:
                 continue
@@ -499,13 +498,54 @@ class PersonTracker(object):
             self.tentative.append(_Track(z, time_s, c.kind, c.strong, moving,
                                          self._front_cost(z, pose)))
             used.add(i)
+
+    def _weak_in_front(self, c, z, static, moving, pose, time_s):
+        """A candidate seen weakly (neither strong nor moving, not static) in the acquisition
+        window, more in front (_front_cost) than a tentative track seen well at least once:
+        the person standing in front as the robot starts, their legs a point or two each
+        (dark trousers miss the same beams scan after scan), lost to a bin or a chair seen
+        well further off. It is ready only once seen in STEADY_MATCHES scans, holds no other
+        back meanwhile (HOLD_S: the person seen well after a square would wait behind a
+        weak thing in front), and once ready takes the place of the track confirmed before
+        it as FIRST_CHOICE_S allows (_takes_over). With no tentative track seen well to weigh
+        it against, a weak one does not start (the recordings: a corner was followed for
+        1.4 s in a room with no person, drive_square_2017)."""
+        if static or moving or c.strong:
+            return False
+        r, b = math.hypot(c.x_m, c.y_m), math.atan2(c.y_m, c.x_m)
+        if r > self.acquire_range_m or abs(b) > self.acquire_bearing_rad:
+            return False
+        cost = self._front_cost(z, pose)
+        return any(t.strong_matches >= 1 and cost < self._front_cost(t.p, pose)
+                   for t in self.tentative)
+
+    def _acquire(self, cands, pose, time_s, dt, used):
+        """Carry the tentative tracks on; start one on each new candidate that may start one,
+        nearest first (all round while the track is on furniture); confirm one seen in
+        confirm_scans scans, CONFIRM_STRONG times strong or moving (or in STEADY_MATCHES): the
+        one most in front (_front_cost). With no track (at the start, or after a loss), one
+        that is ready waits up to HOLD_S for a tentative track more in front, seen well once,
+        to be ready too (one that never is costs that second): the missing beams hide a person
+        standing in front for a scan or two, and a passer-by seen well was taken for them.
+        Before the background can tell what stands still, a weak candidate may start one too
+        (_weak_in_front). A ready one replaces the track as _takes_over says."""
+        self.tentative = [t for t in self.tentative if self._step(t, cands, time_s, dt, used)]
+        order = sorted(range(len(cands)), key=lambda i: math.hypot(cands[i][0].x_m,
+                                                                   cands[i][0].y_m))
+        self._start(cands, order, pose, time_s, used, self._startable)
+        if not self.judged:
+            # well seen first, then, more in front of the robot than those, the weakly seen
+            self._start(cands, order, pose, time_s, used, self._weak_in_front)
         ready = [t for t in self.tentative if t.matches >= self.confirm_scans
                  and (t.strong_matches >= CONFIRM_STRONG or t.matches >= STEADY_MATCHES)]
         for t in ready:
             if t.ready_s is None:
                 t.ready_s = time_s
         if self.track is None and ready:
-            front = min(self.tentative, key=lambda t: self._front_cost(t.p, pose))
+            # one never seen well (_weak_in_front) holds none back: it may take the place of
+            # the track once ready (_takes_over: FIRST_CHOICE_S)
+            seen = [t for t in self.tentative if t.strong_matches >= 1 or t in ready]
+            front = min(seen, key=lambda t: self._front_cost(t.p, pose))
             if front not in ready:
                 ready = [t for t in ready if time_s - t.ready_s >= HOLD_S]
         if self.track is not None:
