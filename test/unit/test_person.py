@@ -724,7 +724,9 @@ def _person_before_drum(rng, keep):
     return scan_xy(ranges)
 
 
-BEARINGS = neato.SCAN_ANGLE_MIN_RAD + neato.SCAN_INCREMENT_RAD * np.arange(neato.SCAN_BEAMS)
+# each beam's direction in base_link (the laser faces backwards: LASER_YAW_RAD)
+BEAM_RAD = neato.SCAN_ANGLE_MIN_RAD + neato.SCAN_INCREMENT_RAD * np.arange(neato.SCAN_BEAMS) + \
+    neato.LASER_YAW_RAD
 
 
 def _three_after_one_good_scan(rng, k, beams):
@@ -736,7 +738,8 @@ def _three_after_one_good_scan(rng, k, beams):
 
 
 def _a_point_a_leg(rng, k, beams):
-    lateral = np.tan(BEARINGS[beams]) * 1.0             # across the way, at the legs' 1 m
+    # where each beam crosses the line of the legs, 1 m ahead, from the laser's place
+    lateral = neato.LASER_Y_M + (1.0 - neato.LASER_X_M) * np.tan(BEAM_RAD[beams])
     return [rng.choice(beams[np.abs(lateral - leg_y) < LEG_R])
             for leg_y in (LEG_SEP / 2.0, -LEG_SEP / 2.0)]
 
@@ -764,24 +767,27 @@ def test_a_person_in_front_seen_weakly_is_taken_not_a_drum_seen_well_further_off
         assert est is not None and math.hypot(est.x_m - 1.0, est.y_m) < 0.3, (seed, est)
 
 
-
 def test_a_thing_seen_weakly_in_front_does_not_hold_back_a_walker_seen_well():
-    # a thin post 0.75 m off (37 deg) shows a point a scan; the person walks across 1.2 m
+    # a thin post 0.63 m off (29 deg) shows a point a scan; the person walks across 1.2 m
     # ahead, seen well. The post may start a tentative track (more in front than the
     # walker), but the walker, ready after confirm_scans scans, is reported at once, not
     # HOLD_S later (after each square of the state machine the person was found a second late)
     tracker = P.PersonTracker()
-    post = (0.6, 0.45, 0.01)
+    post = (0.55, 0.3, 0.01)
     for seed in range(5):
         rng = np.random.default_rng(90 + seed)
         tracker.reset()
+        weak_started = False
         for k in range(15):
             y = -0.3 + 0.06 * k                         # 0.3 m/s across
             est = tracker.update(scan_xy(render(ORIGIN, legs_of(1.2, y, math.pi / 2.0) + [post],
                                                 room(), rng)), k * SCAN_DT, ORIGIN)
+            weak_started |= any(not t.seen_well for t in tracker.tentative)
             if k >= tracker.confirm_scans:
                 assert est is not None and math.hypot(est.x_m - 1.2, est.y_m - y) < 0.3, \
                     (seed, k, est)
+        assert weak_started, seed                       # the post did start one
+
 
 def _across(seed, post=None, stride_m=0.58, period_s=2.0):
     """A walker crossing 1 m ahead at 0.25 m/s, the legs along the way apart by up to stride_m

@@ -32,45 +32,45 @@ to stand still). The estimate is in base_link.
      in coast_s, up to OUTAGE_MAX_S of it;
   4. a new track: every candidate in the acquisition window that is not static and either
      well seen (strong) or moving starts a tentative track, the nearest to the robot first
-     (up to MAX_TENTATIVE); so does, until the background can tell what stands still, a
-     weak one in the window more in front than a tentative track seen well (the person
-     standing in front as the robot starts, a point on each leg, lost to a bin seen well
-     further off; with nothing seen well to weigh it against, a weak thing is more often a
-     corner): it holds none back, and may take the first track's place once ready (see
-     FIRST_CHOICE_S below). One seen in confirm_scans scans, CONFIRM_STRONG of them strong
-     or moving (or in STEADY_MATCHES, strong or not: a person close by, most of their beams
-     missing, is seldom seen well), becomes the track: the one most in front (nearest, each
-     radian of bearing counting FRONT_M_PER_RAD further), and none for up to HOLD_S while
-     another more in front, seen well once, is not ready yet (the person standing in front,
-     hidden by missing beams for a scan or two, was lost to a passer-by seen well). For
-     FIRST_CHOICE_S after a track is confirmed with none before, while it has not shown
-     itself a person, a tentative track in the window never matched to a moving candidate
-     and more in front by FIRST_CHOICE_MARGIN_M takes its place once ready (the person
-     standing in front was seen weakly, and was ready only after a chair seen well). While
-     the track has not shown itself a person, tentative tracks are still followed, and once
-     the track has been matched to static things STATIC_RUN times in a row (it is on
-     furniture), they start all round the robot within the window's range (the robot faces
-     the furniture, and the person beside or behind it walks off unseen), and a person
-     confirmed among them takes its place (furniture loses to a person) if they are within
-     the window's bearing at most GIVE_WAY_MARGIN_M less in front, and were first seen at
-     most FROM_AFAR_M further from the front than the track is now (a person standing still
-     in front is as still as furniture, and a passer-by further off, or one who walked in
-     from further off or from the side, does not take their place), or else, within range,
-     only once they have been ready and the track static for GIVE_WAY_HOLD_S (a passer-by
-     walking past a person who stands still beside the robot is gone by then; and once
-     that person walks, their track is no longer static, and is a person).
-     Outside the window, only a tentative track that has moved MOVED_M is such a person: a
-     dark chair beside the robot, seen in every other scan, looks moving in the memory, and
-     does not move. A tentative track matched to a moving candidate or moved MOVED_M (a
-     passer-by walking straight at the robot is seldom seen through), seen in confirm_scans
-     scans and more than PAIR_MAX_M from the track claims the candidates nearer its
-     prediction than the track's (within gate_m): the track does not take them (the person
-     unseen for a scan, it took a passer-by followed as a tentative track). For REACQUIRE_S
-     after a loss, candidates near where the person was last seen (REACQUIRE_M plus a
-     REACQUIRE_WALK_MPS walk since, at most REACQUIRE_MAX_M) may start one outside the
-     window too. An odometry jump or time going backwards drops the track. A static
-     candidate continues a track only within gate_m of its prediction, however long the
-     track has gone unseen and after a lone leg too: furniture does not walk;
+     (up to MAX_TENTATIVE); so does, until the background can tell what stands still, a weak
+     one in the window FIRST_CHOICE_MARGIN_M more in front than a tentative track seen well
+     (the person standing in front as the robot starts, a point on each leg, lost to a bin
+     seen well further off; with nothing seen well to weigh it against, a weak thing is more
+     often a corner): it holds none back, is not the first track, and may take its place
+     once ready (see FIRST_CHOICE_S below). One seen in confirm_scans scans, CONFIRM_STRONG
+     of them strong or moving (or in STEADY_MATCHES, strong or not: a person close by, most
+     of their beams missing, is seldom seen well), becomes the track: the one most in front
+     (nearest, each radian of bearing counting FRONT_M_PER_RAD further), and none for up to
+     HOLD_S while another more in front, seen well once, is not ready yet (the person
+     standing in front, hidden by missing beams for a scan or two, was lost to a passer-by
+     seen well). For FIRST_CHOICE_S after a track is confirmed with none before, while it
+     has not shown itself a person, a tentative track in the window never matched to a
+     moving candidate and more in front by FIRST_CHOICE_MARGIN_M takes its place once ready
+     (the person standing in front was seen weakly, and was ready only after a chair seen
+     well). While the track has not shown itself a person, tentative tracks are still
+     followed, and once the track has been matched to static things STATIC_RUN times in a
+     row (it is on furniture), they start all round the robot within the window's range (the
+     robot faces the furniture, and the person beside or behind it walks off unseen), and a
+     person confirmed among them takes its place (furniture loses to a person) if they are
+     within the window's bearing at most GIVE_WAY_MARGIN_M less in front, and were first
+     seen at most FROM_AFAR_M further from the front than the track is now (a person
+     standing still in front is as still as furniture, and a passer-by further off, or one
+     who walked in from further off or from the side, does not take their place), or else,
+     within range, only once they have been ready and the track static for GIVE_WAY_HOLD_S
+     (a passer-by walking past a person who stands still beside the robot is gone by then;
+     and once that person walks, their track is no longer static, and is a person). Outside
+     the window, only a tentative track that has moved MOVED_M is such a person: a dark
+     chair beside the robot, seen in every other scan, looks moving in the memory, and does
+     not move. A tentative track matched to a moving candidate or moved MOVED_M (a passer-by
+     walking straight at the robot is seldom seen through), seen in confirm_scans scans and
+     more than PAIR_MAX_M from the track claims the candidates nearer its prediction than
+     the track's (within gate_m): the track does not take them (the person unseen for a
+     scan, it took a passer-by followed as a tentative track). For REACQUIRE_S after a loss,
+     candidates near where the person was last seen (REACQUIRE_M plus a REACQUIRE_WALK_MPS
+     walk since, at most REACQUIRE_MAX_M) may start one outside the window too. An odometry
+     jump or time going backwards drops the track. A static candidate continues a track only
+     within gate_m of its prediction, however long the track has gone unseen and after a
+     lone leg too: furniture does not walk;
   5. the estimate: the track's position, or, when it was matched to a lone leg and another
      lone leg, moving and claimed by no other walker, lies a long stride from that leg
      (PAIR_MAX_M to STRIDE_MAX_M), the track's position moved by half the way from its leg
@@ -193,6 +193,12 @@ class _Track(object):
         self.confirmed_s = None     # when it became the first track (after none)
         self.centre_offset = np.zeros(2)  # the person's centre from it, in the last scan
                                     # (PersonTracker._centre_offset: a long stride)
+
+    @property
+    def seen_well(self):
+        """True once matched to a strong or moving candidate (every track but one started
+        by PersonTracker._weak_in_front is, from its start)."""
+        return self.strong_matches >= 1
 
     @property
     def person(self):
@@ -483,9 +489,9 @@ class PersonTracker(object):
                 REACQUIRE_MAX_M, REACQUIRE_M + REACQUIRE_WALK_MPS * (time_s - lost[1]))
 
     def _start(self, cands, order, pose, time_s, used, may_start):
-        """Start a tentative track on each candidate (in that order) that may_start(c, z,
-        static, moving, pose, time_s) allows, that no track has within gate_m, while there is
-        room for one (MAX_TENTATIVE)."""
+        """Start a tentative track on each candidate (in that order) not in used that
+        may_start(c, z, static, moving, pose, time_s) allows and that neither the track nor
+        a tentative track has within gate_m, while there is room (MAX_TENTATIVE)."""
         for i in order:
             c, z, static, moving = cands[i]
             if i in used or len(self.tentative) >= MAX_TENTATIVE or \
@@ -500,24 +506,25 @@ class PersonTracker(object):
             used.add(i)
 
     def _weak_in_front(self, c, z, static, moving, pose, time_s):
-        """A candidate seen weakly (neither strong nor moving, not static) in the acquisition
-        window, more in front (_front_cost) than a tentative track seen well at least once:
-        the person standing in front as the robot starts, their legs a point or two each
-        (dark trousers miss the same beams scan after scan), lost to a bin or a chair seen
-        well further off. It is ready only once seen in STEADY_MATCHES scans, holds no other
-        back meanwhile (HOLD_S: the person seen well after a square would wait behind a
-        weak thing in front), and once ready takes the place of the track confirmed before
-        it as FIRST_CHOICE_S allows (_takes_over). With no tentative track seen well to weigh
-        it against, a weak one does not start (the recordings: a corner was followed for
-        1.4 s in a room with no person, drive_square_2017)."""
+        """True for a candidate seen weakly (neither strong nor moving, nor static) in the
+        acquisition window, FIRST_CHOICE_MARGIN_M more in front (_front_cost) than a
+        tentative track seen well: the person standing in front as the robot starts, their
+        legs a point or two each (dark trousers miss the same beams scan after scan), lost to
+        a bin or a chair seen well further off. _acquire asks it only while the background
+        cannot tell what stands still. A track so started, while it is not seen_well, is
+        ready once seen in STEADY_MATCHES scans, holds none back (HOLD_S: the person seen well
+        after a square waited a second behind a weak thing in front), and is never the first
+        track: it takes the first track's place as FIRST_CHOICE_S allows (_takes_over), once
+        ready. With no tentative track seen well to weigh it against, none starts (a weak
+        thing alone was a corner, followed for 1.4 s in a room with nobody in it:
+        drive_square_2017)."""
         if static or moving or c.strong:
             return False
         r, b = math.hypot(c.x_m, c.y_m), math.atan2(c.y_m, c.x_m)
         if r > self.acquire_range_m or abs(b) > self.acquire_bearing_rad:
             return False
-        cost = self._front_cost(z, pose)
-        return any(t.strong_matches >= 1 and cost < self._front_cost(t.p, pose)
-                   for t in self.tentative)
+        cost = self._front_cost(z, pose) + FIRST_CHOICE_MARGIN_M
+        return any(t.seen_well and cost < self._front_cost(t.p, pose) for t in self.tentative)
 
     def _acquire(self, cands, pose, time_s, dt, used):
         """Carry the tentative tracks on; start one on each new candidate that may start one,
@@ -527,8 +534,8 @@ class PersonTracker(object):
         that is ready waits up to HOLD_S for a tentative track more in front, seen well once,
         to be ready too (one that never is costs that second): the missing beams hide a person
         standing in front for a scan or two, and a passer-by seen well was taken for them.
-        Before the background can tell what stands still, a weak candidate may start one too
-        (_weak_in_front). A ready one replaces the track as _takes_over says."""
+        Before the background can tell what stands still, a weak candidate may start one too,
+        after those (_weak_in_front). A ready one replaces the track as _takes_over says."""
         self.tentative = [t for t in self.tentative if self._step(t, cands, time_s, dt, used)]
         order = sorted(range(len(cands)), key=lambda i: math.hypot(cands[i][0].x_m,
                                                                    cands[i][0].y_m))
@@ -541,11 +548,13 @@ class PersonTracker(object):
         for t in ready:
             if t.ready_s is None:
                 t.ready_s = time_s
+        if self.track is None:
+            # one never seen well (_weak_in_front) is not the first track, and holds none
+            # back: it may take the first track's place once ready (_takes_over)
+            ready = [t for t in ready if t.seen_well]
         if self.track is None and ready:
-            # one never seen well (_weak_in_front) holds none back: it may take the place of
-            # the track once ready (_takes_over: FIRST_CHOICE_S)
-            seen = [t for t in self.tentative if t.strong_matches >= 1 or t in ready]
-            front = min(seen, key=lambda t: self._front_cost(t.p, pose))
+            front = min([t for t in self.tentative if t.seen_well],
+                        key=lambda t: self._front_cost(t.p, pose))
             if front not in ready:
                 ready = [t for t in ready if time_s - t.ready_s >= HOLD_S]
         if self.track is not None:
