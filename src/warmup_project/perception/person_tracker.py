@@ -479,9 +479,8 @@ class PersonTracker(object):
     def _startable(self, c, z, static, moving, pose, time_s):
         if static or not (c.strong or moving):
             return False
-        r, b = math.hypot(c.x_m, c.y_m), math.atan2(c.y_m, c.x_m)
-        if r <= self.acquire_range_m and (abs(wrap_angle(b)) <= self.acquire_bearing_rad or
-                                          self._on_furniture()):
+        near, ahead = self._window(math.hypot(c.x_m, c.y_m), math.atan2(c.y_m, c.x_m))
+        if near and (ahead or self._on_furniture()):
             return True
         lost = self.lost
         return lost is not None and time_s - lost[2] <= REACQUIRE_S and \
@@ -520,8 +519,7 @@ class PersonTracker(object):
         drive_square_2017)."""
         if static or moving or c.strong:
             return False
-        r, b = math.hypot(c.x_m, c.y_m), math.atan2(c.y_m, c.x_m)
-        if r > self.acquire_range_m or abs(b) > self.acquire_bearing_rad:
+        if not all(self._window(math.hypot(c.x_m, c.y_m), math.atan2(c.y_m, c.x_m))):
             return False
         cost = self._front_cost(z, pose) + FIRST_CHOICE_MARGIN_M
         return any(t.seen_well and cost < self._front_cost(t.p, pose) for t in self.tentative)
@@ -587,9 +585,7 @@ class PersonTracker(object):
         """
         track = self.track
         mine, theirs = self._front_cost(track.p, pose), self._front_cost(t.p, pose)
-        range_m, bearing_rad = self._polar(t.p, pose)
-        ahead = bearing_rad <= self.acquire_bearing_rad
-        near = range_m <= self.acquire_range_m
+        near, ahead = self._window(*self._polar(t.p, pose))
         inside = ahead and near                 # in the window
         if self._on_furniture() and t.person:
             if ahead and theirs <= mine + GIVE_WAY_MARGIN_M and \
@@ -601,6 +597,11 @@ class PersonTracker(object):
         return track.confirmed_s is not None and not track.person and \
             time_s - track.confirmed_s <= FIRST_CHOICE_S and not t.person and \
             t.moving_matches == 0 and inside and theirs < mine - FIRST_CHOICE_MARGIN_M
+
+    def _window(self, range_m, bearing_rad):
+        """(near, ahead): within the acquisition window's range, and within its bearing."""
+        return (range_m <= self.acquire_range_m,
+                abs(wrap_angle(bearing_rad)) <= self.acquire_bearing_rad)
 
     @staticmethod
     def _polar(p_odom, pose):
