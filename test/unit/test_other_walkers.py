@@ -27,6 +27,22 @@ def test_a_walker_starts_only_on_a_moving_candidate_beyond_a_stride():
     assert len(walkers) == 1
 
 
+def test_beside_a_track_on_both_legs_a_walker_starts_nearer():
+    # 0.65 m off: a person's own other leg, seen alone in a long stride, may lie that far from
+    # a track on one leg; not from one that took both legs (a pair) in this scan
+    beside = (W.APART_WHOLE_M + 0.05, 0.0)
+    assert W.APART_WHOLE_M < beside[0] < W.APART_M
+    on_a_leg = W.OtherWalkers()
+    on_a_leg.update(0.0, [(TRACK, False), (beside, True)], TRACK, matched=0, whole=False)
+    assert len(on_a_leg) == 0
+    untaken = W.OtherWalkers()      # whole, but the track took nothing in this scan
+    untaken.update(0.0, [(beside, True)], TRACK, matched=None, whole=True)
+    assert len(untaken) == 0
+    on_both = W.OtherWalkers()
+    on_both.update(0.0, [(TRACK, False), (beside, True)], TRACK, matched=0, whole=True)
+    assert len(on_both) == 1
+
+
 def test_a_walker_counts_once_it_has_moved():
     walkers = W.OtherWalkers()
     steps = [(1.5, 0.1 * k) for k in range(5)]           # 0.4 m in all

@@ -9,8 +9,10 @@ to them than to the track's prediction (person_tracker: PersonTracker._step):
 
   - a walker starts on each *moving* candidate (perception.background) no walker took,
     further than APART_M from the track: more than a stride (the person's own other leg is
-    nearer). A passer-by seen well is so followed as three walkers, its pair and each leg:
-    together they cover the passer-by's width;
+    nearer), or than APART_WHOLE_M from a track that took both of the person's legs in this
+    scan (a pair or a wide cluster: the other leg is no candidate of its own far from it). A
+    passer-by seen well is so followed as three walkers, its pair and each leg: together
+    they cover the passer-by's width;
   - the nearest candidate within its reach continues it: NEAR_M, plus a WALK_MPS walk for
     the time since it was last seen. Only one the track did not take, further than
     PAIR_MAX_M from the track (the person's legs lie within that of their centre) and nearer
@@ -35,6 +37,10 @@ from warmup_project.perception.legs import PAIR_MAX_M
 
 APART_M = 0.8           # a walker starts this far from the track at least (a stride spans up
                         # to 0.7 m: the person's other leg, seen alone, is nearer)
+APART_WHOLE_M = 0.6     # ...or this far from a track on both of the person's legs: theirs lie
+                        # within 0.3 m of it, and a passer-by's as near their centre (one who
+                        # stopped 0.7 m beside the person, and walked off as the person went
+                        # unseen for a scan, was taken for them)
 NEAR_M = PAIR_MAX_M / 2.0   # from one scan to the next a walker's candidate moves from a leg
                         # to its pair's centre, or from leg to leg: up to half a pair's width
 WALK_MPS = 0.5          # its reach grows this fast while unseen: a walk indoors (the tracker's
@@ -80,9 +86,10 @@ class OtherWalkers(object):
                     return True
         return False
 
-    def update(self, time_s, candidates, track_xy, matched=None):
+    def update(self, time_s, candidates, track_xy, matched=None, whole=False):
         """After the track's step: candidates [(xy odom, moving)], track_xy its position (None:
-        no track, and nothing is kept), matched the index of the candidate it took (or None)."""
+        no track, and nothing is kept), matched the index of the candidate it took (or None),
+        whole: that candidate held both of the person's legs (a pair or a wide cluster)."""
         if track_xy is None:
             self.reset()
             return
@@ -98,9 +105,10 @@ class OtherWalkers(object):
                 _, i = min(near)
                 free.discard(i)
                 w.seen(candidates[i][0], time_s)
+        apart_m = APART_WHOLE_M if whole and matched is not None else APART_M
         for i in sorted(free):
             xy, moving = candidates[i]
-            if moving and apart[i] > APART_M:
+            if moving and apart[i] > apart_m:
                 walkers.append(_Walker(xy, time_s))
         self.walkers = walkers
 

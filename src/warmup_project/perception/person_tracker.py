@@ -97,7 +97,8 @@ from warmup_project.geometry import rotate, to_local, to_parent, to_parent_array
 from warmup_project.perception.background import StaticBackground
 from warmup_project.perception.other_walkers import OtherWalkers
 from warmup_project.perception.legs import (COAST, CLUSTER_GAP_M, LEG, MAX_PERSON_SPEED_MPS,
-                                            MIN_RANGE_M, PAIR_MAX_M, PersonEstimate, detect)
+                                            MIN_RANGE_M, PAIR, PAIR_MAX_M, WIDE, PersonEstimate,
+                                            detect)
 from warmup_project.perception.wall_runs import SENSOR_XY
 
 GATE_M = 0.35                       # a candidate this close to the prediction continues the track
@@ -321,7 +322,8 @@ class PersonTracker(object):
         self._remember(xy, pose, time_s)
         t = self.track
         self.others.update(time_s, [(z, moving) for _, z, _, moving in odom],
-                           None if t is None else t.p, None if t is None else t.matched)
+                           None if t is None else t.p, None if t is None else t.matched,
+                           t is not None and t.kind in (PAIR, WIDE))
         if self.track is None:
             self.estimate = None
             return None
