@@ -13,7 +13,10 @@ and the speed is >= moving_mps, else *still*. A run of straight samples whose
 chord is at least min_side_m long is a candidate side, heading the way its chord
 points. Consecutive candidates whose headings differ by less than min_corner_deg
 are one side (a pause, a wobble of the heading hold, a stale-data stop do not
-make corners). Between two sides lies a corner: its angle is the difference of
+make corners). A shorter run goes on the side before it when the yaw has turned
+less than min_corner_deg since that side and the run moves on its way (a side
+that stops short of its end and creeps on, slowed by something near it); other
+short runs are part of a corner. Between two sides lies a corner: its angle is the difference of
 the sides' headings, taken with the number of whole turns that the yaw actually
 turned through (so a 270 degree turn the wrong way is not called 90). A corner
 point is where the two sides' lines cross (`line_intersection`; the scorer takes
@@ -148,6 +151,14 @@ def turn_between(yaw_u, heading_a, i_a, heading_b, i_b):
     return wrapped + 2.0 * math.pi * whole
 
 
+def _goes_on(side, x, y, yaw_u, i, min_corner_deg):
+    """True when the path at sample i is further along side's heading than its end, and the
+    yaw has turned less than min_corner_deg since: the side goes on (after a stop)."""
+    along = (x[i] - side.end_xy[0]) * math.cos(side.heading_rad) + \
+        (y[i] - side.end_xy[1]) * math.sin(side.heading_rad)
+    return along > 0.0 and abs(yaw_u[i] - yaw_u[side.i1]) < math.radians(min_corner_deg)
+
+
 def segment_path(t, x, y, yaw, v, w, turn_rate_radps=TURN_RATE_RADPS, moving_mps=MOVING_MPS,
                  min_side_m=MIN_SIDE_M, min_corner_deg=MIN_CORNER_DEG):
     """Cut a path into straight sides and the corners between them.
@@ -166,6 +177,9 @@ def segment_path(t, x, y, yaw, v, w, turn_rate_radps=TURN_RATE_RADPS, moving_mps
         dx, dy = x[i1] - x[i0], y[i1] - y[i0]
         if math.hypot(dx, dy) >= min_side_m:
             candidates.append(Side(i0, i1, math.atan2(dy, dx), (x[i0], y[i0]), (x[i1], y[i1])))
+        elif candidates and _goes_on(candidates[-1], x, y, yaw_u, i1, min_corner_deg):
+            prev = candidates[-1]
+            candidates[-1] = Side(prev.i0, i1, prev.heading_rad, prev.start_xy, (x[i1], y[i1]))
     min_corner = math.radians(min_corner_deg)
     sides = []
     for c in candidates:

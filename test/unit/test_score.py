@@ -128,6 +128,26 @@ def test_noisy_square_with_wobble_and_a_pause_mid_side():
         assert fig['closure_error_m'] < 0.03
 
 
+def test_a_side_that_stops_short_and_creeps_on_is_one_side():
+    # the last side slowed by something near it: it stops 0.14 m short of the end, then
+    # creeps on (too short a run to be a side of its own); it is 1 m, not 0.86 (square_clutter_158,
+    # seed 113)
+    creep_mps = 0.1
+    cmds = square_commands(sides=(1.0, 1.0, 1.0), final_turn=True)[:-1]
+    cmds += [(0.86 / SQUARE_SPEED_MPS, SQUARE_SPEED_MPS, 0.0), (PAUSE_S, 0.0, 0.0),
+             (0.14 / creep_mps, creep_mps, 0.0), (1.0, 0.0, 0.0)]
+    fig = scored(unicycle(cmds), task='square').figures()
+    assert fig['sides_m'] == pytest.approx([1.0] * 4, abs=0.002)
+    assert fig['corners_deg'] == pytest.approx([90.0] * 3, abs=0.01)
+    assert fig['closure_error_m'] == pytest.approx(0.0, abs=1e-6)
+    # a short run after a turn is still part of the corner, not of the side before it
+    cmds = square_commands(sides=(1.0,), final_turn=False)[:-1]
+    cmds += [(0.5 * math.pi / TURN_RADPS, 0.0, TURN_RADPS), (0.1 / creep_mps, creep_mps, 0.0),
+             (1.0, 0.0, 0.0)]
+    fig = scored(unicycle(cmds), task='square').figures()
+    assert fig['sides_m'] == pytest.approx([1.0], abs=0.002)
+
+
 def test_recorded_square_reads_like_the_recording():
     """The 2017 drive-square bag: three corners short of 90 and sides short of 1 m."""
     pytest.importorskip('rosbag')
