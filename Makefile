@@ -10,13 +10,17 @@ RVIZ ?= $(if $(DISPLAY),true,false)
 SPEED ?= 1
 PACKAGE_PARTS := package.xml CMakeLists.txt setup.py src scripts launch rviz worlds test tools
 
-.PHONY: demo test unit deps build bench eval clean
+.PHONY: demo test unit deps build bench eval eval-fresh clean
 # make eval: every behaviour on EVAL_N scenes of each family from seed EVAL_SEED, figures into
 # doc/results.md (the unit tests use seed 11; some failures found on seed 3 were fixed and
 # kept as regression scenes, so judge a change on a fresh seed too: make eval EVAL_SEED=19)
 EVAL_N ?= 200
 EVAL_SEED ?= 3
 EVAL_JOBS ?= 2
+# make eval-fresh: the same, default methods only, from FRESH_SEED, a seed no change was tuned
+# on, into sections eval-BEHAVIOUR-fresh beside the tuned ones (a change fixed on a failure
+# found there makes it a tuning seed: move FRESH_SEED on, and say so in its note)
+FRESH_SEED ?= 113
 RESULTS := $(CURDIR)/doc/results.md
 
 deps:
@@ -51,6 +55,14 @@ eval: build
 	  $(PY) scripts/evaluate $$b --n $(EVAL_N) --seed $(EVAL_SEED) --jobs $(EVAL_JOBS) \
 	    --out artifacts/eval/$$b --results $(RESULTS) $$m > artifacts/eval_$$b.md || exit 1; \
 	  echo "eval $$b: artifacts/eval/$$b/summary.md"; done
+
+eval-fresh: build
+	@mkdir -p artifacts
+	@$(SOURCE) && for b in square wall person obstacles fsm; do \
+	  $(PY) scripts/evaluate $$b --n $(EVAL_N) --seed $(FRESH_SEED) --jobs $(EVAL_JOBS) \
+	    --out artifacts/eval_fresh/$$b --results $(RESULTS) --section eval-$$b-fresh \
+	    > artifacts/eval_fresh_$$b.md || exit 1; \
+	  echo "eval-fresh $$b: artifacts/eval_fresh/$$b/summary.md"; done
 
 clean:
 	rm -rf $(WS) artifacts

@@ -150,7 +150,9 @@ def test_bad_arguments_are_refused_with_a_message(capsys, tmp_path):
                  ['square', '--scenes', str(tmp_path)],        # a folder with no scene in it
                  ['square', '--out', str(_a_file(tmp_path))],  # a file, not a folder
                  ['square', '--results', str(tmp_path)],       # a folder, not a file
-                 ['square', '--results', str(tmp_path / 'no' / 'results.md')]):
+                 ['square', '--results', str(tmp_path / 'no' / 'results.md')],
+                 ['square', '--section', 'eval-square-fresh'],  # a section of no document
+                 ['square', '--results', str(tmp_path / 'r.md'), '--section', 'a b']):
         with pytest.raises(SystemExit) as err:
             cli.parse_args(argv)
         assert err.value.code == 2
@@ -185,6 +187,20 @@ def test_a_scene_that_cannot_be_run_is_a_failure_listed_and_the_summary_is_writt
     assert by_name[good.name]['success']
     for name in ('broken', 'orphan'):
         assert not by_name[name]['success'] and 'crashed' in by_name[name]['why'][0]
+
+
+def test_a_fresh_seed_goes_into_its_own_section_beside_the_tuned_one(tmp_path):
+    scenes = tmp_path / 'scenes'
+    generate('square', 'open', 7, 1)[0].write(str(scenes))
+    doc = tmp_path / 'results.md'
+    run = ['square', '--scenes', str(scenes), '--jobs', '1', '--results', str(doc)]
+    assert cli.main(run + ['--out', str(tmp_path / 'tuned')]) == 0
+    assert cli.main(run + ['--out', str(tmp_path / 'fresh'), '--section', 'eval-square-fresh']) == 0
+    text = doc.read_text()
+    for section, heading, out in (('eval-square', '## square\n', 'tuned'),
+                                  ('eval-square-fresh', '## square (eval-square-fresh)\n', 'fresh')):
+        body = text.split('<!-- BEGIN %s -->' % section)[1].split('<!-- END %s -->' % section)[0]
+        assert heading in body and os.path.join(str(tmp_path), out, 'summary.md') in body
 
 
 def test_scene_files_are_replaced_whole_never_seen_half_written(tmp_path):
