@@ -651,6 +651,27 @@ def test_a_person_unseen_for_two_scans_is_not_swapped_for_a_passer_by_who_stoppe
                 math.hypot(est.x_m - person[0], est.y_m - person[1]) < 0.3, (k, est)
 
 
+@pytest.mark.parametrize('seed', range(1, 6))
+def test_a_persons_own_leg_a_long_stride_off_is_never_another_walker(seed):
+    # the person walks across the robot's view in long strides, each leg seen well (one leg
+    # alone is also a cluster as wide as two legs close together can be): the leg the track
+    # is not on lies 0.65 m off it, and must not be taken for a passer-by, who would then
+    # keep the track off it (other_walkers.APART_WHOLE_M is for a track on both legs)
+    stride_m, speed_mps = 0.65, 0.25
+    rng = np.random.default_rng(seed)
+    tracker = P.PersonTracker()
+    for k in range(40):
+        t = k * SCAN_DT
+        cx, cy = 1.3, -0.8 + speed_mps * t
+        # the legs apart along the way, swapping front and back every 0.8 s (one step)
+        front = 1.0 if int(t / 0.8) % 2 else -1.0
+        legs = [(cx, cy + front * stride_m / 2, LEG_R), (cx, cy - front * stride_m / 2, LEG_R)]
+        est = tracker.update(scan_xy(render(ORIGIN, legs, room(), rng)), t, ORIGIN)
+        assert len(tracker.others) == 0, (k, [w.xy for w in tracker.others.walkers])
+        if k >= 10:
+            assert est is not None and math.hypot(est.x_m - cx, est.y_m - cy) < 0.45, (k, est)
+
+
 def test_a_passer_by_walking_in_from_afar_does_not_at_once_take_a_still_persons_place():
     # the person stands 0.8 m ahead from the start, tracked like furniture; a passer-by
     # walked in from 2.4 m off, came within GIVE_WAY_MARGIN_M of them and took their place

@@ -10,7 +10,7 @@ to them than to the track's prediction (person_tracker: PersonTracker._step):
   - a walker starts on each *moving* candidate (perception.background) no walker took,
     further than APART_M from the track: more than a stride (the person's own other leg is
     nearer), or than APART_WHOLE_M from a track that took both of the person's legs in this
-    scan (a pair or a wide cluster: the other leg is no candidate of its own far from it). A
+    scan (a pair, or a cluster wider than one leg: no leg of theirs lies far from it). A
     passer-by seen well is so followed as three walkers, its pair and each leg: together
     they cover the passer-by's width;
   - the nearest candidate within its reach continues it: NEAR_M, plus a WALK_MPS walk for
@@ -25,7 +25,8 @@ to them than to the track's prediction (person_tracker: PersonTracker._step):
     walkers = OtherWalkers()
     walkers.claims(z, time_s, than_m)     # before the track takes candidate z (odom),
                                           # than_m its distance to the track's prediction
-    walkers.update(time_s, candidates_odom, track_xy, matched)   # after the track's step
+    walkers.update(time_s, candidates_odom, track_xy, matched, whole)   # after the track's
+                                          # step; whole: it took both of the person's legs
 
 Known limits: the walkers are forgotten when the track is lost or replaced (they were placed
 about a track that may have been on the wrong thing), and MEMORY_S after they were last seen
@@ -89,7 +90,8 @@ class OtherWalkers(object):
     def update(self, time_s, candidates, track_xy, matched=None, whole=False):
         """After the track's step: candidates [(xy odom, moving)], track_xy its position (None:
         no track, and nothing is kept), matched the index of the candidate it took (or None),
-        whole: that candidate held both of the person's legs (a pair or a wide cluster)."""
+        whole: that candidate held both of the person's legs (a pair, or a cluster wider
+        than one leg)."""
         if track_xy is None:
             self.reset()
             return

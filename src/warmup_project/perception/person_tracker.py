@@ -96,9 +96,9 @@ import numpy as np
 from warmup_project.geometry import rotate, to_local, to_parent, to_parent_array, wrap_angle
 from warmup_project.perception.background import StaticBackground
 from warmup_project.perception.other_walkers import OtherWalkers
-from warmup_project.perception.legs import (COAST, CLUSTER_GAP_M, LEG, MAX_PERSON_SPEED_MPS,
-                                            MIN_RANGE_M, PAIR, PAIR_MAX_M, WIDE, PersonEstimate,
-                                            detect)
+from warmup_project.perception.legs import (COAST, CLUSTER_GAP_M, LEG, LEG_MAX_WIDTH_M,
+                                            MAX_PERSON_SPEED_MPS, MIN_RANGE_M, PAIR, PAIR_MAX_M,
+                                            WIDE, PersonEstimate, detect)
 from warmup_project.perception.wall_runs import SENSOR_XY
 
 GATE_M = 0.35                       # a candidate this close to the prediction continues the track
@@ -323,13 +323,23 @@ class PersonTracker(object):
         t = self.track
         self.others.update(time_s, [(z, moving) for _, z, _, moving in odom],
                            None if t is None else t.p, None if t is None else t.matched,
-                           t is not None and t.kind in (PAIR, WIDE))
+                           self._on_both_legs(odom))
         if self.track is None:
             self.estimate = None
             return None
         t.centre_offset = self._centre_offset(odom, used)
         self.estimate = self._local(t.p + t.centre_offset, pose, time_s)
         return self.estimate
+
+    def _on_both_legs(self, cands):
+        """True when the track took both of the person's legs in this scan: a pair, or a wide
+        cluster wider than one leg can be (one up to LEG_MAX_WIDTH_M across is also a lone
+        leg, and on one leg, the other may be a long stride off)."""
+        t = self.track
+        if t is None or t.matched is None:
+            return False
+        c = cands[t.matched][0]
+        return c.kind == PAIR or (c.kind == WIDE and c.width_m > LEG_MAX_WIDTH_M)
 
     def _centre_offset(self, cands, used):
         """The person's centre from the track (odom): none, or, matched to a lone leg with
