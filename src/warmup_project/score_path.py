@@ -13,12 +13,13 @@ and the speed is >= moving_mps, else *still*. A run of straight samples whose
 chord is at least min_side_m long is a candidate side, heading the way its chord
 points. Consecutive candidates whose headings differ by less than min_corner_deg
 are one side (a pause, a wobble of the heading hold, a stale-data stop do not
-make corners). A shorter run goes on the side before it when the yaw has turned
-less than min_corner_deg since that side and the run moves on its way (a side
-that stops short of its end and creeps on, slowed by something near it); other
-short runs are part of a corner. Between two sides lies a corner: its angle is the difference of
-the sides' headings, taken with the number of whole turns that the yaw actually
-turned through (so a 270 degree turn the wrong way is not called 90). A corner
+make corners). A shorter run goes on the side before it when the yaw has kept
+within min_corner_deg of the side's since it ended and the run moves on its way
+(a side that stops short of its end and creeps on, slowed by something near it);
+other short runs are part of a corner. Between two sides lies a corner: its
+angle is the difference of the sides' headings, taken with the number of whole
+turns that the yaw actually turned through (so a 270 degree turn the wrong way
+is not called 90). A corner
 point is where the two sides' lines cross (`line_intersection`; the scorer takes
 the mean position of the turn when the lines are near parallel).
 """
@@ -37,7 +38,8 @@ RATE_WINDOW_S = 0.4        # rates from poses alone: centred difference over thi
 NEAR_ZERO = 1e-9           # below this a length, a time span or a weight is zero
 
 Side = namedtuple('Side', 'i0 i1 heading_rad start_xy end_xy')
-Side.__doc__ = """A straight side: sample indices [i0, i1], chord heading, chord end points."""
+Side.__doc__ = """A straight side: sample indices [i0, i1], chord heading, chord end points
+(a side that went on after a stop ends on its chord's line, as far as the path went along it)."""
 
 
 # --- rates from poses ----------------------------------------------------------------
@@ -151,12 +153,20 @@ def turn_between(yaw_u, heading_a, i_a, heading_b, i_b):
     return wrapped + 2.0 * math.pi * whole
 
 
-def _goes_on(side, x, y, yaw_u, i, min_corner_deg):
-    """True when the path at sample i is further along side's heading than its end, and the
-    yaw has turned less than min_corner_deg since: the side goes on (after a stop)."""
-    along = (x[i] - side.end_xy[0]) * math.cos(side.heading_rad) + \
-        (y[i] - side.end_xy[1]) * math.sin(side.heading_rad)
-    return along > 0.0 and abs(yaw_u[i] - yaw_u[side.i1]) < math.radians(min_corner_deg)
+def _along(side, x, y):
+    """How far (x, y) lies along side's heading from its start."""
+    return (x - side.start_xy[0]) * math.cos(side.heading_rad) + \
+        (y - side.start_xy[1]) * math.sin(side.heading_rad)
+
+
+def _goes_on(side, ref, x, y, yaw_u, i, min_corner_deg):
+    """True when the path at sample i lies further along side's heading than its end, and
+    the yaw has stayed within min_corner_deg of where it was at sample ref (where the side's
+    own run ended) all the way: the side goes on after a stop. Judged from ref, not from the
+    last run it took in, so short runs cannot add up to a corner."""
+    turned = np.abs(yaw_u[ref:i + 1] - yaw_u[ref])
+    return _along(side, x[i], y[i]) > _along(side, *side.end_xy) and \
+        float(turned.max()) < math.radians(min_corner_deg)
 
 
 def segment_path(t, x, y, yaw, v, w, turn_rate_radps=TURN_RATE_RADPS, moving_mps=MOVING_MPS,
@@ -169,7 +179,7 @@ def segment_path(t, x, y, yaw, v, w, turn_rate_radps=TURN_RATE_RADPS, moving_mps
     x, y = np.asarray(x, float), np.asarray(y, float)
     yaw_u = np.unwrap(np.asarray(yaw, float))
     labels = label_samples(v, w, turn_rate_radps, moving_mps)
-    candidates = []
+    candidates, refs = [], []   # refs: the sample each candidate's own run ended at
     for i0, i1 in true_runs(labels == 'straight'):
         # a twist sample says how the robot moves at that instant: the pose one sample
         # before a run is where the motion began, the one after is where it ended
@@ -177,9 +187,14 @@ def segment_path(t, x, y, yaw, v, w, turn_rate_radps=TURN_RATE_RADPS, moving_mps
         dx, dy = x[i1] - x[i0], y[i1] - y[i0]
         if math.hypot(dx, dy) >= min_side_m:
             candidates.append(Side(i0, i1, math.atan2(dy, dx), (x[i0], y[i0]), (x[i1], y[i1])))
-        elif candidates and _goes_on(candidates[-1], x, y, yaw_u, i1, min_corner_deg):
+            refs.append(i1)
+        elif candidates and _goes_on(candidates[-1], refs[-1], x, y, yaw_u, i1, min_corner_deg):
+            # the side, on its own line, as far as the run went along it
             prev = candidates[-1]
-            candidates[-1] = Side(prev.i0, i1, prev.heading_rad, prev.start_xy, (x[i1], y[i1]))
+            d = _along(prev, x[i1], y[i1])
+            end = (prev.start_xy[0] + d * math.cos(prev.heading_rad),
+                   prev.start_xy[1] + d * math.sin(prev.heading_rad))
+            candidates[-1] = Side(prev.i0, i1, prev.heading_rad, prev.start_xy, end)
     min_corner = math.radians(min_corner_deg)
     sides = []
     for c in candidates:

@@ -140,12 +140,22 @@ def test_a_side_that_stops_short_and_creeps_on_is_one_side():
     assert fig['sides_m'] == pytest.approx([1.0] * 4, abs=0.002)
     assert fig['corners_deg'] == pytest.approx([90.0] * 3, abs=0.01)
     assert fig['closure_error_m'] == pytest.approx(0.0, abs=1e-6)
-    # a short run after a turn is still part of the corner, not of the side before it
+    # a short run after a turn of 45 degrees is part of the corner, not of the side before
+    # it (though it moves on that side's way), and so is one backing up
+    for turn, creep in ((math.radians(45.0), creep_mps), (0.0, -creep_mps)):
+        cmds = square_commands(sides=(1.0,), final_turn=False)[:-1]
+        cmds += [(turn / TURN_RADPS, 0.0, TURN_RADPS), (0.1 / creep_mps, creep, 0.0),
+                 (1.0, 0.0, 0.0)]
+        fig = scored(unicycle(cmds), task='square').figures()
+        assert fig['sides_m'] == pytest.approx([1.0], abs=0.002), (turn, creep)
+    # nor do short runs after small turns add up to a side that turned a corner
     cmds = square_commands(sides=(1.0,), final_turn=False)[:-1]
-    cmds += [(0.5 * math.pi / TURN_RADPS, 0.0, TURN_RADPS), (0.1 / creep_mps, creep_mps, 0.0),
-             (1.0, 0.0, 0.0)]
-    fig = scored(unicycle(cmds), task='square').figures()
-    assert fig['sides_m'] == pytest.approx([1.0], abs=0.002)
+    for _ in range(4):
+        cmds += [(math.radians(20.0) / TURN_RADPS, 0.0, TURN_RADPS),
+                 (0.05 / creep_mps, creep_mps, 0.0), (PAUSE_S, 0.0, 0.0)]
+    fig = scored(unicycle(cmds + [(1.0, 0.0, 0.0)]), task='square').figures()
+    assert fig['sides_m'] == pytest.approx([1.0 + 0.05 * math.cos(math.radians(20.0))],
+                                           abs=0.002)
 
 
 def test_recorded_square_reads_like_the_recording():
