@@ -17,9 +17,10 @@ PACKAGE_PARTS := package.xml CMakeLists.txt setup.py src scripts launch rviz wor
 EVAL_N ?= 200
 EVAL_SEED ?= 3
 EVAL_JOBS ?= 2
-# make eval-fresh: the same, default methods only, from FRESH_SEED, a seed no change was tuned
-# on, into sections eval-BEHAVIOUR-fresh beside the tuned ones (a change fixed on a failure
-# found there makes it a tuning seed: move FRESH_SEED on, and say so in its note)
+# make eval-fresh: the same, default methods only, from FRESH_SEED, a seed no behaviour was
+# tuned on, into sections eval-BEHAVIOUR-fresh, each after its tuned one (a behaviour fixed on
+# a failure found there makes it a tuning seed: move FRESH_SEED on, and say so in the note;
+# on 113 one failure was the scorer's, fixed as the regression scene square_clutter_158_seed113)
 FRESH_SEED ?= 113
 RESULTS := $(CURDIR)/doc/results.md
 

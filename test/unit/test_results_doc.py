@@ -16,6 +16,14 @@ def test_a_section_is_replaced_and_the_others_kept(tmp_path):
     assert text.count('<!-- BEGIN eval-square -->') == 1
 
 
+def test_a_new_section_goes_after_the_one_named_or_else_at_the_end():
+    text = '# r\n\n<!-- BEGIN a -->\na\n<!-- END a -->\n\n<!-- BEGIN b -->\nb\n<!-- END b -->\n'
+    text = replace_section(text, 'a-fresh', 'fresh', after='a')
+    assert text.index('END a -->') < text.index('BEGIN a-fresh') < text.index('BEGIN b -->')
+    text = replace_section(text, 'c', 'c', after='missing')
+    assert text.rstrip().endswith('<!-- END c -->')
+
+
 def test_a_lost_end_marker_is_refused_not_let_swallow_the_sections_after_it():
     text = ('<!-- BEGIN a -->\nold a\n\n<!-- BEGIN b -->\nb\n<!-- END b -->\n')
     with pytest.raises(ResultsDocError):

@@ -152,7 +152,9 @@ def test_bad_arguments_are_refused_with_a_message(capsys, tmp_path):
                  ['square', '--results', str(tmp_path)],       # a folder, not a file
                  ['square', '--results', str(tmp_path / 'no' / 'results.md')],
                  ['square', '--section', 'eval-square-fresh'],  # a section of no document
-                 ['square', '--results', str(tmp_path / 'r.md'), '--section', 'a b']):
+                 ['square', '--results', str(tmp_path / 'r.md'), '--section', 'eval-square-a b'],
+                 ['square', '--results', str(tmp_path / 'r.md'), '--section', 'eval-wall-fresh'],
+                 ['square', '--results', str(tmp_path / 'r.md'), '--section', 'bench-sim']):
         with pytest.raises(SystemExit) as err:
             cli.parse_args(argv)
         assert err.value.code == 2
@@ -193,10 +195,14 @@ def test_a_fresh_seed_goes_into_its_own_section_beside_the_tuned_one(tmp_path):
     scenes = tmp_path / 'scenes'
     generate('square', 'open', 7, 1)[0].write(str(scenes))
     doc = tmp_path / 'results.md'
+    doc.write_text('# results\n\n<!-- BEGIN bench-sim -->\nsim\n<!-- END bench-sim -->\n')
     run = ['square', '--scenes', str(scenes), '--jobs', '1', '--results', str(doc)]
     assert cli.main(run + ['--out', str(tmp_path / 'tuned')]) == 0
     assert cli.main(run + ['--out', str(tmp_path / 'fresh'), '--section', 'eval-square-fresh']) == 0
     text = doc.read_text()
+    # right after the tuned section
+    between = text.split('<!-- END eval-square -->')[1].split('<!-- BEGIN eval-square-fresh -->')[0]
+    assert between.strip() == ''
     for section, heading, out in (('eval-square', '## square\n', 'tuned'),
                                   ('eval-square-fresh', '## square (eval-square-fresh)\n', 'fresh')):
         body = text.split('<!-- BEGIN %s -->' % section)[1].split('<!-- END %s -->' % section)[0]

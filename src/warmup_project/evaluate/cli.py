@@ -12,9 +12,9 @@ row each (obstacles: --method field --method field2017). --scenes DIR
 runs the scenes found there (NAME.yaml with NAME.task.yaml) instead of drawing new ones.
 Writes DIR/summary.md, DIR/summary.json and DIR/failures/*.png; prints progress to stderr
 and the summary to stdout; --results FILE also puts the table into FILE (doc/results.md,
-section eval-BEHAVIOUR, or --section NAME: a seed nothing was tuned on beside the one the
-failures were fixed on, e.g. --seed 113 --section eval-person-fresh). Exit status 0 when it
-ran (whatever the success rate), 2 on bad arguments.
+section eval-BEHAVIOUR, or --section eval-BEHAVIOUR-NAME, placed after it: a seed nothing
+was tuned on beside the one the failures were fixed on, e.g. --seed 113 --section
+eval-person-fresh). Exit status 0 when it ran (whatever the success rate), 2 on bad arguments.
 """
 import argparse
 import glob
@@ -80,8 +80,9 @@ def parse_args(argv):
                         help="also write the summary table into this results document's "
                              "section 'eval-BEHAVIOUR' (doc/results.md)")
     parser.add_argument('--section', default=None,
-                        help="with --results: the section to write instead (letters, digits, "
-                             "'-' and '_'), e.g. eval-person-fresh for a fresh seed")
+                        help="with --results: the section to write instead, eval-BEHAVIOUR-NAME "
+                             "(NAME of letters, digits, '-' and '_'; e.g. eval-person-fresh for "
+                             "a fresh seed), placed after eval-BEHAVIOUR")
     args = parser.parse_args(argv)
     families = FAMILIES[args.behaviour]
     if args.family != 'all' and args.family not in families:
@@ -108,10 +109,12 @@ def parse_args(argv):
     if args.results is not None and (os.path.isdir(args.results) or not os.path.isdir(
             os.path.dirname(os.path.abspath(args.results)))):
         parser.error('--results %s: want a file in an existing folder' % args.results)
-    if args.section is not None and (args.results is None or
-                                     not re.match(r'^[A-Za-z0-9_-]+$', args.section)):
-        parser.error('--section %r: want --results too, and a name of letters, digits, '
-                     "'-' and '_'" % args.section)
+    own = 'eval-' + args.behaviour
+    if args.section is not None and (args.results is None or not re.fullmatch(
+            re.escape(own) + r'(-[A-Za-z0-9_-]+)?', args.section)):
+        # another behaviour's section, or a benchmark's, is not this run's to overwrite
+        parser.error("--section %r: want --results too, and %s or %s-NAME (NAME of letters, "
+                     "digits, '-' and '_')" % (args.section, own, own))
     return args
 
 
@@ -169,12 +172,13 @@ def main(argv=None):
         table = text.split('\n## Failures')[0].split('\n', 1)[1]
         failures = sum(1 for r in results if not r['success'])
         try:
-            section = args.section or 'eval-' + args.behaviour
-            heading = args.behaviour if args.section is None else '%s (%s)' % (
-                args.behaviour, args.section)
+            own = 'eval-' + args.behaviour
+            section = args.section or own
+            heading = args.behaviour if section == own else '%s (%s)' % (args.behaviour, section)
             write_section(args.results, section,
                           '## %s\n%s\n%d failures; each is listed with its scene file in `%s`.\n'
-                          % (heading, table, failures, os.path.join(args.out, 'summary.md')))
+                          % (heading, table, failures, os.path.join(args.out, 'summary.md')),
+                          after=own)
         except (ResultsDocError, OSError) as err:   # the summary is written: say so, not crash
             sys.stderr.write('evaluate: %s not updated: %s (the summary is in %s)\n'
                              % (args.results, err, args.out))
