@@ -15,13 +15,14 @@ points. Consecutive candidates whose headings differ by less than min_corner_deg
 are one side (a pause, a wobble of the heading hold, a stale-data stop do not
 make corners). A shorter run goes on the side before it when the yaw has kept
 within min_corner_deg of the side's since it ended and the run moves on its way
-(a side that stops short of its end and creeps on, slowed by something near it);
-other short runs are part of a corner. Between two sides lies a corner: its
-angle is the difference of the sides' headings, taken with the number of whole
-turns that the yaw actually turned through (so a 270 degree turn the wrong way
-is not called 90). A corner
-point is where the two sides' lines cross (`line_intersection`; the scorer takes
-the mean position of the turn when the lines are near parallel).
+(a side that stops short of its end and creeps on, slowed by something near it),
+or else begins the side after it when it leads into it the same way (a side that
+sets off, stops and goes on); other short runs are part of a corner. Between two
+sides lies a corner: its angle is the difference of the sides' headings, taken
+with the number of whole turns that the yaw actually turned through (so a 270
+degree turn the wrong way is not called 90). A corner point is where the two
+sides' lines cross (`line_intersection`; the scorer takes the mean position of
+the turn when the lines are near parallel).
 """
 import math
 from collections import namedtuple
@@ -169,6 +170,14 @@ def _goes_on(side, ref, x, y, yaw_u, i, min_corner_deg):
         float(turned.max()) < math.radians(min_corner_deg)
 
 
+def _leads_in(run, start, x, y, yaw_u, min_corner_deg):
+    """True when a short run that began at sample start leads into run: it lies behind run's
+    start on its way, and the yaw stayed within min_corner_deg of run's from start on."""
+    turned = np.abs(yaw_u[start:run.i0 + 1] - yaw_u[run.i0])
+    return _along(run, x[start], y[start]) < 0.0 and \
+        float(turned.max()) < math.radians(min_corner_deg)
+
+
 def segment_path(t, x, y, yaw, v, w, turn_rate_radps=TURN_RATE_RADPS, moving_mps=MOVING_MPS,
                  min_side_m=MIN_SIDE_M, min_corner_deg=MIN_CORNER_DEG):
     """Cut a path into straight sides and the corners between them.
@@ -180,14 +189,23 @@ def segment_path(t, x, y, yaw, v, w, turn_rate_radps=TURN_RATE_RADPS, moving_mps
     yaw_u = np.unwrap(np.asarray(yaw, float))
     labels = label_samples(v, w, turn_rate_radps, moving_mps)
     candidates, refs = [], []   # refs: the sample each candidate's own run ended at
+    pending = None              # the last short run no side took (it may begin the next)
     for i0, i1 in true_runs(labels == 'straight'):
         # a twist sample says how the robot moves at that instant: the pose one sample
         # before a run is where the motion began, the one after is where it ended
         i0, i1 = max(i0 - 1, 0), min(i1 + 1, len(x) - 1)
         dx, dy = x[i1] - x[i0], y[i1] - y[i0]
         if math.hypot(dx, dy) >= min_side_m:
-            candidates.append(Side(i0, i1, math.atan2(dy, dx), (x[i0], y[i0]), (x[i1], y[i1])))
+            run = Side(i0, i1, math.atan2(dy, dx), (x[i0], y[i0]), (x[i1], y[i1]))
+            if pending is not None and _leads_in(run, pending, x, y, yaw_u, min_corner_deg):
+                # the side began with the short run, before a stop (the robot set off,
+                # slowed by something near it, stopped and went on)
+                p0 = pending
+                run = Side(p0, i1, math.atan2(y[i1] - y[p0], x[i1] - x[p0]), (x[p0], y[p0]),
+                           (x[i1], y[i1]))
+            candidates.append(run)
             refs.append(i1)
+            pending = None
         elif candidates and _goes_on(candidates[-1], refs[-1], x, y, yaw_u, i1, min_corner_deg):
             # the side, on its own line, as far as the run went along it
             prev = candidates[-1]
@@ -195,6 +213,8 @@ def segment_path(t, x, y, yaw, v, w, turn_rate_radps=TURN_RATE_RADPS, moving_mps
             end = (prev.start_xy[0] + d * math.cos(prev.heading_rad),
                    prev.start_xy[1] + d * math.sin(prev.heading_rad))
             candidates[-1] = Side(prev.i0, i1, prev.heading_rad, prev.start_xy, end)
+        else:
+            pending = i0
     min_corner = math.radians(min_corner_deg)
     sides = []
     for c in candidates:

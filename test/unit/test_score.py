@@ -158,6 +158,24 @@ def test_a_side_that_stops_short_and_creeps_on_is_one_side():
                                            abs=0.002)
 
 
+def test_a_side_that_sets_off_stops_and_goes_on_is_one_side():
+    # the first side: 0.12 m, a stop, then the rest (square_clutter_017, seed 3: 0.88 m)
+    creep_mps = 0.1
+    cmds = [(1.0, 0.0, 0.0), (0.12 / creep_mps, creep_mps, 0.0), (PAUSE_S, 0.0, 0.0)]
+    cmds += square_commands()[1:]
+    cmds[3] = (0.88 / SQUARE_SPEED_MPS, SQUARE_SPEED_MPS, 0.0)
+    fig = scored(unicycle(cmds), task='square').figures()
+    assert fig['sides_m'] == pytest.approx([1.0] * 4, abs=0.002)
+    assert fig['corners_deg'] == pytest.approx([90.0] * 4, abs=0.01)
+    # a short run that backs up, or that comes before a turn, does not begin the side
+    for lead in ([(0.1 / creep_mps, -creep_mps, 0.0), (PAUSE_S, 0.0, 0.0)],
+                 [(0.1 / creep_mps, creep_mps, 0.0),
+                  (math.radians(45.0) / TURN_RADPS, 0.0, -TURN_RADPS)]):
+        cmds = [(1.0, 0.0, 0.0)] + lead + square_commands()[1:]
+        fig = scored(unicycle(cmds), task='square').figures()
+        assert fig['sides_m'][0] == pytest.approx(1.0, abs=0.002), lead
+
+
 def test_recorded_square_reads_like_the_recording():
     """The 2017 drive-square bag: three corners short of 90 and sides short of 1 m."""
     pytest.importorskip('rosbag')
