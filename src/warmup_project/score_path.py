@@ -160,22 +160,27 @@ def _along(side, x, y):
         (y - side.start_xy[1]) * math.sin(side.heading_rad)
 
 
+def _yaw_kept(yaw_u, i_from, i_to, ref, min_corner_deg):
+    """True when the yaw over samples i_from..i_to stays within min_corner_deg of its value
+    at sample ref."""
+    turned = np.abs(yaw_u[i_from:i_to + 1] - yaw_u[ref])
+    return float(turned.max()) < math.radians(min_corner_deg)
+
+
 def _goes_on(side, ref, x, y, yaw_u, i, min_corner_deg):
     """True when the path at sample i lies further along side's heading than its end, and
     the yaw has stayed within min_corner_deg of where it was at sample ref (where the side's
     own run ended) all the way: the side goes on after a stop. Judged from ref, not from the
     last run it took in, so short runs cannot add up to a corner."""
-    turned = np.abs(yaw_u[ref:i + 1] - yaw_u[ref])
     return _along(side, x[i], y[i]) > _along(side, *side.end_xy) and \
-        float(turned.max()) < math.radians(min_corner_deg)
+        _yaw_kept(yaw_u, ref, i, ref, min_corner_deg)
 
 
 def _leads_in(run, start, x, y, yaw_u, min_corner_deg):
     """True when a short run that began at sample start leads into run: it lies behind run's
     start on its way, and the yaw stayed within min_corner_deg of run's from start on."""
-    turned = np.abs(yaw_u[start:run.i0 + 1] - yaw_u[run.i0])
     return _along(run, x[start], y[start]) < 0.0 and \
-        float(turned.max()) < math.radians(min_corner_deg)
+        _yaw_kept(yaw_u, start, run.i0, run.i0, min_corner_deg)
 
 
 def segment_path(t, x, y, yaw, v, w, turn_rate_radps=TURN_RATE_RADPS, moving_mps=MOVING_MPS,
@@ -213,6 +218,7 @@ def segment_path(t, x, y, yaw, v, w, turn_rate_radps=TURN_RATE_RADPS, moving_mps
             end = (prev.start_xy[0] + d * math.cos(prev.heading_rad),
                    prev.start_xy[1] + d * math.sin(prev.heading_rad))
             candidates[-1] = Side(prev.i0, i1, prev.heading_rad, prev.start_xy, end)
+            pending = None      # a short run before this one lies before the side's end
         else:
             pending = i0
     min_corner = math.radians(min_corner_deg)
