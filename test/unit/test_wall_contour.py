@@ -166,3 +166,40 @@ def test_in_a_channel_the_surface_followed_wins_over_one_as_near_across():
     # with nothing on the side followed as near, the surface across is the nearest
     foot, _ = surface_foot(wall, np.zeros(2), side_sign=RIGHT, tie_m=0.03)
     assert math.hypot(*foot) == pytest.approx(0.376, abs=0.01)
+
+
+def _post(centre, radius_m, n=25):
+    a = np.linspace(0.0, 2.0 * math.pi, n, endpoint=False)
+    return np.asarray(centre) + radius_m * np.column_stack((np.cos(a), np.sin(a)))
+
+
+def test_a_wall_across_reaching_round_ahead_is_not_the_surface_followed():
+    # following a post on the right out of a pocket, the wall it came along lies across on
+    # the left (its foot 79 degrees round), as near as the post; its stretch ahead, 59
+    # degrees round, is no surface on the side followed (taking it turned the robot round
+    # and back into the pocket for good: wall_rooms_010, seed 113)
+    b_wall = math.radians(79.0)
+    t = np.linspace(-0.35, 0.6, 48)
+    wall = np.column_stack((0.417 * math.cos(b_wall) + t * math.sin(b_wall),
+                            0.417 * math.sin(b_wall) - t * math.cos(b_wall)))
+    b_post = math.radians(-115.0)
+    centre = (0.450 + 0.117) * np.array([math.cos(b_post), math.sin(b_post)])
+    pts = np.vstack((wall, _post(centre, 0.117)))
+    foot, _ = surface_foot(pts, np.zeros(2), side_sign=RIGHT, tie_m=0.03)
+    assert math.hypot(*(foot - centre)) == pytest.approx(0.117, abs=0.01)
+
+
+def test_round_a_post_in_a_channel_the_carrot_stays_on_the_post():
+    # round a post on the right (r 0.117 m, at 0.364 m), a wall on the left 0.12 m beyond
+    # the post's level set: a step of the lookahead along the tangent comes nearer the
+    # wall, and the carrot on the wall's level set took the robot the wrong way round
+    # the wall; in short steps, and on the side followed, it stays on the post's
+    distance_m, radius_m, channel_m = 0.364, 0.117, 0.124
+    out_m = 0.06                                   # the robot a little off the level set
+    centre = np.array([0.0, -(radius_m + distance_m + out_m)])
+    wall_y = radius_m + 2 * distance_m + channel_m + centre[1]
+    pts = np.vstack((wall_points(wall_y, -1.0, 1.0), _post(centre, radius_m, 60)))
+    got = follower(RIGHT, distance_m).compute(pts)
+    assert math.hypot(*(np.asarray(got.carrot_xy) - centre)) - radius_m == pytest.approx(
+        distance_m, abs=0.02)
+    assert got.w < 0.0                             # round the post, not off to the wall

@@ -21,7 +21,11 @@ One step (ContourFollower.compute), pure pursuit of a point on that level set:
   P           lookahead_m along the tangent (at most LOOKAHEAD_SHARE of the distance to f0,
               so P lies in free space)
   carrot C    P moved along the line from its own foot fP to distance_m from the surface
-              (by at most max_dist_error_m: a far wall is approached at a bounded angle)
+              (by at most max_dist_error_m: a far wall is approached at a bounded angle);
+              fP is chosen as f0 is, by the side rule, going the tangent's way. Where f0
+              is no foot on a line (round a post or a wall's end), the tangent leaves the
+              level set: there the carrot goes in MARCH_STEPS steps, each moved onto the
+              level set and the next along its tangent there
   kappa = 2 y_C / |C|^2 (the arc through C), w = linear_mps kappa,
   v = linear_mps clamp(min(1 - |bearing of C| / slow_angle_rad,
                            max(|C| / lookahead, CORNER_SPEED_FRACTION)), min_speed_fraction, 1)
@@ -62,8 +66,10 @@ CORNER_SPEED_FRACTION = 0.5      # nearing an inside corner, no slower than this
                                  # linear_mps (slower would creep the last centimetres)
 PROJECTIONS = 4                  # projections of the carrot onto the level set, at most
 PROJECTED_M = 0.005              # ...stopping once it moves less than this
+MARCH_STEPS = 3                  # round a post or a wall's end the carrot goes in this many steps
 LOOKAHEAD_SHARE = 0.9            # P at most this share of the way to the nearest surface
 FOOT_ON_STRETCH_M = 0.02         # the perpendicular foot may lie this far past the fitted stretch
+WALL_INLIER_M = 0.04             # a return this near a fitted wall's line lies on that wall
 
 Contour = collections.namedtuple('Contour', 'v w foot_xy distance_m angle_rad carrot_xy on_line')
 
@@ -75,29 +81,38 @@ def _nearest(pts, p):
 
 
 def surface_foot(pts, p, fit_radius_m=DEFAULT_FIT_RADIUS_M, fit_rms_m=DEFAULT_FIT_RMS_M,
-                 min_fit_points=DEFAULT_MIN_FIT_POINTS, side_sign=None, tie_m=0.0):
+                 min_fit_points=DEFAULT_MIN_FIT_POINTS, side_sign=None, tie_m=0.0,
+                 heading_rad=0.0):
     """The nearest point of the surface (returns pts, (N, 2)) to point p: (foot (2,), on_line).
 
     The nearest return, or, where the returns within fit_radius_m of it lie on a line and
-    p's perpendicular foot on it falls within them, that foot. Given side_sign, of the
-    returns within tie_m of the nearest distance, the one farthest round ahead of the
-    robot following the surface on that side (p is the robot, at the origin): at an inside
-    corner the wall ahead wins as soon as it is as near as the wall beside, and the foot
-    does not flip back while the robot turns. A return more than TIE_FAR_SIDE_RAD round
-    the other side (its bearing from the robot's heading) is not 'ahead', and is the
-    nearest only when nothing on the side followed lies within CHANNEL_M of it."""
+    p's perpendicular foot on it falls within them, that foot.
+
+    Given side_sign, p goes heading_rad with the surface on that side, and the surface on
+    the other side is the nearest only when it is more than CHANNEL_M nearer than the
+    nearest return on the side followed (in a channel or a pocket, taking the surface
+    across turns the robot to and fro, or round and round, for good). The other side is
+    what lies more than TIE_FAR_SIDE_RAD round it from heading_rad, and the line of the
+    nearest wall there, which also reaches round ahead (with tie_m 0, a nearest return
+    not that far round is taken at once, unlooked at). Given tie_m too, of the returns
+    within tie_m of the nearest distance, the one farthest round ahead: at an inside corner
+    the wall ahead wins as soon as it is as near as the wall beside, and the foot does not
+    flip back while the robot turns."""
+    fit = (fit_radius_m, fit_rms_m, min_fit_points)
     q, r = _nearest(pts, p)
-    if side_sign is not None and tie_m > 0.0:
+    if side_sign is not None and (tie_m > 0.0 or _far_round(q, p, side_sign, heading_rad)):
         rel = pts - np.asarray(p, dtype=float)
-        bearing = np.arctan2(rel[:, 1], rel[:, 0])
+        bearing = wrap_angle(np.arctan2(rel[:, 1], rel[:, 0]) - heading_rad)
         dist = np.hypot(rel[:, 0], rel[:, 1])
-        near_side = -side_sign * bearing <= TIE_FAR_SIDE_RAD
+        far_side = -side_sign * bearing > TIE_FAR_SIDE_RAD
+        near_side = ~far_side & ~_wall_across(pts, p, dist, far_side, side_sign, heading_rad,
+                                              fit)
         if np.any(near_side):
             i = int(np.argmin(np.where(near_side, dist, np.inf)))
             if dist[i] <= r + CHANNEL_M:
                 q, r = pts[i], float(dist[i])
         tied = (dist <= r + tie_m) & near_side
-        if np.any(tied):
+        if tie_m > 0.0 and np.any(tied):
             phi = wrap_angle(bearing[tied] - side_sign * math.pi / 2.0)
             ahead = pts[tied][int(np.argmin(side_sign * phi))]
             # only another surface: along one wall the tied returns lie within 25 degrees
@@ -107,17 +122,60 @@ def surface_foot(pts, p, fit_radius_m=DEFAULT_FIT_RADIUS_M, fit_rms_m=DEFAULT_FI
                               math.atan2(q[1] - p[1], q[0] - p[0]))
             if abs(turn) > TIE_MIN_TURN_RAD:
                 q = ahead
+    line = _line_near(pts, q, *fit)
+    if line is None:
+        return q, False
+    foot = _perpendicular_foot(line, p)
+    return (foot, True) if foot is not None else (q, False)
+
+
+def _far_round(q, p, side_sign, heading_rad):
+    """True where q lies more than TIE_FAR_SIDE_RAD round the far side, seen from p going
+    heading_rad with the surface on side side_sign."""
+    bearing = angle_diff(math.atan2(q[1] - p[1], q[0] - p[0]), heading_rad)
+    return -side_sign * bearing > TIE_FAR_SIDE_RAD
+
+
+def _wall_across(pts, p, dist, far_side, side_sign, heading_rad, fit):
+    """Mask of the returns on the line of the nearest wall on the far side, when p's foot on
+    it lies on that side too (in a pocket, taking that wall's stretch ahead for the surface
+    followed turned the robot round for good: wall_rooms_010, seed 113)."""
+    across = np.zeros(len(pts), dtype=bool)
+    if not np.any(far_side):
+        return across
+    line = _line_near(pts, pts[int(np.argmin(np.where(far_side, dist, np.inf)))], *fit)
+    if line is None:
+        return across
+    foot = _perpendicular_foot(line, p)
+    if foot is None:
+        return across
+    if not _far_round(foot, p, side_sign, heading_rad):
+        return across
+    centre, direction, _ = line
+    off = (pts - centre).dot(np.array([-direction[1], direction[0]]))
+    return np.abs(off) <= WALL_INLIER_M
+
+
+def _line_near(pts, q, fit_radius_m, fit_rms_m, min_fit_points):
+    """(centre, direction, along (the returns' positions on it)) of the line the returns
+    within fit_radius_m of q lie on, or None where they are too few or not on a line."""
     near = pts[(pts[:, 0] - q[0]) ** 2 + (pts[:, 1] - q[1]) ** 2 <= fit_radius_m ** 2]
     if len(near) < min_fit_points:
-        return q, False
+        return None
     centre, direction, rms = fit_line(near)
     if rms > fit_rms_m:
-        return q, False
-    along = (near - centre).dot(direction)
+        return None
+    return centre, direction, (near - centre).dot(direction)
+
+
+def _perpendicular_foot(line, p):
+    """p's perpendicular foot on line (from _line_near), or None where it falls off the
+    stretch of returns."""
+    centre, direction, along = line
     t = float(np.dot(np.asarray(p, dtype=float) - centre, direction))
     if t < along.min() - FOOT_ON_STRETCH_M or t > along.max() + FOOT_ON_STRETCH_M:
-        return q, False
-    return centre + t * direction, True
+        return None
+    return centre + t * direction
 
 
 class ContourFollower(object):
@@ -153,20 +211,21 @@ class ContourFollower(object):
         b0 = math.atan2(foot[1], foot[0])
         tangent = b0 - s * math.pi / 2.0
         reach = min(self.lookahead_m, LOOKAHEAD_SHARE * r0)
-        ahead = reach * np.array([math.cos(tangent), math.sin(tangent)])
-        carrot, target = ahead, None
-        for _ in range(PROJECTIONS):        # onto the level set (once on a straight wall;
-            foot_p, _ = surface_foot(pts, carrot, **self.fit)   # again in a corner, where
-            away = carrot - foot_p                              # moving off one wall can
-            dist_p = float(math.hypot(away[0], away[1]))        # bring it near the other)
-            if dist_p < 1e-6:
+        # round a post or a wall's end the tangent leaves the level set: one step of reach
+        # along it can come nearer another surface close by (a channel narrower than the
+        # step's departure, reach^2 / 2 r) and put the carrot on that surface's level set,
+        # the wrong way round it (wall_rooms_010, seed 113); in short steps it stays on
+        # the surface followed
+        steps = 1 if on_line else MARCH_STEPS
+        carrot, target = np.zeros(2), None
+        for _ in range(steps):
+            carrot = carrot + (reach / steps) * np.array([math.cos(tangent), math.sin(tangent)])
+            got = self._onto_level_set(pts, carrot, tangent, target)
+            if got is None:
                 return Contour(0.0, 0.0, tuple(foot), r0, 0.0, (0.0, 0.0), on_line)
-            if target is None:
-                target = clamp(self.distance_m, dist_p - self.max_dist_error_m,
-                               dist_p + self.max_dist_error_m)
-            carrot = foot_p + away * (target / dist_p)
-            if abs(dist_p - target) < PROJECTED_M:
-                break
+            carrot, target, foot_p = got
+            to_foot = math.atan2(foot_p[1] - carrot[1], foot_p[0] - carrot[0])
+            tangent = to_foot - s * math.pi / 2.0
         bearing = math.atan2(carrot[1], carrot[0])
         if abs(bearing) > SPIN_RAD:
             v, w = 0.0, math.copysign(self.max_turn_radps, bearing)
@@ -181,3 +240,24 @@ class ContourFollower(object):
         return Contour(v, w, (float(foot[0]), float(foot[1])), r0,
                        angle_diff(b0, s * math.pi / 2.0),
                        (float(carrot[0]), float(carrot[1])), on_line)
+
+    def _onto_level_set(self, pts, point, heading_rad, target=None):
+        """(point moved onto the level set, the distance it keeps, its foot), or None where
+        point lies on a return. heading_rad: the way the level set goes there, with the
+        surface on the side followed (surface_foot's side rule); target: the distance;
+        None: distance_m, but no more than max_dist_error_m nearer or farther than point
+        is (a far wall is approached at a bounded angle)."""
+        for _ in range(PROJECTIONS):        # once on a straight wall; again in a corner,
+            foot_p, _ = surface_foot(pts, point, side_sign=self.side_sign,  # where moving
+                                     heading_rad=heading_rad, **self.fit)   # off one wall
+            away = point - foot_p                               # can bring it near the other
+            dist_p = float(math.hypot(away[0], away[1]))
+            if dist_p < 1e-6:
+                return None
+            if target is None:
+                target = clamp(self.distance_m, dist_p - self.max_dist_error_m,
+                               dist_p + self.max_dist_error_m)
+            point = foot_p + away * (target / dist_p)
+            if abs(dist_p - target) < PROJECTED_M:
+                break
+        return point, target, foot_p
