@@ -125,6 +125,8 @@ def room(vertices, start, obstacles=()):
 L_ROOM = [(0.0, 0.0), (5.0, 0.0), (5.0, 2.0), (2.5, 2.0), (2.5, 4.0), (0.0, 4.0)]
 # a room with an acute (55 deg) inside corner
 ACUTE = [(0.0, 0.0), (5.0, 0.0), (1.0, 2.5), (0.0, 2.5)]
+# a triangle with a sharp (25 deg) inside corner at (6, 0)
+SHARP = [(0.0, 0.0), (6.0, 0.0), (0.0, 6.0 * math.tan(math.radians(25.0)))]
 
 
 @pytest.mark.parametrize('vertices, start, side, distance_m, obstacles', [
@@ -203,3 +205,13 @@ def test_round_a_post_in_a_channel_the_carrot_stays_on_the_post():
     assert math.hypot(*(np.asarray(got.carrot_xy) - centre)) - radius_m == pytest.approx(
         distance_m, abs=0.02)
     assert got.w < 0.0                             # round the post, not off to the wall
+
+
+@pytest.mark.parametrize('distance_m', [0.4, 0.5])
+def test_into_a_sharp_corner_the_robot_keeps_its_distance(distance_m):
+    # the second wall of a 25 degree corner has its foot 65 degrees round the far side: it
+    # is the wall ahead, not a wall across (taken for one, the robot came 4 cm nearer)
+    world = room(SHARP, (1.0, distance_m, 0.0))
+    path = closed_loop(world, RIGHT, distance_m, duration_s=40.0)
+    dist, _ = nearest_surface(path[:, 0], path[:, 1], world.segments, world.obstacles)
+    assert dist[50:].min() > distance_m - 0.05

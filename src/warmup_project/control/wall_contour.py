@@ -30,8 +30,8 @@ One step (ContourFollower.compute), pure pursuit of a point on that level set:
   v = linear_mps clamp(min(1 - |bearing of C| / slow_angle_rad,
                            max(|C| / lookahead, CORNER_SPEED_FRACTION)), min_speed_fraction, 1)
       (the carrot nearer than the lookahead: a corner of the level set, an inside corner,
-      ahead); a carrot more than SPIN_RAD off the heading: turn on the spot at
-      max_turn_radps first
+      ahead; or, a little, the level set bending round a post); a carrot more than SPIN_RAD
+      off the heading: turn on the spot at max_turn_radps first
 On a straight wall C lies lookahead_m ahead at distance_m. Before an inside corner fP is on
 the wall ahead: C comes back to the corner of the level set, the robot slows to it and
 turns on the spot there. Round an outside corner C lies on the circle of radius distance_m
@@ -57,6 +57,10 @@ SPIN_RAD = math.radians(30.0)    # a carrot farther round than this: turn on the
 TIE_M = 0.03                     # returns this near the nearest distance tie (see surface_foot)
 TIE_MIN_TURN_RAD = math.radians(30.0)   # ...if they lie this far round from the nearest
 TIE_FAR_SIDE_RAD = math.radians(60.0)   # ...and no further round the other side than this
+                                        # (further round is the far side: see surface_foot)
+WALL_ACROSS_RAD = math.radians(75.0)    # a wall whose foot lies further round the far side
+                                        # is across, all its stretch (less, it may be the
+                                        # second wall of an inside corner as sharp as 15 deg)
 CHANNEL_M = 0.05                 # a return on the side followed this near the nearest wins
                                  # over a nearer one more than TIE_FAR_SIDE_RAD round the
                                  # other side: in a channel (between an obstacle and a wall,
@@ -92,9 +96,10 @@ def surface_foot(pts, p, fit_radius_m=DEFAULT_FIT_RADIUS_M, fit_rms_m=DEFAULT_FI
     the other side is the nearest only when it is more than CHANNEL_M nearer than the
     nearest return on the side followed (in a channel or a pocket, taking the surface
     across turns the robot to and fro, or round and round, for good). The other side is
-    what lies more than TIE_FAR_SIDE_RAD round it from heading_rad, and the line of the
-    nearest wall there, which also reaches round ahead (with tie_m 0, a nearest return
-    not that far round is taken at once, unlooked at). Given tie_m too, of the returns
+    what lies more than TIE_FAR_SIDE_RAD round from heading_rad, and the stretch of the
+    nearest wall there when p's own foot on it lies more than WALL_ACROSS_RAD round: that
+    wall also reaches round ahead (_wall_across). With tie_m 0, a nearest return not
+    TIE_FAR_SIDE_RAD round is taken at once, unlooked at. Given tie_m too, of the returns
     within tie_m of the nearest distance, the one farthest round ahead: at an inside corner
     the wall ahead wins as soon as it is as near as the wall beside, and the foot does not
     flip back while the robot turns."""
@@ -129,17 +134,19 @@ def surface_foot(pts, p, fit_radius_m=DEFAULT_FIT_RADIUS_M, fit_rms_m=DEFAULT_FI
     return (foot, True) if foot is not None else (q, False)
 
 
-def _far_round(q, p, side_sign, heading_rad):
-    """True where q lies more than TIE_FAR_SIDE_RAD round the far side, seen from p going
+def _far_round(q, p, side_sign, heading_rad, limit_rad=TIE_FAR_SIDE_RAD):
+    """True where q lies more than limit_rad round the far side, seen from p going
     heading_rad with the surface on side side_sign."""
     bearing = angle_diff(math.atan2(q[1] - p[1], q[0] - p[0]), heading_rad)
-    return -side_sign * bearing > TIE_FAR_SIDE_RAD
+    return -side_sign * bearing > limit_rad
 
 
 def _wall_across(pts, p, dist, far_side, side_sign, heading_rad, fit):
-    """Mask of the returns on the line of the nearest wall on the far side, when p's foot on
-    it lies on that side too (in a pocket, taking that wall's stretch ahead for the surface
-    followed turned the robot round for good: wall_rooms_010, seed 113)."""
+    """Mask of the returns on the nearest wall on the far side (on its fitted line, within
+    fit_radius_m of its fitted stretch), when p's perpendicular foot falls on that stretch
+    and more than WALL_ACROSS_RAD round the far side: the wall lies across, and its stretch
+    ahead is no surface on the side followed (in a pocket, taking it turned the robot round
+    for good: wall_rooms_010, seed 113)."""
     across = np.zeros(len(pts), dtype=bool)
     if not np.any(far_side):
         return across
@@ -149,11 +156,14 @@ def _wall_across(pts, p, dist, far_side, side_sign, heading_rad, fit):
     foot = _perpendicular_foot(line, p)
     if foot is None:
         return across
-    if not _far_round(foot, p, side_sign, heading_rad):
+    if not _far_round(foot, p, side_sign, heading_rad, WALL_ACROSS_RAD):
         return across
-    centre, direction, _ = line
-    off = (pts - centre).dot(np.array([-direction[1], direction[0]]))
-    return np.abs(off) <= WALL_INLIER_M
+    centre, direction, along = line
+    rel = pts - centre
+    off = rel.dot(np.array([-direction[1], direction[0]]))
+    at = rel.dot(direction)
+    return (np.abs(off) <= WALL_INLIER_M) & (at >= along.min() - fit[0]) & \
+        (at <= along.max() + fit[0])
 
 
 def _line_near(pts, q, fit_radius_m, fit_rms_m, min_fit_points):
