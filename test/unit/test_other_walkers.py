@@ -60,17 +60,31 @@ def test_a_walker_who_stops_and_turns_to_background_is_still_one():
     assert walkers.claims((1.5, 0.5), t, FAR_M)
 
 
-def test_what_is_near_the_track_or_taken_by_it_never_continues_a_walker():
+def test_what_the_track_took_or_is_nearer_to_it_never_continues_a_walker():
     walkers = W.OtherWalkers()
     t = walk(walkers, [(1.5, 0.1 * k) for k in range(6)])     # last seen at (1.5, 0.5)
-    on_person = (1.5, 0.6)
-    walkers.update(t, [(on_person, True)], track_xy=(1.5, 0.6 + PAIR_MAX_M - 0.05))
-    walkers.update(t + SCAN_S, [(on_person, True)], TRACK, matched=0)
+    walkers.update(t, [((1.5, 0.6), True)], TRACK, matched=0)
+    # within PAIR_MAX_M of the track (0.3 m), and not half as near to the walker (0.2 m)
+    walkers.update(t + SCAN_S, [((1.5, 0.7), True)], track_xy=(1.5, 1.0))
     # within the walker's reach (unseen 0.8 s) but nearer to the track than to the walker
     late = t + 3 * SCAN_S
     walkers.update(late, [((1.5, 1.12), True)], track_xy=(1.5, 1.7))
     assert len(walkers) == 1 and walkers.walkers[0].xy == (1.5, 0.5)
     assert walkers.claims((1.5, 0.5), late, FAR_M)
+
+
+def test_a_passer_by_who_stopped_beside_the_persons_way_stays_theirs_as_the_track_passes():
+    # they stopped 0.4 m from where the track then goes by for 2 s (longer than MEMORY_S):
+    # still theirs (forgotten, they were taken for the person as they walked off:
+    # person_distractor_025, seed 113)
+    walkers = W.OtherWalkers()
+    t = walk(walkers, [(1.5, 0.1 * k) for k in range(6)])     # last seen at (1.5, 0.5)
+    stopped = (1.5, 0.5)
+    for k in range(10):
+        track = (1.1, 0.3 + 0.04 * k)                         # 0.4 to 0.45 m off
+        walkers.update(t, [(stopped, False), (track, True)], track, matched=1)
+        t += SCAN_S
+    assert walkers.claims(stopped, t - SCAN_S, than_m=0.4)
 
 
 def test_a_passer_by_seen_as_a_pair_and_two_legs_is_claimed_across_their_width():

@@ -856,3 +856,26 @@ def test_a_post_a_stride_from_a_walkers_leg_does_not_pull_the_estimate():
     for seed in range(3):
         errors = _across(seed, post=(1.55, 0.0))
         assert len(errors) >= 6 and max(errors) < 0.2, (seed, np.round(errors, 2))
+
+
+def test_a_pair_of_the_persons_leg_and_a_passer_bys_leg_does_not_continue_the_track():
+    # the person, seen as their near leg, walks 0.4 m beside a passer-by who has walked (a
+    # walker that counts): the person's leg and the passer-by's near leg pair up, the pair
+    # nearer the prediction than the leg with its lone-leg penalty; the track takes the leg
+    # (it took the pair, and then the passer-by: person_distractor_123, seed 113)
+    from warmup_project.perception.legs import Candidate
+    from warmup_project.perception.other_walkers import _Walker
+    from warmup_project.perception.person_tracker import _Track
+    tracker = P.PersonTracker()
+    tracker.track = _Track((1.0, 0.0), 0.0, P.LEG, True)
+    tracker.last_pose = tuple(ORIGIN)
+    walker = _Walker((0.95, 0.38), 0.0)
+    walker.counts = True
+    tracker.others.walkers = [walker]
+    person_leg, their_leg = (1.05, -0.05), (0.95, 0.35)
+    points = np.array([person_leg, their_leg])
+    leg = Candidate(person_leg[0], person_leg[1], P.LEG, 0.1, 5, True, points[:1])
+    across = Candidate(1.0, 0.15, P.PAIR, 0.5, 10, True, points, (person_leg, their_leg))
+    cands = [(c, np.array([c.x_m, c.y_m]), False, True) for c in (across, leg)]
+    assert tracker._step(tracker.track, cands, SCAN_DT, SCAN_DT, set())
+    assert tracker.track.matched == 1

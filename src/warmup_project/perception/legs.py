@@ -79,10 +79,11 @@ class PersonEstimate(namedtuple('PersonEstimate', 'x_m y_m vx_mps vy_mps seen un
         return (self.x_m, self.y_m)
 
 
-Candidate = namedtuple('Candidate', 'x_m y_m kind width_m points strong xy')
+Candidate = namedtuple('Candidate', 'x_m y_m kind width_m points strong xy legs_xy',
+                       defaults=((),))
 Candidate.__doc__ = """A person-sized thing in base_link: centre, kind (PAIR, WIDE, LEG),
 width across (m), number of scan points, strong (enough points to start a track on by shape
-alone), xy (its (K, 2) points)."""
+alone), xy (its (K, 2) points), legs_xy (a pair's two leg centres; () for the others)."""
 
 
 # --- pure steps -------------------------------------------------------------------------
@@ -216,7 +217,7 @@ def person_candidates(groups, leg_max_width_m=LEG_MAX_WIDTH_M, pair_min_m=PAIR_M
             out.append(Candidate(0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), PAIR,
                                  sep + wa / 2.0 + wb / 2.0, len(ga) + len(gb),
                                  min(len(ga), len(gb)) >= STRONG_LEG_POINTS,
-                                 np.vstack((ga, gb))))
+                                 np.vstack((ga, gb)), (tuple(a), tuple(b))))
     for c, w, g, straight in legs:
         # a lone leg well seen and round (its other leg lost in missing beams, or behind it)
         # may start a track too: its arc is no straight line

@@ -14,10 +14,12 @@ to them than to the track's prediction (person_tracker: PersonTracker._step):
     passer-by seen well is so followed as three walkers, its pair and each leg: together
     they cover the passer-by's width;
   - the nearest candidate within its reach continues it: NEAR_M, plus a WALK_MPS walk for
-    the time since it was last seen. Only one the track did not take, further than
-    PAIR_MAX_M from the track (the person's legs lie within that of their centre) and nearer
-    to the walker than to the track, so that a walker never drifts onto the person; static
-    or not (a passer-by who stops turns into background, and is still not the person);
+    the time since it was last seen. Only one the track did not take, nearer to the walker
+    than to the track, and, within PAIR_MAX_M of the track (where the person's legs lie
+    about their centre), less than half as far from the walker as from the track
+    (_theirs_below), so that a walker does not drift onto the person. Static or not: a
+    passer-by who stops turns into background, and is still not the person; one who
+    stopped beside the person stays theirs as the track comes near;
   - it is forgotten MEMORY_S after it was last seen;
   - it *counts* once it has walked WALKED_M from where it started. Clutter misjudged as
     moving (in the recordings, while the robot turns) stays where it is.
@@ -28,10 +30,13 @@ to them than to the track's prediction (person_tracker: PersonTracker._step):
     walkers.update(time_s, candidates_odom, track_xy, matched, whole)   # after the track's
                                           # step; whole: it took both of the person's legs
 
-Known limits: the walkers are forgotten when the track is lost or replaced (they were placed
-about a track that may have been on the wrong thing), and MEMORY_S after they were last seen
-in scans, so also during a laser outage. After either, a passer-by counts again only once
-seen moving and walking WALKED_M.
+Known limits: a walker on the leg of a passer-by who stands closer to the person than a
+pair's width may, while that leg goes unseen, move onto the pair of their leg and the
+person's, and then claim the person's leg (a reviewer's model of two people standing
+0.15 m apart: the person's pair refused in 3 % of the scans). The walkers are forgotten
+when the track is lost or replaced (they were placed about a track that may have been on
+the wrong thing), and MEMORY_S after they were last seen in scans, so also during a laser
+outage. After either, a passer-by counts again only once seen moving and walking WALKED_M.
 """
 from warmup_project.geometry import distance
 from warmup_project.perception.legs import PAIR_MAX_M
@@ -98,11 +103,11 @@ class OtherWalkers(object):
         walkers = [w for w in self.walkers if time_s - w.last_s <= MEMORY_S]
         points = [(float(xy[0]), float(xy[1])) for xy, _ in candidates]
         apart = [distance(xy, track_xy) for xy in points]
-        free = set(i for i in range(len(candidates)) if i != matched and apart[i] > PAIR_MAX_M)
+        free = set(i for i in range(len(candidates)) if i != matched)
         for w in walkers:
             reach = w.reach_m(time_s)
             near = [(distance(points[i], w.xy), i) for i in free]
-            near = [(d, i) for d, i in near if d <= reach and d < apart[i]]
+            near = [(d, i) for d, i in near if d <= reach and d < _theirs_below(apart[i])]
             if near:
                 _, i = min(near)
                 free.discard(i)
@@ -114,3 +119,12 @@ class OtherWalkers(object):
                 walkers.append(_Walker(xy, time_s))
         self.walkers = walkers
 
+
+def _theirs_below(apart_m):
+    """How near a walker a candidate apart_m from the track must lie to continue them:
+    nearer than to the track and, within PAIR_MAX_M of it (where the person's own legs lie
+    about their centre), less than half as far from the walker as from the track. Walkers
+    were once kept off everything within PAIR_MAX_M, and a passer-by who had stopped beside
+    the person's way was forgotten as the track came by, and taken for the person as they
+    walked off (person_distractor_025, seed 113)."""
+    return apart_m if apart_m > PAIR_MAX_M else 0.5 * apart_m

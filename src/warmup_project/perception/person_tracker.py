@@ -24,7 +24,9 @@ to stand still). The estimate is in base_link.
      A candidate within reach of another walker (perception.other_walkers: a passer-by seen
      moving about the track, followed loosely, who has walked a little) and nearer to them
      than to the track's prediction does not continue the track (the person unseen for a
-     scan or two, the grown gate reached the leg of a passer-by stopped beside them).
+     scan or two, the grown gate reached the leg of a passer-by stopped beside them), nor
+     does a pair one of whose legs is so theirs (the person's near leg and a passer-by's
+     pair up when they walk 0.2 to 0.5 m apart).
      Unmatched, it coasts on its prediction for coast_s, keeping its velocity COAST_HOLD_S,
      then fading it, and never further from where it was last seen than a walk
      (COAST_WALK_MPS for the time unseen); then it is lost (None). Time with no scan at all
@@ -449,8 +451,10 @@ class PersonTracker(object):
             # gate_m of their centre: a static candidate continues a track from within gate_m
             if d > (self.gate_m if static else gate):
                 continue
-            # another walker's: nearer to one of them than to the prediction
-            if track is self.track and self.others.claims(z, time_s, d):
+            # another walker's: nearer to one of them than to the prediction, or a pair
+            # with a leg of theirs (the person's leg paired with a passer-by's beside them)
+            if track is self.track and (self.others.claims(z, time_s, d) or
+                                        self._pair_across(c, pred, time_s)):
                 continue
             cost = d + (LEG_ONLY_PENALTY_M if c.kind == LEG else 0.0) + \
                 (STATIC_PENALTY_M if static else 0.0)
@@ -483,6 +487,16 @@ class PersonTracker(object):
             track.moved = True
         used.add(best)
         return True
+
+    def _pair_across(self, c, pred, time_s):
+        """True for a pair one of whose legs another walker claims (OtherWalkers.claims,
+        against the leg's distance to pred, the track's prediction). The legs are in the
+        base_link of self.last_pose, this scan's (update sets it before the steps)."""
+        for leg in c.legs_xy:
+            z = np.array(to_parent(self.last_pose, leg))
+            if self.others.claims(z, time_s, float(np.hypot(*(z - pred)))):
+                return True
+        return False
 
     def _on_furniture(self):
         """True while the track has been matched to static things STATIC_RUN times in a row."""
