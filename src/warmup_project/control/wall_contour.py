@@ -257,10 +257,12 @@ class ContourFollower(object):
         surface on the side followed (surface_foot's side rule); target: the distance;
         None: distance_m, but no more than max_dist_error_m nearer or farther than point
         is (a far wall is approached at a bounded angle)."""
-        for _ in range(PROJECTIONS):        # once on a straight wall; again in a corner,
-            foot_p, _ = surface_foot(pts, point, side_sign=self.side_sign,  # where moving
-                                     heading_rad=heading_rad, **self.fit)   # off one wall
-            away = point - foot_p                               # can bring it near the other
+        # once on a straight wall; again in a corner, where moving off one wall can bring
+        # the point near the other
+        for _ in range(PROJECTIONS):
+            foot_p, _ = surface_foot(pts, point, side_sign=self.side_sign,
+                                     heading_rad=heading_rad, **self.fit)
+            away = point - foot_p
             dist_p = float(math.hypot(away[0], away[1]))
             if dist_p < 1e-6:
                 return None
