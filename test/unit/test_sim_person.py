@@ -5,7 +5,8 @@ import numpy as np
 import pytest
 
 from warmup_project import neato
-from warmup_project.sim.person import Person
+from warmup_project.geometry import angle_diff
+from warmup_project.sim.person import PASS_M, Person
 from warmup_project.sim.robot import Robot
 from warmup_project.world import PersonConfig
 from warmup_project.world_geometry import World
@@ -147,3 +148,78 @@ def test_a_walker_the_robot_came_too_near_to_walks_away():
                                  for _ in range(int(round(seconds / DT)))]
     walk_with(2.5)
     assert other.x == pytest.approx(1.25, abs=0.01)
+
+
+def test_the_person_walks_round_a_passer_by_waiting_on_their_way():
+    # a passer-by crossing the person's way waits for them (keep_m), on it: the person walks
+    # round them, shoulder to shoulder, on to their last waypoint, and the passer-by then
+    # walks on to theirs (walked into, the two were one cluster no tracker can part)
+    from warmup_project.sim.core import SimCore
+    from warmup_project.world import world_from_dict
+    world = world_from_dict({
+        'robot': {'x': -3.0, 'y': -3.0, 'yaw': 0.0},
+        'person': {'path': [[0.0, 0.0], [3.0, 0.0]], 'speed': 0.25, 'loop': False},
+        'others': [{'path': [[1.5, 1.2], [1.5, -2.0]], 'speed': 0.3, 'loop': False}]})
+    core = SimCore({'noise': False, 'seed': 1}, world)
+    other = core.others[0]
+    closest, waited, turned, swing = math.inf, False, False, 0.0
+    heading = core.person.heading_rad
+    while core.now_s < 30.0:
+        core.step(wanted=())
+        closest = min(closest, math.hypot(other.x - core.person.x, other.y - core.person.y))
+        waited = waited or other.blocked
+        turned = turned or abs(core.person.y) > 0.05
+        swing = max(swing, abs(angle_diff(core.person.heading_rad, heading)))
+        heading = core.person.heading_rad
+    assert waited and turned
+    assert closest >= PASS_M - 1e-9
+    assert swing < math.radians(5.0)      # from tick to tick: they walk round, they do not jitter
+    assert (core.person.x, core.person.y) == pytest.approx((3.0, 0.0))
+    assert (other.x, other.y) == pytest.approx((1.5, -2.0))
+
+
+def test_a_waypoint_another_walker_stands_on_counts_as_reached_short_of_them():
+    # someone stands 0.3 m from the person's next waypoint: the person stops short of them,
+    # pauses there as at the waypoint, and walks on round them to the last one
+    person = Person(config([[0, 0], [1, 0], [2, 0]], pauses=[0, 1.0, 0], loop=False))
+    standing = [(1.0, 0.3)]
+    closest, paused = math.inf, False
+    for _ in range(int(20.0 / DT)):
+        person.step(DT, FAR, neato.ROBOT_RADIUS_M, walkers=standing)
+        closest = min(closest, math.hypot(person.x - 1.0, person.y - 0.3))
+        paused = paused or person.waiting
+    assert paused and closest >= PASS_M - 1e-9
+    assert person.finished and (person.x, person.y) == pytest.approx((2.0, 0.0))
+
+
+def test_a_passer_by_too_near_the_robot_does_not_step_away_into_the_person():
+    # the robot came up behind a passer-by who stands too near the person ahead: a step
+    # away from the robot would take them on into the person; each is judged on its own
+    other = Person(config([[0.0, 0.0], [3.0, 0.0]], speed=0.3, loop=False), keep_m=0.4)
+    person = (0.6, 0.0, 0.185)
+    for _ in range(int(1.0 / DT)):
+        other.step(DT, (-0.45, 0.0), neato.ROBOT_RADIUS_M, [person])
+    assert other.blocked and (other.x, other.y) == (0.0, 0.0)
+
+
+@pytest.mark.parametrize('speed', [0.13, 0.17, 0.19, 0.25])
+def test_someone_just_past_a_corner_holds_no_one_up_there(speed):
+    # a bystander just over PASS_M past a waypoint: the person reaches the waypoint, walks
+    # round them and on to the last one (the step that reached the waypoint once kept it as
+    # the target, and the person stood on it for ever)
+    person = Person(config([[0, 0], [1, 0], [3, 0]], speed=speed, loop=False))
+    standing = [(1.5005, 0.0)]
+    for _ in range(int(40.0 / DT)):
+        person.step(DT, FAR, neato.ROBOT_RADIUS_M, walkers=standing)
+    assert person.finished and (person.x, person.y) == pytest.approx((3.0, 0.0))
+
+
+def test_a_walker_by_a_far_waypoint_does_not_make_it_reached():
+    # one walker in the way now, another by a waypoint 3 m on: that waypoint is walked to
+    person = Person(config([[0, 0], [3, 0], [3, 3]], speed=0.25, loop=False))
+    standing = [(0.45, 0.2), (3.0, 0.3)]
+    reached_corner = False
+    for _ in range(int(40.0 / DT)):
+        person.step(DT, FAR, neato.ROBOT_RADIUS_M, walkers=standing)
+        reached_corner = reached_corner or (person.target == 2 and person.x > 2.4)
+    assert reached_corner

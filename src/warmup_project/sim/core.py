@@ -283,7 +283,8 @@ class SimCore(object):
         self.robot.command_wheels(*self.wheels_cmd)
         legs = None
         if self.person is not None:
-            self.person.step(self.tick_s, self.robot.pose[:2], self.robot.radius_m)
+            self.person.step(self.tick_s, self.robot.pose[:2], self.robot.radius_m,
+                             walkers=[(o.x, o.y) for o in self.others])
             legs = self.person.legs()
             self.person_taps()
         self.legs = legs                # the person's, for the marker

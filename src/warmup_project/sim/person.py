@@ -11,7 +11,19 @@ robot's body is cut short where the leg touches, and the person waits there
 until the way is free (the robot's switches close while the leg touches); one
 already too near (the robot came to them) walks on when the step takes them away.
 A walker given keep_m (the world's other walkers) stops that far short of the body
-instead: a passer-by waits for a robot in their way, they do not push against it.
+instead: a passer-by waits for a robot in their way, they do not push against it; and so
+they wait for the person (discs). Each disc is judged on its own: a step away from the
+robot does not take a passer-by on into the person beside it.
+The person walks round another walker in their way (walkers, their centres): once their
+way on passes nearer than PASS_M (centre to centre) to someone within PASS_LOOK_M, they
+turn off it by the least angle that keeps it clear, turning as they come and then walking
+round them along the circle of PASS_M, the other way round where the robot is in the way;
+where neither is free they wait. A waypoint within PASS_M of the one in the way counts as
+reached once the person is within PASS_M of it. Without this, a person whose way a waiting
+passer-by stood on walked into them: two people in one place, one cluster no tracker can
+part. Known limit: two walkers standing less than 2 PASS_M apart across the way are walked
+round one at a time, and the person may wait for ever at the second (2 of 300 random
+paths with one or two standing walkers; the person scenes have one passer-by).
 Walls are the world author's business: the path should keep clear of them.
 
 No rospy here. Units: m, s, rad; positions in the world frame.
@@ -20,15 +32,25 @@ import math
 
 import numpy as np
 
+from warmup_project.geometry import wrap_angle
+
 BISECTION_STEPS = 12
 ARRIVED_M = 1e-9        # nearer than this to a waypoint counts as being there
 MIN_WALK_M = 1e-3       # a walk (the loop closed) shorter than this is standing still: walking
                         # round a loop of a micrometre would take millions of laps a tick
+PASS_M = 0.5            # the person passes another walker this far apart, centre to centre:
+                        # shoulder to shoulder (side by side, the legs' surfaces 0.13 m apart)
+PASS_LOOK_M = 0.3       # the person turns off once their way passes nearer than PASS_M to
+                        # someone this far on: they turn as they come, not on the spot
+PASS_TURNS_RAD = tuple(math.radians(d) for d in range(90, 181, 15))
+                        # already nearer than PASS_M: the step turned this far from them
+PASS_TOLERANCE_M = 1e-6     # a step along a tangent, or the circle, may end this far inside
 
 
 class Person(object):
     """The person's state. Read after step(): x, y, heading_rad, speed_mps (actual),
-    blocked (the robot stopped it), waiting (pausing at a waypoint), legs() (2, 3)."""
+    blocked (the robot stopped it, or someone with no way round them), waiting (pausing at
+    a waypoint), legs() (2, 3)."""
 
     def __init__(self, config, keep_m=0.0):
         self.config = config
@@ -72,10 +94,11 @@ class Person(object):
         r = self.config.leg_radius_m
         return ((x + ox, y + oy, r), (x - ox, y - oy, r))
 
-    def step(self, dt_s, robot_xy, robot_radius_m, discs=()):
+    def step(self, dt_s, robot_xy, robot_radius_m, discs=(), walkers=()):
         """Walk dt_s seconds, unless the robot (a disc at robot_xy) is in the way, or (with
         keep_m) one of discs, (x, y, r) of others (the person, whom another walker never
-        walks through: two people in one place are one cluster no tracker can part)."""
+        walks through: two people in one place are one cluster no tracker can part).
+        walkers, (x, y) of the other walkers' centres, are walked round (PASS_M)."""
         discs = [(robot_xy[0], robot_xy[1], robot_radius_m)] + list(discs)
         self.blocked = False
         self.speed_mps = 0.0
@@ -85,23 +108,42 @@ class Person(object):
         if self.finished:
             return
         x, y, heading, target, pause, finished = self._walk(dt_s * self.config.speed_mps)
-        gap = self._gap(x, y, heading, discs)
-        now = self._gap(self.x, self.y, self.heading_rad, discs) if gap < 0.0 else 0.0
-        if gap < 0.0 and now < 0.0 and gap <= now:
+        if walkers and (_apart_m(x, y, walkers) < PASS_M or self._in_way(walkers)):
+            wx, wy = _nearest(x, y, walkers)
+            tx, ty = self._path[self.target]
+            if math.hypot(tx - wx, ty - wy) < PASS_M and \
+                    math.hypot(tx - self.x, ty - self.y) <= PASS_M:
+                # they stand on the waypoint: this is as near it as the person comes
+                self._move_to(self.x, self.y, self.heading_rad, *self._arrive(), dt_s=dt_s)
+                return
+            step = self._round(dt_s * self.config.speed_mps, walkers, discs)
+            if step is None:
+                self.blocked = True
+                return        # no way round, or the robot in the way round: wait
+            self._move_to(*step, dt_s=dt_s)
+            return
+        gaps = self._gaps(x, y, heading, discs)
+        nows = self._gaps(self.x, self.y, self.heading_rad, discs) if min(gaps) < 0.0 \
+            else gaps
+        if any(gap < 0.0 and now < 0.0 and gap <= now for gap, now in zip(gaps, nows)):
             self.blocked = True
-            return        # already too near, and this step comes no further: wait
-        if gap < 0.0 <= now:
+            return        # already too near one, and this step comes no further: wait
+        clear = [d for d, now in zip(discs, nows) if now >= 0.0]
+        if any(gap < 0.0 <= now for gap, now in zip(gaps, nows)):
             self.blocked = True
             low, high = 0.0, 1.0
             for _ in range(BISECTION_STEPS):
                 mid = 0.5 * (low + high)
                 probe = self._walk(dt_s * self.config.speed_mps * mid)
-                if self._gap(probe[0], probe[1], probe[2], discs) >= 0.0:
+                if self._gap(probe[0], probe[1], probe[2], clear) >= 0.0:
                     low = mid
                 else:
                     high = mid
             x, y, heading, target, pause, finished = self._walk(
                 dt_s * self.config.speed_mps * low)
+        self._move_to(x, y, heading, target, pause, finished, dt_s)
+
+    def _move_to(self, x, y, heading, target, pause, finished, dt_s):
         moved = math.hypot(x - self.x, y - self.y)
         self.speed_mps = moved / dt_s if dt_s > 0.0 else 0.0
         self.x, self.y, self.heading_rad = x, y, heading
@@ -133,13 +175,100 @@ class Person(object):
                 return x, y, heading, target, pauses[arrived], False
         return x, y, heading, target, 0.0, False
 
+    def _arrive(self):
+        """(target index, pause_left_s, finished) on arriving at the target waypoint, as
+        _walk arrives at one."""
+        arrived = self.target
+        if arrived == len(self._path) - 1 and not self.config.loop:
+            return arrived, self._pauses[arrived], True
+        return (arrived + 1) % len(self._path), self._pauses[arrived], False
+
     def _heading_to(self, index):
         tx, ty = self.config.path[index]
         return math.atan2(ty - self.y, tx - self.x)
 
+    def _in_way(self, walkers):
+        """True when the way on to the next waypoint passes nearer than PASS_M to one of
+        walkers within PASS_LOOK_M."""
+        tx, ty = self._path[self.target]
+        gap = math.hypot(tx - self.x, ty - self.y)
+        if gap <= 0.0:
+            return False
+        ux, uy = (tx - self.x) / gap, (ty - self.y) / gap
+        for wx, wy in walkers:
+            along = min(max((wx - self.x) * ux + (wy - self.y) * uy, 0.0), min(gap, PASS_LOOK_M))
+            if math.hypot(self.x + along * ux - wx, self.y + along * uy - wy) < PASS_M:
+                return True
+        return False
+
+    def _round(self, distance_m, walkers, discs):
+        """A step of up to distance_m round the nearest of walkers, (x, y) each, as
+        (x, y, heading_rad, target, pause_left_s, finished): toward the next waypoint
+        where that way keeps PASS_M from them, else along the nearer tangent to the circle
+        of PASS_M round them (the person turns as they come and walks round them), or the
+        further one if that comes nearer one of discs (the robot); already nearer than
+        PASS_M, the least turned step that does not come nearer. None where no step is
+        free."""
+        tx, ty = self._path[self.target]
+        toward = math.atan2(ty - self.y, tx - self.x)
+        to_target = math.hypot(tx - self.x, ty - self.y)
+        distance_m = min(distance_m, to_target)
+        if distance_m <= 0.0:
+            return None
+        wx, wy = _nearest(self.x, self.y, walkers)
+        d = math.hypot(self.x - wx, self.y - wy)
+        to_them = math.atan2(wy - self.y, wx - self.x)
+        off = wrap_angle(toward - to_them)
+        side = 1.0 if off >= 0.0 else -1.0
+        if distance_m >= to_target and _apart_m(tx, ty, walkers) >= PASS_M:
+            headings = [toward]             # the waypoint, clear of them, this step
+        elif d > PASS_M:
+            # the least turn that keeps the way on PASS_LOOK_M clear of the circle of PASS_M
+            # round them: to the circle PASS_LOOK_M on, or along the tangent where that
+            # touches the circle nearer than that (both agree in between)
+            if math.sqrt(d * d - PASS_M ** 2) > PASS_LOOK_M:
+                k = (d * d + PASS_LOOK_M ** 2 - PASS_M ** 2) / (2.0 * PASS_LOOK_M * d)
+                cone = math.acos(min(1.0, k))
+            else:
+                cone = math.asin(PASS_M / d)
+            headings = [toward] if abs(off) >= cone else \
+                [to_them + side * cone, to_them - side * cone]
+        else:
+            headings = [to_them + side * turn for turn in PASS_TURNS_RAD] + \
+                [to_them - side * turn for turn in PASS_TURNS_RAD]
+        apart_now = _apart_m(self.x, self.y, walkers)
+        gaps_now = self._gaps(self.x, self.y, self.heading_rad, discs)
+        for heading in headings:
+            x = self.x + distance_m * math.cos(heading)
+            y = self.y + distance_m * math.sin(heading)
+            apart = _apart_m(x, y, walkers)
+            if apart < PASS_M - PASS_TOLERANCE_M and apart <= apart_now:
+                continue
+            if any(gap < 0.0 and gap <= now
+                   for gap, now in zip(self._gaps(x, y, heading, discs), gaps_now)):
+                continue
+            if heading == toward and distance_m >= to_target:
+                return (tx, ty, heading) + self._arrive()
+            return x, y, heading, self.target, 0.0, False
+        return None
+
     def _gap(self, x, y, heading, discs):
         """Gap (m) between the legs at this pose and the nearest of discs, (x, y, r) each,
         less keep_m; negative: too near (overlap, for keep_m 0)."""
-        return min(math.hypot(lx - dx, ly - dy) - lr - dr
-                   for lx, ly, lr in self._leg_rows(x, y, heading)
-                   for dx, dy, dr in discs) - self.keep_m
+        return min(self._gaps(x, y, heading, discs))
+
+    def _gaps(self, x, y, heading, discs):
+        """_gap to each of discs."""
+        legs = self._leg_rows(x, y, heading)
+        return [min(math.hypot(lx - dx, ly - dy) - lr for lx, ly, lr in legs) - dr - self.keep_m
+                for dx, dy, dr in discs]
+
+
+def _nearest(x, y, centres):
+    """The nearest of centres, (x, y) each, to (x, y)."""
+    return min(centres, key=lambda c: math.hypot(x - c[0], y - c[1]))
+
+
+def _apart_m(x, y, centres):
+    """Distance (m) from (x, y) to the nearest of centres, (x, y) each."""
+    return min(math.hypot(x - cx, y - cy) for cx, cy in centres)

@@ -14,9 +14,11 @@ Families:
              the room: the follower must never take them for the person. The two never
              meet: rehearsed without the robot (the simulator's own walkers, at
              REHEARSAL_TICK_S), their centres stay MEET_M apart, as people passing each
-             other do (the simulator's passer-by yields to the person, but the person walks
-             their path: into a passer-by waiting on it, two people in one place, one
-             cluster no tracker can part)
+             other do. The rehearsal only picks the scenes: the person walks their path
+             in it, as they always did. With the robot in the room the timing is not the
+             rehearsal's, and in the simulator the passer-by waits for the person and the
+             person walks round a passer-by in their way (sim.person: PASS_M): two people
+             in one place would be one cluster no tracker can part
 Every waypoint and every leg of the walk keeps WALL_MARGIN_M from the walls and
 PATH_CLEAR_M from furniture, so the person can walk it and the robot can follow.
 Every person scene runs with the laser's persistent dropouts (SIM: missing beams that stay
