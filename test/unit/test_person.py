@@ -232,6 +232,32 @@ def test_tracker_coasts_through_missing_scans_then_reports_lost():
     assert all(e is None for e in out[20 + lost_after:])
 
 
+def _walk_behind_a_panel(seed, half_m, speed_mps):
+    """A person walking across 1.7 m in front of the laser behind a panel 0.8 m ahead of
+    the robot, 2 * half_m wide: True when the track, once confirmed, is never lost."""
+    rng = np.random.default_rng(seed)
+    person = lambda t: (1.6, -1.0 + speed_mps * t)                     # noqa: E731
+    walls = room() + [((0.8, -half_m), (0.8, half_m))]
+    tracker = P.PersonTracker()
+    seen = []
+    for k, t, pose, truth, xy in walk_scene(rng, 45, 0.3, person, walls=walls,
+                                            heading_rad=math.pi / 2):
+        seen.append(tracker.update(xy, t, pose) is not None)
+    first = seen.index(True)
+    return all(seen[first:])
+
+
+def test_a_person_hidden_behind_something_nearer_is_kept_until_they_come_out():
+    # a panel 0.2 m wide hides the person walking at 0.2 m/s past behind it for about 2 s:
+    # hidden, not gone, the track is kept (with coast_s alone it was lost in every run, and
+    # the follower stood still until they were confirmed anew)
+    kept = sum(_walk_behind_a_panel(seed, 0.1, 0.2) for seed in range(1, 9))
+    assert kept >= 7
+    # hidden for about 4 s, they are lost, as after any HIDDEN_COAST_S unseen (in two runs
+    # the track is on the panel's end meanwhile, with coast_s alone too)
+    assert sum(_walk_behind_a_panel(seed, 0.25, 0.25) for seed in range(1, 9)) <= 2
+
+
 def test_a_walker_hidden_for_two_scans_keeps_their_speed_then_it_fades():
     # missing beams hide a walking person for a scan or two all the time; a velocity that
     # faded at once made the follower's feed-forward too small, and it trailed by 6 cm

@@ -29,7 +29,12 @@ to stand still). The estimate is in base_link.
      pair up when they walk 0.2 to 0.5 m apart).
      Unmatched, it coasts on its prediction for coast_s, keeping its velocity COAST_HOLD_S,
      then fading it, and never further from where it was last seen than a walk
-     (COAST_WALK_MPS for the time unseen); then it is lost (None). Time with no scan at all
+     (COAST_WALK_MPS for the time unseen); then it is lost (None). A person is kept longer,
+     up to HIDDEN_COAST_S (scaled as coast_s is), while their prediction, within
+     HIDDEN_REACH_M of where they were last seen, lies in the shadow of something nearer
+     (most returns about the ray to it nearer by HIDDEN_NEARER_M):
+     hidden, not gone, as when they walk past behind a passer-by standing in front of the
+     robot (the robot stood still while they were confirmed anew). Time with no scan at all
      (a blind, frozen or refused laser: scans more than OUTAGE_GAP_S apart) is not counted
      in coast_s, up to OUTAGE_MAX_S of it;
   4. a new track: every candidate in the acquisition window that is not static and either
@@ -89,7 +94,11 @@ of the window, once they have moved MOVED_M) takes their place, as they would a 
 other way round, a person who walks in from afar, or from far to the side, past a chair the
 track is on takes its place only after GIVE_WAY_HOLD_S, as a passer-by would a still
 person's. And a passer-by hidden behind a still person for coast_s is seen anew as near as
-they then are, and may take that person's place at once.
+they then are, and may take that person's place at once. A person who walks off behind a
+wall's end or out of a door is hidden too: the track is held up to HIDDEN_COAST_S on a
+coasting estimate within a walk of where they were last seen, and what comes out where
+it is may continue it; one hidden longer (behind a cabinet 0.5 m wide 0.8 m off, walking
+at 0.25 m/s 1.7 m away: about 4 s) is lost and confirmed anew.
 """
 import math
 
@@ -107,7 +116,14 @@ GATE_M = 0.35                       # a candidate this close to the prediction c
 GATE_GROWTH_MPS = MAX_PERSON_SPEED_MPS  # the gate grows per second unseen as far as a person walks
 GATE_GROWTH_MAX_M = 0.3             # ...up to this much (further, clutter in the gate is likelier
                                     # than the person: the recordings hold jumps to it)
-COAST_S = 1.0                       # keep the track this long with no match, then lose it
+COAST_S = 1.0                       # keep the track this long with no match, then lose it...
+HIDDEN_COAST_S = 2.5                # ...or, a person, this long while where they would be
+                                    # lies behind something nearer (hidden, not gone: walking
+                                    # past behind a passer-by who stands in front of the robot)
+HIDDEN_REACH_M = 0.4                # ...(while it is this near where they were last seen: a
+                                    # track carried off on a ghost's speed is not hidden)
+HIDDEN_HALF_WIDTH_M = 0.15          # ...most returns within this of the ray from the laser to
+HIDDEN_NEARER_M = 0.3               # ...the prediction are this much nearer the laser than it
 ODOM_JUMP_M = 0.5                   # the odometry moved this far between two scans: it was
 ODOM_JUMP_RAD = 1.0                 # reset (or it jumped), and the track cannot be trusted
 COAST_HOLD_S = 0.6                  # a track unseen this long keeps its velocity (missing beams
@@ -273,6 +289,7 @@ class PersonTracker(object):
         self.last_time_s = None
         self.last_pose = None
         self.candidates = []
+        self.scan_xy = np.zeros((0, 2))   # this scan's points (base_link), for _hidden
         self.static, self.moving = [], []
         self.judged = False         # the memory is old enough to tell background (see _judge)
         self.walls = []
@@ -307,6 +324,7 @@ class PersonTracker(object):
         for t in ([self.track] if self.track is not None else []) + self.tentative:
             t.outage_s += min(outage_s, max(0.0, OUTAGE_MAX_S - t.outage_s))
         cands, self.walls, _, xy = detect(scan_xy, self.cluster_gap_m)
+        self.scan_xy = np.asarray(xy, dtype=float).reshape(-1, 2)
         cands = [c for c in cands if math.hypot(c.x_m, c.y_m) >= self.min_range_m]
         self.candidates = cands
         self._judge(cands, pose, time_s)
@@ -436,7 +454,8 @@ class PersonTracker(object):
     def _step(self, track, cands, time_s, dt, used, claimed=()):
         """Match track to the cheapest candidate in its gate (and correct it), or coast it;
         candidates in claimed are not its to take. Returns False once it has gone unseen
-        longer than coast_s."""
+        longer than coast_s (the track, a person hidden behind something nearer: the
+        HIDDEN_COAST_S share of it)."""
         pred = track.predicted(dt)
         gate = self.gate_m + min(GATE_GROWTH_MPS * (time_s - track.last_seen_s), GATE_GROWTH_MAX_M)
         if track.kind == LEG:
@@ -462,7 +481,12 @@ class PersonTracker(object):
                 best, best_cost = i, cost
         track.matched = best
         if best is None:
-            if track.looked_for_s(time_s) > self.coast_s:
+            unseen_s = track.looked_for_s(time_s)
+            if unseen_s > self.coast_s and not (
+                    track is self.track and track.person and
+                    unseen_s <= self.coast_s * HIDDEN_COAST_S / COAST_S and
+                    float(np.hypot(*(pred - track.seen_p))) <= HIDDEN_REACH_M and
+                    self._hidden(pred)):
                 return False
             track.coast(dt, track.looked_for_s(time_s), time_s - track.last_seen_s)
             track.kind = COAST
@@ -487,6 +511,21 @@ class PersonTracker(object):
             track.moved = True
         used.add(best)
         return True
+
+    def _hidden(self, pred):
+        """True when pred (odom) lies in the shadow of something nearer in this scan: of
+        the returns within HIDDEN_HALF_WIDTH_M of the ray from the laser to it, more lie
+        HIDDEN_NEARER_M nearer the laser than it than not (these see through to it)."""
+        x, y = to_local(self.last_pose, pred)
+        x, y = x - SENSOR_XY[0], y - SENSOR_XY[1]
+        r = math.hypot(x, y)
+        if r <= HIDDEN_NEARER_M or not len(self.scan_xy):
+            return False
+        px, py = self.scan_xy[:, 0] - SENSOR_XY[0], self.scan_xy[:, 1] - SENSOR_XY[1]
+        off = np.abs(np.arctan2(py, px) - math.atan2(y, x))
+        off = np.minimum(off, 2.0 * math.pi - off)
+        near = np.hypot(px, py)[off < math.atan2(HIDDEN_HALF_WIDTH_M, r)] < r - HIDDEN_NEARER_M
+        return 2 * int(np.count_nonzero(near)) > len(near)
 
     def _pair_across(self, c, pred, time_s):
         """True for a pair one of whose legs another walker claims (OtherWalkers.claims,
