@@ -223,3 +223,39 @@ def test_a_walker_by_a_far_waypoint_does_not_make_it_reached():
         person.step(DT, FAR, neato.ROBOT_RADIUS_M, walkers=standing)
         reached_corner = reached_corner or (person.target == 2 and person.x > 2.4)
     assert reached_corner
+
+
+def _headings(person, seconds, robot_xy, walkers, dt=0.05):
+    out = []
+    for _ in range(int(round(seconds / dt))):
+        person.step(dt, robot_xy, neato.ROBOT_RADIUS_M, walkers=walkers)
+        out.append(person.heading_rad)
+    return out
+
+
+def test_a_robot_beside_the_way_round_is_passed_on_the_other_side_not_stepped_at():
+    # the robot stands where the nearer way round someone comes to touch it: the person
+    # turns to the other way round, once, and keeps to it (they once changed sides every
+    # step, to and fro for ever)
+    person = Person(config([[0, 0], [3, 0]], speed=0.25, loop=False))
+    headings = _headings(person, 30.0, (0.3, -0.35), [(1.0, 0.05)])
+    assert person.finished and (person.x, person.y) == pytest.approx((3.0, 0.0))
+    turns = [abs(angle_diff(b, a)) for a, b in zip(headings, headings[1:])]
+    assert sum(t > math.radians(45) for t in turns) <= 1
+
+
+def test_someone_on_the_waypoint_itself_and_a_repeated_waypoint():
+    # standing right on the waypoint: it counts as reached from the circle round them
+    person = Person(config([[0, 0], [1, 0], [1, 2]], speed=0.25, loop=False))
+    _headings(person, 30.0, FAR, [(1.0, 0.0)])
+    assert person.finished and (person.x, person.y) == pytest.approx((1.0, 2.0))
+    # a path that repeats a waypoint, someone just past it
+    person = Person(config([[0, 0], [1, 0], [1, 0], [3, 0]], speed=0.25, loop=False))
+    _headings(person, 30.0, FAR, [(1.51, 0.0)])
+    assert person.finished and (person.x, person.y) == pytest.approx((3.0, 0.0))
+
+
+def test_too_near_someone_the_person_walks_straight_on_away_from_them():
+    person = Person(config([[0, 0], [3, 0]], speed=0.25, loop=False))
+    _headings(person, 2.0, FAR, [(-0.3, 0.0)])
+    assert person.x == pytest.approx(0.5, abs=0.01) and person.y == pytest.approx(0.0)

@@ -44,6 +44,7 @@ PASS_LOOK_M = 0.3       # the person turns off once their way passes nearer than
                         # someone this far on: they turn as they come, not on the spot
 PASS_TURNS_RAD = tuple(math.radians(d) for d in range(90, 181, 15))
                         # already nearer than PASS_M: the step turned this far from them
+PASS_ARRIVE_M = 0.05    # a waypoint someone stands on is reached this much beyond PASS_M
 PASS_TOLERANCE_M = 1e-6     # a step along a tangent, or the circle, may end this far inside
 
 
@@ -70,6 +71,7 @@ class Person(object):
         legs_m = np.hypot(*np.diff(np.vstack((path, path[:1])), axis=0).T)
         self.finished = float(legs_m.sum()) <= MIN_WALK_M   # nowhere to walk
         self.blocked = False
+        self.round_side = None      # walking round someone: +1 turned anticlockwise from them
         self.speed_mps = 0.0
 
     @property
@@ -112,7 +114,7 @@ class Person(object):
             wx, wy = _nearest(x, y, walkers)
             tx, ty = self._path[self.target]
             if math.hypot(tx - wx, ty - wy) < PASS_M and \
-                    math.hypot(tx - self.x, ty - self.y) <= PASS_M:
+                    math.hypot(tx - self.x, ty - self.y) <= PASS_M + PASS_ARRIVE_M:
                 # they stand on the waypoint: this is as near it as the person comes
                 self._move_to(self.x, self.y, self.heading_rad, *self._arrive(), dt_s=dt_s)
                 return
@@ -122,6 +124,7 @@ class Person(object):
                 return        # no way round, or the robot in the way round: wait
             self._move_to(*step, dt_s=dt_s)
             return
+        self.round_side = None
         gaps = self._gaps(x, y, heading, discs)
         nows = self._gaps(self.x, self.y, self.heading_rad, discs) if min(gaps) < 0.0 \
             else gaps
@@ -207,11 +210,16 @@ class Person(object):
         where that way keeps PASS_M from them, else along the nearer tangent to the circle
         of PASS_M round them (the person turns as they come and walks round them), or the
         further one if that comes nearer one of discs (the robot); already nearer than
-        PASS_M, the least turned step that does not come nearer. None where no step is
-        free."""
+        PASS_M, toward the waypoint if that goes away from them, else the step turned least
+        from them (90 degrees, on to 180) that does not come nearer. The side taken
+        (round_side) is kept till the way is clear, and changed only where it comes nearer
+        the robot (taking the nearer side each step, they stepped to and fro for ever
+        beside a robot on it). None where no step is free."""
         tx, ty = self._path[self.target]
         toward = math.atan2(ty - self.y, tx - self.x)
         to_target = math.hypot(tx - self.x, ty - self.y)
+        if to_target <= 0.0:        # on the waypoint (a path may repeat one)
+            return (self.x, self.y, self.heading_rad) + self._arrive()
         distance_m = min(distance_m, to_target)
         if distance_m <= 0.0:
             return None
@@ -219,7 +227,8 @@ class Person(object):
         d = math.hypot(self.x - wx, self.y - wy)
         to_them = math.atan2(wy - self.y, wx - self.x)
         off = wrap_angle(toward - to_them)
-        side = 1.0 if off >= 0.0 else -1.0
+        first = self.round_side if self.round_side is not None else (1.0 if off >= 0.0 else -1.0)
+        sides = [first, -first]
         if distance_m >= to_target and _apart_m(tx, ty, walkers) >= PASS_M:
             headings = [toward]             # the waypoint, clear of them, this step
         elif d > PASS_M:
@@ -232,13 +241,16 @@ class Person(object):
             else:
                 cone = math.asin(PASS_M / d)
             headings = [toward] if abs(off) >= cone else \
-                [to_them + side * cone, to_them - side * cone]
+                [(to_them + side * cone, side) for side in sides]
+        elif abs(off) >= 0.5 * math.pi:
+            headings = [toward]             # already too near: the way on goes away
         else:
-            headings = [to_them + side * turn for turn in PASS_TURNS_RAD] + \
-                [to_them - side * turn for turn in PASS_TURNS_RAD]
+            headings = [(to_them + side * turn, side) for side in sides
+                        for turn in PASS_TURNS_RAD]
         apart_now = _apart_m(self.x, self.y, walkers)
         gaps_now = self._gaps(self.x, self.y, self.heading_rad, discs)
         for heading in headings:
+            heading, side = heading if isinstance(heading, tuple) else (heading, None)
             x = self.x + distance_m * math.cos(heading)
             y = self.y + distance_m * math.sin(heading)
             apart = _apart_m(x, y, walkers)
@@ -247,8 +259,10 @@ class Person(object):
             if any(gap < 0.0 and gap <= now
                    for gap, now in zip(self._gaps(x, y, heading, discs), gaps_now)):
                 continue
-            if heading == toward and distance_m >= to_target:
+            if side is None and distance_m >= to_target:
                 return (tx, ty, heading) + self._arrive()
+            if side is not None:
+                self.round_side = side
             return x, y, heading, self.target, 0.0, False
         return None
 
