@@ -42,6 +42,7 @@ SECOND_CTRL_C_INTERRUPTS = r'''
 import os, signal, time
 from warmup_project import ros_node
 
+signal.signal(signal.SIGINT, ros_node._on_signal)   # its handler, not Python's default one
 ros_node._signals.append((signal.SIGINT, time.time() - 10.0))
 ros_node._stop.set()            # a first signal came 10 s ago, and the node is still running
 try:
