@@ -34,11 +34,11 @@ Known limits: a walker on the leg of a passer-by who stands closer to the person
 pair's width may, while that leg goes unseen, move onto the pair of their leg and the
 person's, and then claim the person's leg (a reviewer's model of two people standing
 0.15 m apart: the person's pair refused in 3 % of the scans; person_distractor_111, seed
-131: a walker on such a pair, 0.2 m from the person's near leg, claimed it, and the track
-took the passer-by). The walkers are forgotten when the track is lost or replaced (they
-were placed about a track that may have been on the wrong thing), and MEMORY_S after they
-were last seen in scans, so also during a laser outage. After either, a passer-by counts
-again only once seen moving and walking WALKED_M.
+131, where the simulator once let the person walk to 0.16 m of a waiting passer-by). The
+walkers are forgotten when the track is lost or replaced (they were placed about a track
+that may have been on the wrong thing), and MEMORY_S after they were last seen in scans,
+so also during a laser outage. After either, a passer-by counts again only once seen
+moving and walking WALKED_M.
 """
 from warmup_project.geometry import distance
 from warmup_project.perception.legs import PAIR_MAX_M
