@@ -147,6 +147,16 @@ def clamp(value, low, high):
     return max(low, min(high, value))
 
 
+def point_segment_distance(point, segment):
+    """Distance from point (x, y) to the segment (x1, y1, x2, y2) (a point, when its ends meet)."""
+    x1, y1, x2, y2 = segment
+    ex, ey = x2 - x1, y2 - y1
+    len2 = ex * ex + ey * ey
+    u = 0.0 if len2 <= 0.0 else clamp(((point[0] - x1) * ex + (point[1] - y1) * ey) / len2,
+                                      0.0, 1.0)
+    return math.hypot(x1 + u * ex - point[0], y1 + u * ey - point[1])
+
+
 def all_finite(*values):
     """True when every value is a finite number."""
     try:

@@ -106,3 +106,19 @@ def test_arrays_agree_with_points():
 def test_finite_points_drops_the_rows_with_nan_or_inf():
     pts = g.finite_points([1.0, 2.0, math.nan, 0.0, 3.0, math.inf, 4.0, 5.0])
     assert pts.tolist() == [[1.0, 2.0], [4.0, 5.0]]
+
+
+def test_point_segment_distance_to_the_side_the_ends_and_a_point():
+    seg = (0.0, 0.0, 2.0, 0.0)
+    assert g.point_segment_distance((1.0, 0.5), seg) == pytest.approx(0.5)     # beside
+    assert g.point_segment_distance((-3.0, 4.0), seg) == pytest.approx(5.0)    # past an end
+    assert g.point_segment_distance((5.0, -4.0), seg) == pytest.approx(5.0)    # past the other
+    assert g.point_segment_distance((1.0, 0.0), seg) == 0.0                     # on it
+    assert g.point_segment_distance((3.0, 4.0), (0.0, 0.0, 0.0, 0.0)) == pytest.approx(5.0)
+
+
+@given(st.floats(-5.0, 5.0), st.floats(-5.0, 5.0), st.floats(-5.0, 5.0), st.floats(-5.0, 5.0))
+def test_point_segment_distance_is_at_most_to_either_end(px, py, bx, by):
+    seg = (0.0, 0.0, bx, by)
+    d = g.point_segment_distance((px, py), seg)
+    assert 0.0 <= d <= min(math.hypot(px, py), math.hypot(px - bx, py - by)) + 1e-12

@@ -522,8 +522,7 @@ class PersonTracker(object):
         if r <= HIDDEN_NEARER_M or not len(self.scan_xy):
             return False
         px, py = self.scan_xy[:, 0] - SENSOR_XY[0], self.scan_xy[:, 1] - SENSOR_XY[1]
-        off = np.abs(np.arctan2(py, px) - math.atan2(y, x))
-        off = np.minimum(off, 2.0 * math.pi - off)
+        off = np.abs(wrap_angle(np.arctan2(py, px) - math.atan2(y, x)))
         near = np.hypot(px, py)[off < math.atan2(HIDDEN_HALF_WIDTH_M, r)] < r - HIDDEN_NEARER_M
         return 2 * int(np.count_nonzero(near)) > len(near)
 

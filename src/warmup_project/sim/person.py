@@ -32,7 +32,7 @@ import math
 
 import numpy as np
 
-from warmup_project.geometry import wrap_angle
+from warmup_project.geometry import point_segment_distance, wrap_angle
 
 BISECTION_STEPS = 12
 ARRIVED_M = 1e-9        # nearer than this to a waypoint counts as being there
@@ -197,12 +197,9 @@ class Person(object):
         gap = math.hypot(tx - self.x, ty - self.y)
         if gap <= 0.0:
             return False
-        ux, uy = (tx - self.x) / gap, (ty - self.y) / gap
-        for wx, wy in walkers:
-            along = min(max((wx - self.x) * ux + (wy - self.y) * uy, 0.0), min(gap, PASS_LOOK_M))
-            if math.hypot(self.x + along * ux - wx, self.y + along * uy - wy) < PASS_M:
-                return True
-        return False
+        look = min(gap, PASS_LOOK_M) / gap
+        way = (self.x, self.y, self.x + look * (tx - self.x), self.y + look * (ty - self.y))
+        return any(point_segment_distance(w, way) < PASS_M for w in walkers)
 
     def _round(self, distance_m, walkers, discs):
         """A step of up to distance_m round the nearest of walkers, (x, y) each, as

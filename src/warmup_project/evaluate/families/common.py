@@ -1,6 +1,7 @@
 """What the scene generators share: rooms, geometry checks, a bounded redraw loop."""
 import math
 
+from warmup_project.geometry import point_segment_distance
 from warmup_project.neato import ROBOT_RADIUS_M
 
 MAX_TRIES = 2000            # draws of one scene before a generator gives up (a bug, not bad luck)
@@ -26,14 +27,6 @@ def box(x0, y0, x1, y1):
 
 def segments_of(walls):
     return [(a[0], a[1], b[0], b[1]) for line in walls for a, b in zip(line[:-1], line[1:])]
-
-
-def point_segment_distance(p, seg):
-    x1, y1, x2, y2 = seg
-    ex, ey = x2 - x1, y2 - y1
-    len2 = ex * ex + ey * ey
-    u = 0.0 if len2 <= 0.0 else max(0.0, min(1.0, ((p[0] - x1) * ex + (p[1] - y1) * ey) / len2))
-    return math.hypot(x1 + u * ex - p[0], y1 + u * ey - p[1])
 
 
 def segment_segment_distance(a, b):

@@ -11,8 +11,9 @@ distance plus the body (plus TRACK_MARGIN_M) to a wall that is not its neighbour
 import math
 
 from warmup_project.evaluate.families.common import (
-    ROBOT_R, clearance, obstacle_dicts, point_segment_distance, redraw, robot_pose)
+    ROBOT_R, clearance, obstacle_dicts, redraw, robot_pose)
 from warmup_project.evaluate.scene import Scene
+from warmup_project.geometry import point_segment_distance
 
 VERTICES = (6, 12)
 RADIUS_M = (1.8, 4.0)
