@@ -21,7 +21,7 @@ EVAL_JOBS ?= 2
 # tuned on, into sections eval-BEHAVIOUR-fresh, each after its tuned one (a behaviour fixed on
 # a failure found there makes it a tuning seed: move FRESH_SEED on, and say so in the note;
 # 113, 127 and 131 became such seeds, each with its regression scenes: `ls test/data/regression`)
-FRESH_SEED ?= 137
+FRESH_SEED ?= 139
 RESULTS := $(CURDIR)/doc/results.md
 
 deps:

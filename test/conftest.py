@@ -1,9 +1,17 @@
 """Shared by the unit tests: warmup_project importable from src/ without a catkin build,
-and the real recordings of ../shared/bags (override with WARMUP_BAGS)."""
+the real recordings of ../shared/bags (override with WARMUP_BAGS), and Hypothesis with no
+deadline."""
 import os
 import sys
 
 import pytest
+from hypothesis import settings
+
+# Property tests assert what the code computes, never how fast: Hypothesis's default 200 ms
+# deadline per example failed test_yaw_is_tfs on its first example (the lazy import of
+# tf.transformations took 320 ms while the machine was busy), a timed test that flakes.
+settings.register_profile('warmup_project', deadline=None)
+settings.load_profile('warmup_project')
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SRC = os.path.join(ROOT, 'src')

@@ -118,7 +118,9 @@ def test_point_segment_distance_to_the_side_the_ends_and_a_point():
 
 
 @given(st.floats(-5.0, 5.0), st.floats(-5.0, 5.0), st.floats(-5.0, 5.0), st.floats(-5.0, 5.0))
-def test_point_segment_distance_is_at_most_to_either_end(px, py, bx, by):
-    seg = (0.0, 0.0, bx, by)
-    d = g.point_segment_distance((px, py), seg)
-    assert 0.0 <= d <= min(math.hypot(px, py), math.hypot(px - bx, py - by)) + 1e-12
+def test_point_segment_distance_lies_between_the_line_and_the_nearer_end(px, py, bx, by):
+    d = g.point_segment_distance((px, py), (0.0, 0.0, bx, by))
+    assert d <= min(math.hypot(px, py), math.hypot(px - bx, py - by)) + 1e-12
+    length = math.hypot(bx, by)
+    if length > 1e-6:       # no nearer than the line through the segment
+        assert d >= abs(px * by - py * bx) / length - 1e-9
