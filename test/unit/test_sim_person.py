@@ -259,3 +259,55 @@ def test_too_near_someone_the_person_walks_straight_on_away_from_them():
     person = Person(config([[0, 0], [3, 0]], speed=0.25, loop=False))
     _headings(person, 2.0, FAR, [(-0.3, 0.0)])
     assert person.x == pytest.approx(0.5, abs=0.01) and person.y == pytest.approx(0.0)
+
+
+def test_the_person_walks_round_a_robot_standing_in_their_way():
+    # a walker faster than the robot can back off, straight at it (a fast walker's path past
+    # it): they step round it, PASS_M apart centre to centre, and never touch it (walking on
+    # until a leg touched, they closed the switches in 6 of 200 fast scenes, seed 139)
+    from warmup_project.sim.core import SimCore
+    from warmup_project.world import world_from_dict
+    world = world_from_dict({
+        'robot': {'x': 0.0, 'y': 0.0, 'yaw': 0.0},      # facing them: the front switches
+        'person': {'path': [[2.0, 0.02], [-2.0, 0.02]], 'speed': 0.45, 'loop': False}})
+    core = SimCore({'noise': False, 'seed': 1}, world)
+    closest, touched = math.inf, False
+    while core.now_s < 20.0:
+        core.step(wanted=())
+        p = core.person
+        closest = min(closest, math.hypot(p.x - core.robot.pose.x, p.y - core.robot.pose.y))
+        touched = touched or bool(core.robot.contacts) or core.robot.bump.left_front or \
+            core.robot.bump.right_front
+    assert not touched
+    assert closest >= PASS_M - 1e-6
+    assert (core.person.x, core.person.y) == pytest.approx((-2.0, 0.02))
+
+
+def test_a_follower_close_behind_does_not_hold_the_person_up_at_a_passer_by():
+    # the robot 0.4 m behind (a follow_m the law allows), a passer-by standing on the way
+    # ahead: the person walks round the passer-by, not round the robot behind them (walking
+    # round the nearest, the robot, they waited for ever short of the passer-by)
+    person = Person(config([[0.0, 0.0], [4.0, 0.0]], speed=0.25, loop=False))
+    passer, closest = (2.0, 0.1), math.inf
+    for _ in range(int(30.0 / DT)):
+        behind = (person.x - 0.4 * math.cos(person.heading_rad),
+                  person.y - 0.4 * math.sin(person.heading_rad))
+        person.step(DT, behind, neato.ROBOT_RADIUS_M, walkers=[passer], round_robot=True)
+        closest = min(closest, math.hypot(person.x - passer[0], person.y - passer[1]))
+    assert (person.x, person.y) == pytest.approx((4.0, 0.0))
+    assert closest >= PASS_M - 1e-6
+
+
+def test_a_robot_passing_over_a_waypoint_is_waited_for_not_taken_for_it_reached():
+    # the robot stands on the person's last waypoint, then drives off: the person waits near
+    # it and walks on to the waypoint itself (taken for reached, they stopped 0.5 m short)
+    person = Person(config([[0.0, 0.0], [2.0, 0.0]], speed=0.4, loop=False))
+    robot = (2.0, 0.0)
+    for i in range(int(30.0 / DT)):
+        if i * DT > 10.0:
+            robot = (2.0, min(3.0, robot[1] + 0.3 * DT))      # away, at 0.3 m/s
+        person.step(DT, robot, neato.ROBOT_RADIUS_M, round_robot=True)
+        if i * DT < 10.0:
+            assert not person.finished
+    assert person.finished
+    assert (person.x, person.y) == pytest.approx((2.0, 0.0))

@@ -283,8 +283,10 @@ class SimCore(object):
         self.robot.command_wheels(*self.wheels_cmd)
         legs = None
         if self.person is not None:
+            # the person walks round the robot as round a passer-by (PASS_M): a person steps
+            # round a robot in their way (none of the recordings' presses is the person's)
             self.person.step(self.tick_s, self.robot.pose[:2], self.robot.radius_m,
-                             walkers=[(o.x, o.y) for o in self.others])
+                             walkers=[(o.x, o.y) for o in self.others], round_robot=True)
             legs = self.person.legs()
             self.person_taps()
         self.legs = legs                # the person's, for the marker

@@ -6,10 +6,14 @@ either loops back to the first waypoint or stays at the last. Its two legs
 are circles of leg_radius_m, leg_separation_m apart (centre to centre) across
 its walking direction; the laser sees them and the robot bumps into them.
 
-A person never walks into the robot: a step that would make a leg overlap the
-robot's body is cut short where the leg touches, and the person waits there
-until the way is free (the robot's switches close while the leg touches); one
-already too near (the robot came to them) walks on when the step takes them away.
+A person never walks into the robot. Without round_robot, a step that would make a leg
+overlap the robot's body is cut short where the leg touches, and the person waits there
+until the way is free (the robot's switches close while the leg touches); one already too
+near (the robot came to them) walks on when the step takes them away. With round_robot
+(SimCore's person), they walk round the robot as round another walker (below): where no
+way round is free they wait where they are, so they never walk up to touch it (the robot
+may still drive into them); a robot ahead on their next waypoint is waited for, not taken
+for the waypoint reached (it moves on).
 A walker given keep_m (the world's other walkers) stops that far short of the body
 instead: a passer-by waits for a robot in their way, they do not push against it; and so
 they wait for the person (discs). Each disc is judged on its own: a step away from the
@@ -17,13 +21,16 @@ robot does not take a passer-by on into the person beside it.
 The person walks round another walker in their way (walkers, their centres): once their
 way on passes nearer than PASS_M (centre to centre) to someone within PASS_LOOK_M, they
 turn off it by the least angle that keeps it clear, turning as they come and then walking
-round them along the circle of PASS_M, the other way round where the robot is in the way;
-where neither is free they wait. A waypoint within PASS_M of the one in the way counts as
-reached once the person is within PASS_M of it. Without this, a person whose way a waiting
+round them along the circle of PASS_M, the other way round where the robot's body is in
+the way round; where neither is free they wait. Of several, they walk round the nearest
+one ahead in their way (a follower close behind holds no one up), and keep PASS_M from
+each. A waypoint within PASS_M of a passer-by in the way counts as reached once the person
+is within PASS_M of it. Without this, a person whose way a waiting
 passer-by stood on walked into them: two people in one place, one cluster no tracker can
 part. Known limit: two walkers standing less than 2 PASS_M apart across the way are walked
 round one at a time, and the person may wait for ever at the second (2 of 300 random
-paths with one or two standing walkers; the person scenes have one passer-by).
+paths with one or two standing walkers; the person scenes have one passer-by, and the
+robot, which moves on).
 Walls are the world author's business: the path should keep clear of them.
 
 No rospy here. Units: m, s, rad; positions in the world frame.
@@ -96,11 +103,15 @@ class Person(object):
         r = self.config.leg_radius_m
         return ((x + ox, y + oy, r), (x - ox, y - oy, r))
 
-    def step(self, dt_s, robot_xy, robot_radius_m, discs=(), walkers=()):
+    def step(self, dt_s, robot_xy, robot_radius_m, discs=(), walkers=(), round_robot=False):
         """Walk dt_s seconds, unless the robot (a disc at robot_xy) is in the way, or (with
         keep_m) one of discs, (x, y, r) of others (the person, whom another walker never
         walks through: two people in one place are one cluster no tracker can part).
-        walkers, (x, y) of the other walkers' centres, are walked round (PASS_M)."""
+        walkers, (x, y) of the other walkers' centres, are walked round (PASS_M); with
+        round_robot, so is the robot (SimCore's person), but a robot on the waypoint is
+        waited for (it moves on), not taken for the waypoint reached."""
+        passers = list(walkers)
+        walkers = passers + [(robot_xy[0], robot_xy[1])] if round_robot else passers
         discs = [(robot_xy[0], robot_xy[1], robot_radius_m)] + list(discs)
         self.blocked = False
         self.speed_mps = 0.0
@@ -113,11 +124,16 @@ class Person(object):
         if walkers and (_apart_m(x, y, walkers) < PASS_M or self._in_way(walkers)):
             wx, wy = _nearest(x, y, walkers)
             tx, ty = self._path[self.target]
+            robot = round_robot and (wx, wy) == walkers[-1]
             if math.hypot(tx - wx, ty - wy) < PASS_M and \
                     math.hypot(tx - self.x, ty - self.y) <= PASS_M + PASS_ARRIVE_M:
-                # they stand on the waypoint: this is as near it as the person comes
-                self._move_to(self.x, self.y, self.heading_rad, *self._arrive(), dt_s=dt_s)
-                return
+                if not robot:
+                    # they stand on the waypoint: this is as near it as the person comes
+                    self._move_to(self.x, self.y, self.heading_rad, *self._arrive(), dt_s=dt_s)
+                    return
+                if (wx - self.x) * (tx - self.x) + (wy - self.y) * (ty - self.y) > 0.0:
+                    self.blocked = True
+                    return    # the robot ahead, on the waypoint: it moves on; wait for it
             step = self._round(dt_s * self.config.speed_mps, walkers, discs)
             if step is None:
                 self.blocked = True
@@ -201,6 +217,15 @@ class Person(object):
         way = (self.x, self.y, self.x + look * (tx - self.x), self.y + look * (ty - self.y))
         return any(point_segment_distance(w, way) < PASS_M for w in walkers)
 
+    def _in_the_way(self, walkers):
+        """Of walkers, the nearest ahead (towards the next waypoint) whose way on passes within
+        PASS_M (_in_way), else the nearest (a follower close behind is not the one in the
+        way of a passer-by ahead)."""
+        tx, ty = self._path[self.target]
+        ahead = [w for w in walkers if self._in_way([w]) and
+                 (w[0] - self.x) * (tx - self.x) + (w[1] - self.y) * (ty - self.y) > 0.0]
+        return _nearest(self.x, self.y, ahead or walkers)
+
     def _round(self, distance_m, walkers, discs):
         """A step of up to distance_m round the nearest of walkers, (x, y) each, as
         (x, y, heading_rad, target, pause_left_s, finished): toward the next waypoint
@@ -220,7 +245,7 @@ class Person(object):
         distance_m = min(distance_m, to_target)
         if distance_m <= 0.0:
             return None
-        wx, wy = _nearest(self.x, self.y, walkers)
+        wx, wy = self._in_the_way(walkers)
         d = math.hypot(self.x - wx, self.y - wy)
         to_them = math.atan2(wy - self.y, wx - self.x)
         off = wrap_angle(toward - to_them)
@@ -244,14 +269,15 @@ class Person(object):
         else:
             headings = [(to_them + side * turn, side) for side in sides
                         for turn in PASS_TURNS_RAD]
-        apart_now = _apart_m(self.x, self.y, walkers)
+        apart_now = [math.hypot(self.x - cx, self.y - cy) for cx, cy in walkers]
         gaps_now = self._gaps(self.x, self.y, self.heading_rad, discs)
         for heading in headings:
             heading, side = heading if isinstance(heading, tuple) else (heading, None)
             x = self.x + distance_m * math.cos(heading)
             y = self.y + distance_m * math.sin(heading)
-            apart = _apart_m(x, y, walkers)
-            if apart < PASS_M - PASS_TOLERANCE_M and apart <= apart_now:
+            # each walker on its own: no nearer than PASS_M, unless already and no nearer
+            if any(apart < PASS_M - PASS_TOLERANCE_M and apart <= now for apart, now in zip(
+                    (math.hypot(x - cx, y - cy) for cx, cy in walkers), apart_now)):
                 continue
             if any(gap < 0.0 and gap <= now
                    for gap, now in zip(self._gaps(x, y, heading, discs), gaps_now)):
