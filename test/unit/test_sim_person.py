@@ -6,7 +6,7 @@ import pytest
 
 from warmup_project import neato
 from warmup_project.geometry import angle_diff
-from warmup_project.sim.person import PASS_M, Person
+from warmup_project.sim.person import PASS_M, ROBOT_PATIENCE_S, Person
 from warmup_project.sim.robot import Robot
 from warmup_project.world import PersonConfig
 from warmup_project.world_geometry import World
@@ -302,12 +302,54 @@ def test_a_robot_passing_over_a_waypoint_is_waited_for_not_taken_for_it_reached(
     # the robot stands on the person's last waypoint, then drives off: the person waits near
     # it and walks on to the waypoint itself (taken for reached, they stopped 0.5 m short)
     person = Person(config([[0.0, 0.0], [2.0, 0.0]], speed=0.4, loop=False))
-    robot = (2.0, 0.0)
+    robot, leaves_s = (2.0, 0.0), 4.0       # they are 0.55 m short of it at 3.6 s
     for i in range(int(30.0 / DT)):
-        if i * DT > 10.0:
+        if i * DT > leaves_s:
             robot = (2.0, min(3.0, robot[1] + 0.3 * DT))      # away, at 0.3 m/s
         person.step(DT, robot, neato.ROBOT_RADIUS_M, round_robot=True)
-        if i * DT < 10.0:
+        if i * DT < leaves_s:
             assert not person.finished
     assert person.finished
     assert (person.x, person.y) == pytest.approx((2.0, 0.0))
+
+
+def test_a_robot_that_stays_on_a_waypoint_holds_the_person_up_no_longer_than_their_patience():
+    # a follower stops when the person stops: with the robot at rest beyond the waypoint, the
+    # person waiting for it and it for them stood for ever 0.8 m apart, the rest of the path
+    # never walked. After ROBOT_PATIENCE_S the waypoint counts as reached and they walk on
+    person = Person(config([[0.0, 0.0], [2.0, 0.0], [2.0, 2.0]], speed=0.25, loop=False))
+    robot, blocked_s = (2.3, 0.0), 0.0
+    for _ in range(int(40.0 / DT)):
+        person.step(DT, robot, neato.ROBOT_RADIUS_M, round_robot=True)
+        blocked_s += DT * person.blocked
+    assert person.finished
+    assert (person.x, person.y) == pytest.approx((2.0, 2.0))
+    assert blocked_s == pytest.approx(ROBOT_PATIENCE_S, abs=2 * DT)
+
+
+def test_a_passer_by_on_the_last_waypoint_with_a_follower_close_behind():
+    # the one in the way, not the nearest (the robot 0.4 m behind), is the one on the
+    # waypoint: it counts as reached (judged by the nearest, the person circled the passer-by)
+    person = Person(config([[0.0, 0.0], [4.0, 0.0]], speed=0.25, loop=False))
+    passer = (4.0, 0.1)
+    for _ in range(int(40.0 / DT)):
+        behind = (person.x - 0.4 * math.cos(person.heading_rad),
+                  person.y - 0.4 * math.sin(person.heading_rad))
+        person.step(DT, behind, neato.ROBOT_RADIUS_M, walkers=[passer], round_robot=True)
+    assert person.finished
+    assert math.hypot(person.x - passer[0], person.y - passer[1]) >= PASS_M
+
+
+def test_pass_m_is_kept_from_each_walker_not_only_the_nearest():
+    # two passers-by standing, one in the way and one beside the way round them, and the
+    # robot 0.4 m behind, the nearest: judged by the nearest alone, a step away from the
+    # robot took the person to 0.40 m of a passer-by
+    person = Person(config([[0.0, 0.0], [4.0, 0.0]], speed=0.25, loop=False))
+    passers, closest = [(2.0, 0.05), (2.2, -0.45)], [math.inf, math.inf]
+    for _ in range(int(40.0 / DT)):
+        behind = (person.x - 0.4 * math.cos(person.heading_rad),
+                  person.y - 0.4 * math.sin(person.heading_rad))
+        person.step(DT, behind, neato.ROBOT_RADIUS_M, walkers=passers, round_robot=True)
+        closest = [min(c, math.hypot(person.x - px, person.y - py))
+                   for c, (px, py) in zip(closest, passers)]
+    assert min(closest) >= PASS_M - 1e-6

@@ -12,8 +12,10 @@ until the way is free (the robot's switches close while the leg touches); one al
 near (the robot came to them) walks on when the step takes them away. With round_robot
 (SimCore's person), they walk round the robot as round another walker (below): where no
 way round is free they wait where they are, so they never walk up to touch it (the robot
-may still drive into them); a robot ahead on their next waypoint is waited for, not taken
-for the waypoint reached (it moves on).
+may still drive into them). A robot ahead on their next waypoint is waited for, up to
+ROBOT_PATIENCE_S, and then the waypoint counts as reached, as for a passer-by standing on it
+(below): a robot passing over it moves on, but a follower stops when the person stops, and
+each would wait for the other.
 A walker given keep_m (the world's other walkers) stops that far short of the body
 instead: a passer-by waits for a robot in their way, they do not push against it; and so
 they wait for the person (discs). Each disc is judged on its own: a step away from the
@@ -30,7 +32,7 @@ passer-by stood on walked into them: two people in one place, one cluster no tra
 part. Known limit: two walkers standing less than 2 PASS_M apart across the way are walked
 round one at a time, and the person may wait for ever at the second (2 of 300 random
 paths with one or two standing walkers; the person scenes have one passer-by, and the
-robot, which moves on).
+robot).
 Walls are the world author's business: the path should keep clear of them.
 
 No rospy here. Units: m, s, rad; positions in the world frame.
@@ -53,6 +55,9 @@ PASS_TURNS_RAD = tuple(math.radians(d) for d in range(90, 181, 15))
                         # already nearer than PASS_M: the step turned this far from them
 PASS_ARRIVE_M = 0.05    # a waypoint someone stands on is reached this much beyond PASS_M
 PASS_TOLERANCE_M = 1e-6     # a step along a tangent, or the circle, may end this far inside
+ROBOT_PATIENCE_S = 3.0  # a robot on the next waypoint is waited for this long, then the waypoint
+                        # counts as reached: a robot backing across it at 0.3 m/s is off it in
+                        # about 2 s, and a follower never leaves it while the person waits
 
 
 class Person(object):
@@ -79,6 +84,7 @@ class Person(object):
         self.finished = float(legs_m.sum()) <= MIN_WALK_M   # nowhere to walk
         self.blocked = False
         self.round_side = None      # walking round someone: +1 turned anticlockwise from them
+        self.robot_wait_s = 0.0     # how long the robot has stood on the next waypoint
         self.speed_mps = 0.0
 
     @property
@@ -109,12 +115,13 @@ class Person(object):
         walks through: two people in one place are one cluster no tracker can part).
         walkers, (x, y) of the other walkers' centres, are walked round (PASS_M); with
         round_robot, so is the robot (SimCore's person), but a robot on the waypoint is
-        waited for (it moves on), not taken for the waypoint reached."""
+        waited for, up to ROBOT_PATIENCE_S, before the waypoint counts as reached."""
         passers = list(walkers)
         walkers = passers + [(robot_xy[0], robot_xy[1])] if round_robot else passers
         discs = [(robot_xy[0], robot_xy[1], robot_radius_m)] + list(discs)
         self.blocked = False
         self.speed_mps = 0.0
+        waited_s, self.robot_wait_s = self.robot_wait_s, 0.0
         if self.pause_left_s > 0.0:
             self.pause_left_s = max(0.0, self.pause_left_s - dt_s)
             return
@@ -122,18 +129,20 @@ class Person(object):
             return
         x, y, heading, target, pause, finished = self._walk(dt_s * self.config.speed_mps)
         if walkers and (_apart_m(x, y, walkers) < PASS_M or self._in_way(walkers)):
-            wx, wy = _nearest(x, y, walkers)
+            wx, wy = self._in_the_way(walkers)      # the one _round walks round
             tx, ty = self._path[self.target]
             robot = round_robot and (wx, wy) == walkers[-1]
             if math.hypot(tx - wx, ty - wy) < PASS_M and \
                     math.hypot(tx - self.x, ty - self.y) <= PASS_M + PASS_ARRIVE_M:
-                if not robot:
+                ahead = (wx - self.x) * (tx - self.x) + (wy - self.y) * (ty - self.y) > 0.0
+                if robot and ahead and waited_s < ROBOT_PATIENCE_S:
+                    self.robot_wait_s = waited_s + dt_s
+                    self.blocked = True
+                    return    # the robot ahead, on the waypoint: it may move on; wait for it
+                if not robot or ahead:
                     # they stand on the waypoint: this is as near it as the person comes
                     self._move_to(self.x, self.y, self.heading_rad, *self._arrive(), dt_s=dt_s)
                     return
-                if (wx - self.x) * (tx - self.x) + (wy - self.y) * (ty - self.y) > 0.0:
-                    self.blocked = True
-                    return    # the robot ahead, on the waypoint: it moves on; wait for it
             step = self._round(dt_s * self.config.speed_mps, walkers, discs)
             if step is None:
                 self.blocked = True
