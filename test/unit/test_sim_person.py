@@ -353,3 +353,17 @@ def test_pass_m_is_kept_from_each_walker_not_only_the_nearest():
         closest = [min(c, math.hypot(person.x - px, person.y - py))
                    for c, (px, py) in zip(closest, passers)]
     assert min(closest) >= PASS_M - 1e-6
+
+
+def test_the_patience_starts_again_at_each_wait():
+    # a loop whose turning point the robot stands by: the person waits ROBOT_PATIENCE_S on
+    # every lap, not only the first (a patience never reset would be spent after one wait)
+    person = Person(config([[0.0, 0.0], [2.0, 0.0]], speed=0.25, loop=True))
+    robot, waits, blocked_s, was_blocked = (2.3, 0.0), 0, 0.0, False
+    for _ in range(int(50.0 / DT)):
+        person.step(DT, robot, neato.ROBOT_RADIUS_M, round_robot=True)
+        blocked_s += DT * person.blocked
+        waits += person.blocked and not was_blocked
+        was_blocked = person.blocked
+    assert waits >= 2
+    assert blocked_s == pytest.approx(waits * ROBOT_PATIENCE_S, abs=waits * 2 * DT)

@@ -27,7 +27,7 @@ round them along the circle of PASS_M, the other way round where the robot's bod
 the way round; where neither is free they wait. Of several, they walk round the nearest
 one ahead in their way (a follower close behind holds no one up), and keep PASS_M from
 each. A waypoint within PASS_M of a passer-by in the way counts as reached once the person
-is within PASS_M of it. Without this, a person whose way a waiting
+is within PASS_M + PASS_ARRIVE_M of it. Without this, a person whose way a waiting
 passer-by stood on walked into them: two people in one place, one cluster no tracker can
 part. Known limit: two walkers standing less than 2 PASS_M apart across the way are walked
 round one at a time, and the person may wait for ever at the second (2 of 300 random
