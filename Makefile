@@ -20,8 +20,9 @@ EVAL_JOBS ?= 2
 # make eval-fresh: the same, default methods only, from FRESH_SEED, a seed no behaviour was
 # tuned on, into sections eval-BEHAVIOUR-fresh, each after its tuned one (a behaviour fixed on
 # a failure found there makes it a tuning seed: move FRESH_SEED on, and say so in the note;
-# 113, 127 and 131 became such seeds, each with its regression scenes: `ls test/data/regression`)
-FRESH_SEED ?= 139
+# 113, 127, 131 and 139 became such seeds, each with its regression scenes:
+# `ls test/data/regression`)
+FRESH_SEED ?= 149
 RESULTS := $(CURDIR)/doc/results.md
 
 deps:
