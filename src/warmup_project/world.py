@@ -22,13 +22,17 @@ The YAML format (every length in metres, every angle in radians):
       taps: [2]                                 # optional: arriving at these waypoints the
       tap_reach: 1.0                            # person taps the bumper if the robot's centre
                                                 # is this near (default 1.0 m): the demo's story
+      bumps_into_robot: false                   # default false: they walk round the robot;
+                                                # true: on until a leg touches it, and wait
+                                                # there (a person who bumps into the robot)
     others:                                     # optional: other people, walking as the
-      - {path: [[x, y], ...], speed: 0.3}       #   person does (the same keys but taps and
-                                                #   tap_reach): the laser sees them and the
-                                                #   robot bumps into them, but they are not
+      - {path: [[x, y], ...], speed: 0.3}       #   person does (the same keys but taps,
+                                                #   tap_reach and bumps_into_robot): the laser
+                                                #   sees them and the robot bumps into
+                                                #   them, but they are not
                                                 #   the one to follow (a distractor); the
                                                 #   simulator stops them short of the robot
-                                                #   and of the person (who walks on through
+                                                #   and of the person (who walks round
                                                 #   them), not of each other
     furniture:                                  # optional: tables and chairs, as their legs
       - {type: table, x: 1.0, y: 0.5, yaw: 0.3} # a group of four round legs at the corners
@@ -65,7 +69,9 @@ WORLD_SUFFIX = '.yaml'
 TOP_KEYS = ('robot', 'walls', 'obstacles', 'person', 'others', 'furniture')
 ROBOT_KEYS = ('x', 'y', 'yaw')
 OBSTACLE_KEYS = ('x', 'y', 'r')
-PERSON_KEYS = ('path', 'speed', 'loop', 'leg_radius', 'leg_separation', 'taps', 'tap_reach')
+PERSON_KEYS = ('path', 'speed', 'loop', 'leg_radius', 'leg_separation', 'taps', 'tap_reach',
+               'bumps_into_robot')
+PERSON_ONLY_KEYS = ('taps', 'tap_reach', 'bumps_into_robot')
 DEFAULT_TAP_REACH_M = 1.0       # the robot's centre this near the person's: a foot reaches it
 DEFAULT_LOOP = True
 DEFAULT_LEG_RADIUS_M = 0.06
@@ -86,12 +92,13 @@ Furniture.__doc__ = """A piece of furniture: its type, centre and yaw in world, 
 
 PersonConfig = namedtuple('PersonConfig',
                           'path pauses_s speed_mps loop leg_radius_m leg_separation_m taps '
-                          'tap_reach_m')
-PersonConfig.__new__.__defaults__ = ((), DEFAULT_TAP_REACH_M)
+                          'tap_reach_m bumps_into_robot')
+PersonConfig.__new__.__defaults__ = ((), DEFAULT_TAP_REACH_M, False)
 PersonConfig.__doc__ = """A person's walk: path (K, 2) waypoints in world, pauses_s (K,) wait
 at each waypoint, speed_mps, loop, leg_radius_m, leg_separation_m (centre to centre); taps,
 the waypoints (indices) where, on arriving, the person taps the robot's bumper with a foot if
-the robot's centre is within tap_reach_m (a scripted event for the demo)."""
+the robot's centre is within tap_reach_m (a scripted event for the demo); bumps_into_robot:
+walk on until a leg touches the robot instead of round it (sim.person)."""
 
 
 class WorldError(ValueError):
@@ -226,7 +233,7 @@ def _person(check, value, key_name='person'):
     """A walker's PersonConfig: the person's, or (key_name 'others[i]') another's, who
     taps no bumper."""
     keys = PERSON_KEYS if key_name == 'person' else tuple(k for k in PERSON_KEYS
-                                                        if k not in ('taps', 'tap_reach'))
+                                                        if k not in PERSON_ONLY_KEYS)
     p = check.mapping(key_name, value, keys, required=('path', 'speed'))
     path, pauses = [], []
     for k, item in enumerate(check.sequence(key_name + '.path', p['path'])):
@@ -266,8 +273,11 @@ def _person(check, value, key_name='person'):
     reach = check.number(key_name + '.tap_reach', p.get('tap_reach', DEFAULT_TAP_REACH_M))
     if reach <= 0.0:
         check.fail(key_name + '.tap_reach', 'must be > 0 m, got %r' % reach)
+    bumps = p.get('bumps_into_robot', False)
+    if not isinstance(bumps, bool):
+        check.fail(key_name + '.bumps_into_robot', 'must be true or false, got %r' % (bumps,))
     return PersonConfig(np.array(path, dtype=float), np.array(pauses, dtype=float),
-                        speed, loop, leg_r, leg_sep, tuple(taps), reach)
+                        speed, loop, leg_r, leg_sep, tuple(taps), reach, bumps)
 
 
 def furniture_legs(x, y, yaw, width_m, depth_m, leg_radius_m):

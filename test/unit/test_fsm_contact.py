@@ -1,7 +1,7 @@
 """The state machine in lockstep: a real contact from the side starts a square that is driven.
 
 test/data/worlds/fsm_contact.yaml: a person walks into the robot's left, a little behind its
-centre, and stays there (the simulated person waits while the robot is in the way). The
+centre, and stays there (bumps_into_robot: the person waits while the robot is in the way). The
 bump starts the square, whose first side leads away from them. The square once stood still
 for good: the leg against the body's side read as something ahead (control.clearance's
 sweep margin), so the square paused, gave up after its timeout, and nobody moved again.

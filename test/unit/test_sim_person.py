@@ -367,3 +367,22 @@ def test_the_patience_starts_again_at_each_wait():
         was_blocked = person.blocked
     assert waits >= 2
     assert blocked_s == pytest.approx(waits * ROBOT_PATIENCE_S, abs=waits * 2 * DT)
+
+
+def test_a_person_the_world_has_bump_into_the_robot_walks_on_until_a_leg_touches():
+    # bumps_into_robot (test/data/worlds/fsm_contact.yaml): the contact the state machine's
+    # tests need; by default the person walks round the robot and never touches it
+    from warmup_project.sim.core import SimCore
+    from warmup_project.world import world_from_dict
+    touched = {}
+    for bumps in (False, True):
+        world = world_from_dict({
+            'robot': {'x': 0.0, 'y': 0.0, 'yaw': 0.0},
+            'person': {'path': [[-0.15, 2.0], [-0.15, -2.0]], 'speed': 0.25, 'loop': False,
+                       'bumps_into_robot': bumps}})
+        core = SimCore({'noise': False, 'seed': 1}, world)
+        touched[bumps] = False
+        while core.now_s < 15.0:
+            core.step(wanted=())
+            touched[bumps] = touched[bumps] or bool(core.robot.contacts)
+    assert touched == {False: False, True: True}

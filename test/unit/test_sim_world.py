@@ -67,6 +67,9 @@ def test_broken_worlds_are_refused_naming_file_and_key(filename, key):
     ({'robot': {'x': 0, 'y': 0, 'yaw': 0}, 'person': {'path': [], 'speed': 0.2}}, 'person.path'),
     ({'robot': {'x': 0, 'y': 0, 'yaw': 0}, 'person': {'path': [[2, 0]], 'speed': 0.2,
                                                       'loop': 'yes'}}, 'person.loop'),
+    ({'robot': {'x': 0, 'y': 0, 'yaw': 0}, 'person': {'path': [[2, 0]], 'speed': 0.2,
+                                                      'bumps_into_robot': 1}},
+     'person.bumps_into_robot'),
     ({'robot': {'x': 0, 'y': 0, 'yaw': 0}, 'person': {'path': [[0.1, 0]], 'speed': 0.2}},
      'person.path[0]'),
     ({'robot': {'x': 0, 'y': 0, 'yaw': 0}, 'person': {'path': [[2, 0, -1]], 'speed': 0.2}},
@@ -208,6 +211,8 @@ def test_other_walkers_are_read_like_the_person_and_refused_with_their_key():
     assert world.person is None and len(world.others) == 1
     assert world.others[0].pauses_s.tolist() == [0.0, 3.0]
     for others, key in (([{'path': [[1.0, 1.0]], 'speed': 0.3, 'taps': [0]}], 'others[0].taps'),
+                        ([{'path': [[1.0, 1.0]], 'speed': 0.3, 'bumps_into_robot': True}],
+                         'others[0].bumps_into_robot'),
                         ([{'path': [[0.0, 0.1]], 'speed': 0.3}], 'others[0].path[0]'),
                         ([{'path': [[1.0, 1.0]], 'speed': -1.0}], 'others[0].speed'),
                         ({'path': [[1.0, 1.0]]}, 'others')):

@@ -284,9 +284,11 @@ class SimCore(object):
         legs = None
         if self.person is not None:
             # the person walks round the robot as round a passer-by (PASS_M): a person steps
-            # round a robot in their way (none of the recordings' presses is the person's)
+            # round a robot in their way (none of the recordings' presses is the person's),
+            # unless the world has them bump into it
             self.person.step(self.tick_s, self.robot.pose[:2], self.robot.radius_m,
-                             walkers=[(o.x, o.y) for o in self.others], round_robot=True)
+                             walkers=[(o.x, o.y) for o in self.others],
+                             round_robot=not self.person.config.bumps_into_robot)
             legs = self.person.legs()
             self.person_taps()
         self.legs = legs                # the person's, for the marker
