@@ -374,15 +374,20 @@ def test_a_person_the_world_has_bump_into_the_robot_walks_on_until_a_leg_touches
     # tests need; by default the person walks round the robot and never touches it
     from warmup_project.sim.core import SimCore
     from warmup_project.world import world_from_dict
-    touched = {}
+    touched, pressed, where = {}, {}, {}
     for bumps in (False, True):
         world = world_from_dict({
             'robot': {'x': 0.0, 'y': 0.0, 'yaw': 0.0},
             'person': {'path': [[-0.15, 2.0], [-0.15, -2.0]], 'speed': 0.25, 'loop': False,
                        'bumps_into_robot': bumps}})
         core = SimCore({'noise': False, 'seed': 1}, world)
-        touched[bumps] = False
-        while core.now_s < 15.0:
+        touched[bumps], pressed[bumps] = False, False
+        while core.now_s < 25.0:        # 4 m at 0.25 m/s, and the way round
             core.step(wanted=())
             touched[bumps] = touched[bumps] or bool(core.robot.contacts)
+            pressed[bumps] = pressed[bumps] or core.robot.bump.left_side
+        where[bumps] = (core.person.x, core.person.y, core.person.blocked)
     assert touched == {False: False, True: True}
+    assert pressed == {False: False, True: True}        # the robot's left switch closed
+    assert where[True][2] and where[True][1] > 0.0      # waiting against the robot's side
+    assert where[False][:2] == pytest.approx((-0.15, -2.0))     # walked round, on to the end

@@ -9,8 +9,9 @@ its walking direction; the laser sees them and the robot bumps into them.
 A person never walks into the robot. Without round_robot, a step that would make a leg
 overlap the robot's body is cut short where the leg touches, and the person waits there
 until the way is free (the robot's switches close while the leg touches); one already too
-near (the robot came to them) walks on when the step takes them away. With round_robot
-(SimCore's person), they walk round the robot as round another walker (below): where no
+near (the robot came to them) walks on when the step takes them away (SimCore's person
+where the world sets bumps_into_robot). With round_robot (SimCore's person otherwise),
+they walk round the robot as round another walker (below): where no
 way round is free they wait where they are, so they never walk up to touch it (the robot
 may still drive into them). A robot ahead on their next waypoint is waited for, up to
 ROBOT_PATIENCE_S, and then the waypoint counts as reached, as for a passer-by standing on it
@@ -114,7 +115,8 @@ class Person(object):
         keep_m) one of discs, (x, y, r) of others (the person, whom another walker never
         walks through: two people in one place are one cluster no tracker can part).
         walkers, (x, y) of the other walkers' centres, are walked round (PASS_M); with
-        round_robot, so is the robot (SimCore's person), but a robot on the waypoint is
+        round_robot, so is the robot (SimCore's person, unless the world's bumps_into_robot),
+        but a robot on the waypoint is
         waited for, up to ROBOT_PATIENCE_S, before the waypoint counts as reached."""
         passers = list(walkers)
         walkers = passers + [(robot_xy[0], robot_xy[1])] if round_robot else passers
