@@ -74,6 +74,7 @@ PERSON_KEYS = ('path', 'speed', 'loop', 'leg_radius', 'leg_separation', 'taps', 
 PERSON_ONLY_KEYS = ('taps', 'tap_reach', 'bumps_into_robot')
 DEFAULT_TAP_REACH_M = 1.0       # the robot's centre this near the person's: a foot reaches it
 DEFAULT_LOOP = True
+DEFAULT_BUMPS_INTO_ROBOT = False    # the person walks round the robot
 DEFAULT_LEG_RADIUS_M = 0.06
 DEFAULT_LEG_SEPARATION_M = 0.25
 MAX_PERSON_SPEED_MPS = 3.0      # a walking person; anything faster is a typo
@@ -93,7 +94,7 @@ Furniture.__doc__ = """A piece of furniture: its type, centre and yaw in world, 
 PersonConfig = namedtuple('PersonConfig',
                           'path pauses_s speed_mps loop leg_radius_m leg_separation_m taps '
                           'tap_reach_m bumps_into_robot')
-PersonConfig.__new__.__defaults__ = ((), DEFAULT_TAP_REACH_M, False)
+PersonConfig.__new__.__defaults__ = ((), DEFAULT_TAP_REACH_M, DEFAULT_BUMPS_INTO_ROBOT)
 PersonConfig.__doc__ = """A person's walk: path (K, 2) waypoints in world, pauses_s (K,) wait
 at each waypoint, speed_mps, loop, leg_radius_m, leg_separation_m (centre to centre); taps,
 the waypoints (indices) where, on arriving, the person taps the robot's bumper with a foot if
@@ -253,9 +254,7 @@ def _person(check, value, key_name='person'):
     if not 0.0 <= speed <= MAX_PERSON_SPEED_MPS:
         check.fail(key_name + '.speed', 'must be in [0, %g] m/s, got %r'
                    % (MAX_PERSON_SPEED_MPS, speed))
-    loop = p.get('loop', DEFAULT_LOOP)
-    if not isinstance(loop, bool):
-        check.fail(key_name + '.loop', 'must be true or false, got %r' % (loop,))
+    loop = check.flag(key_name + '.loop', p.get('loop', DEFAULT_LOOP))
     leg_r = check.number(key_name + '.leg_radius', p.get('leg_radius', DEFAULT_LEG_RADIUS_M))
     leg_sep = check.number(key_name + '.leg_separation',
                            p.get('leg_separation', DEFAULT_LEG_SEPARATION_M))
@@ -273,9 +272,8 @@ def _person(check, value, key_name='person'):
     reach = check.number(key_name + '.tap_reach', p.get('tap_reach', DEFAULT_TAP_REACH_M))
     if reach <= 0.0:
         check.fail(key_name + '.tap_reach', 'must be > 0 m, got %r' % reach)
-    bumps = p.get('bumps_into_robot', False)
-    if not isinstance(bumps, bool):
-        check.fail(key_name + '.bumps_into_robot', 'must be true or false, got %r' % (bumps,))
+    bumps = check.flag(key_name + '.bumps_into_robot',
+                       p.get('bumps_into_robot', DEFAULT_BUMPS_INTO_ROBOT))
     return PersonConfig(np.array(path, dtype=float), np.array(pauses, dtype=float),
                         speed, loop, leg_r, leg_sep, tuple(taps), reach, bumps)
 
@@ -344,6 +342,11 @@ class _Checker(object):
             self.fail(key, 'missing value')
         if not isinstance(value, (list, tuple)):
             self.fail(key, 'must be a list, got %r' % (value,))
+        return value
+
+    def flag(self, key, value):
+        if not isinstance(value, bool):
+            self.fail(key, 'must be true or false, got %r' % (value,))
         return value
 
     def number(self, key, value):

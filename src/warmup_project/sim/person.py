@@ -118,8 +118,7 @@ class Person(object):
         round_robot, so is the robot (SimCore's person, unless the world's bumps_into_robot),
         but a robot on the waypoint is
         waited for, up to ROBOT_PATIENCE_S, before the waypoint counts as reached."""
-        passers = list(walkers)
-        walkers = passers + [(robot_xy[0], robot_xy[1])] if round_robot else passers
+        walkers = list(walkers) + ([(robot_xy[0], robot_xy[1])] if round_robot else [])
         discs = [(robot_xy[0], robot_xy[1], robot_radius_m)] + list(discs)
         self.blocked = False
         self.speed_mps = 0.0
@@ -136,7 +135,7 @@ class Person(object):
             robot = round_robot and (wx, wy) == walkers[-1]
             if math.hypot(tx - wx, ty - wy) < PASS_M and \
                     math.hypot(tx - self.x, ty - self.y) <= PASS_M + PASS_ARRIVE_M:
-                ahead = (wx - self.x) * (tx - self.x) + (wy - self.y) * (ty - self.y) > 0.0
+                ahead = self._ahead(wx, wy)
                 if robot and ahead and waited_s < ROBOT_PATIENCE_S:
                     self.robot_wait_s = waited_s + dt_s
                     self.blocked = True
@@ -232,10 +231,13 @@ class Person(object):
         """Of walkers, the nearest ahead (towards the next waypoint) whose way on passes within
         PASS_M (_in_way), else the nearest (a follower close behind is not the one in the
         way of a passer-by ahead)."""
-        tx, ty = self._path[self.target]
-        ahead = [w for w in walkers if self._in_way([w]) and
-                 (w[0] - self.x) * (tx - self.x) + (w[1] - self.y) * (ty - self.y) > 0.0]
+        ahead = [w for w in walkers if self._in_way([w]) and self._ahead(*w)]
         return _nearest(self.x, self.y, ahead or walkers)
+
+    def _ahead(self, x, y):
+        """Whether (x, y) lies ahead of the person, towards their next waypoint."""
+        tx, ty = self._path[self.target]
+        return (x - self.x) * (tx - self.x) + (y - self.y) * (ty - self.y) > 0.0
 
     def _round(self, distance_m, walkers, discs):
         """A step of up to distance_m round the nearest of walkers, (x, y) each, as
